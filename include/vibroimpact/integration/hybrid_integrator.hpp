@@ -20,6 +20,7 @@
 //   void on_event(std::size_t guard, double t, const Vector<N>& before, const Vector<N>& after);
 // No heap allocation happens in the loop (fixed-size arrays only).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -84,19 +85,33 @@ double error_norm(const Vector<N>& error, const Vector<N>& x0, const Vector<N>& 
 
 }  // namespace detail
 
-/// Earliest crossing of any active guard on the dense output of [dense.t0, t1].
+/// Guard values at one end of a step, kept so that the next step (which starts where this
+/// one ended, with the same guards when no event intervened) need not evaluate them again.
+template <std::size_t kMaxGuards>
+struct GuardValues {
+  bool valid = false;
+  std::array<double, kMaxGuards> value{};
+};
+
+/// Earliest crossing of any active guard on the dense output of [dense.t0, t1], whose end
+/// states and derivatives are (x0, f0) and (x1, f1).
 /// Each guard is sampled at `samples` + 1 points (one interpolation per point serves all
 /// guards; guards for which System::guard_is_scanned(i) is false are sampled at the ends
 /// only), crossings are bracketed, grazes between samples found by maximising around the
-/// sampled extremum, and the earliest root refined. Returns the guard index or -1.
+/// sampled extremum, and the earliest root refined. `start` holds the guards at t0 when
+/// known; `end` receives them at t1. Returns the guard index or -1.
 template <class System, class Dense>
-int find_earliest_crossing(const System& system, const Dense& dense, int samples, double& t_event,
-                           double* g_event = nullptr) {
+int find_earliest_crossing(const System& system, const Dense& dense, const Vector<System::kDimension>& x0,
+                           const Vector<System::kDimension>& f0, const Vector<System::kDimension>& x1,
+                           const Vector<System::kDimension>& f1, int samples,
+                           const GuardValues<System::kMaxGuards>& start, GuardValues<System::kMaxGuards>& end,
+                           double& t_event, double* g_event = nullptr) {
   constexpr std::size_t N = System::kDimension;
   constexpr std::size_t kMaxGuards = System::kMaxGuards;
   constexpr int kMaxSamples = 32;
   const std::size_t guards = system.guard_count();
   t_event = dense.t1();
+  end.valid = false;
   if (guards == 0) return -1;
   const int count = std::clamp(samples, 1, kMaxSamples);
   const double t0 = dense.t0, h = dense.t1() - dense.t0;
@@ -105,20 +120,32 @@ int find_earliest_crossing(const System& system, const Dense& dense, int samples
   Vector<N> x;
   for (int j = 0; j <= count; ++j) {
     time[j] = j == count ? t0 + h : t0 + h * static_cast<double>(j) / count;
-    dense.evaluate(time[j], x);
+    if (j == 0 && start.valid) {
+      for (std::size_t i = 0; i < guards; ++i) value[i][0] = start.value[i];
+      continue;
+    }
+    const Vector<N>* at = &x;
+    if (j == 0) at = &x0;
+    else if (j == count) at = &x1;
+    else dense.evaluate(time[j], x);
     for (std::size_t i = 0; i < guards; ++i)
-      if (j == 0 || j == count || system.guard_is_scanned(i)) value[i][j] = system.guard(i, time[j], x);
+      if (j == 0 || j == count || system.guard_is_scanned(i)) value[i][j] = system.guard(i, time[j], *at);
   }
+  for (std::size_t i = 0; i < guards; ++i) end.value[i] = value[i][count];
+  end.valid = true;
   // Events are located to 1e-10 of the step (far below the integration error; the state at
   // the event then comes from a full step to it) or to rounding, whichever is larger.
   // Slopes at the step ends (one-sided differences over a tiny fraction of the step) reveal
   // an extremum inside the first or last sample interval, which the samples cannot.
+  // The nudged states follow the tangents f0, f1 (exact to second order in the nudge).
   const double nudge = 1e-6 * h;
   std::array<double, kMaxGuards> start_slope_sign{}, end_slope_sign{};
   {
     Vector<N> xa, xb;
-    dense.evaluate(t0 + nudge, xa);
-    dense.evaluate(t0 + h - nudge, xb);
+    for (std::size_t k = 0; k < N; ++k) {
+      xa[k] = x0[k] + nudge * f0[k];
+      xb[k] = x1[k] - nudge * f1[k];
+    }
     for (std::size_t i = 0; i < guards; ++i) {
       if (!system.guard_is_scanned(i)) continue;
       start_slope_sign[i] = system.guard(i, t0 + nudge, xa) - value[i][0];
@@ -171,15 +198,20 @@ int find_earliest_crossing(const System& system, const Dense& dense, int samples
       const double g0 = value[i][0], g1 = value[i][1], gn1 = value[i][count - 1], gn = value[i][count];
       const bool rising_ok = direction != CrossingDirection::Falling;
       const bool falling_ok = direction != CrossingDirection::Rising;
-      // First interval: moving toward zero at t0, but farther from it at the first sample.
-      if (rising_ok && g0 < 0.0 && g1 < 0.0 && start_slope_sign[i] > 0.0)
+      // With at most one extremum per two sample intervals (the assumption of the interior
+      // test), an extremum in the first interval that the interior test cannot see shows as:
+      // moving toward zero at t0, yet farther from zero at the first sample. Likewise in the
+      // last interval: moving away from zero at t1, yet closer to zero at t1 than one sample
+      // earlier. (With one interval per step there is no interior test: search whenever the
+      // end slope points toward zero.)
+      const bool single = count < 2;
+      if (rising_ok && g0 < 0.0 && g1 < 0.0 && start_slope_sign[i] > 0.0 && (single || g1 < g0))
         search_graze(t0, g0, time[1], true);
-      if (!found && falling_ok && g0 > 0.0 && g1 > 0.0 && start_slope_sign[i] < 0.0)
+      if (!found && falling_ok && g0 > 0.0 && g1 > 0.0 && start_slope_sign[i] < 0.0 && (single || g1 > g0))
         search_graze(t0, g0, time[1], false);
-      // Last interval: moving away from zero at t1 after having been closer inside it.
-      if (!found && rising_ok && gn < 0.0 && gn1 < 0.0 && end_slope_sign[i] < 0.0 && count >= 1)
+      if (!found && rising_ok && gn < 0.0 && gn1 < 0.0 && end_slope_sign[i] < 0.0 && (single || gn > gn1))
         search_graze(time[count - 1], gn1, t0 + h, true);
-      if (!found && falling_ok && gn > 0.0 && gn1 > 0.0 && end_slope_sign[i] > 0.0 && count >= 1)
+      if (!found && falling_ok && gn > 0.0 && gn1 > 0.0 && end_slope_sign[i] > 0.0 && (single || gn < gn1))
         search_graze(time[count - 1], gn1, t0 + h, false);
     }
     if (!found) continue;
@@ -217,7 +249,8 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
   } else {
     h = options.fixed_step;
   }
-  double previous_error = 1e-4;
+  double log_previous_error = std::log(1e-4);
+  GuardValues<System::kMaxGuards> guards_at_start, guards_at_end;
   int events_without_progress = 0;
   double last_event_t = -std::numeric_limits<double>::infinity();
 
@@ -246,9 +279,9 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
       }
       // PI step-size control (Hairer & Wanner's dopri5, beta = 0.04): smoother step
       // sequences and fewer rejections than the plain controller.
-      const double e = std::max(err, 1e-10);
-      const double factor = std::clamp(0.9 * std::pow(e, -0.17) * std::pow(previous_error, 0.04), 0.2, 5.0);
-      previous_error = std::max(err, 1e-4);
+      const double log_e = std::log(std::max(err, 1e-10));
+      const double factor = std::clamp(0.9 * std::exp(-0.17 * log_e + 0.04 * log_previous_error), 0.2, 5.0);
+      log_previous_error = std::max(log_e, std::log(1e-4));
       h = h_try * factor;
     }
     ++result.counters.steps;
@@ -256,7 +289,11 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
 
     double t_event = 0.0;
     double g_event = 0.0;
-    const int guard = find_earliest_crossing(system, dense, options.guard_samples, t_event, &g_event);
+    const int guard = find_earliest_crossing(system, dense, x, f, x_new, f_new, options.guard_samples,
+                                             guards_at_start, guards_at_end, t_event, &g_event);
+    // The next step starts at this one's end with the same guards unless an event intervenes.
+    guards_at_start = guards_at_end;
+    if (guard >= 0) guards_at_start.valid = false;
     if (guard < 0) {
       if (!system.state_is_valid(x_new)) {
         t = dense.t1(); x = x_new;

@@ -15,6 +15,7 @@
 //   Sticking:  constraint force falls through 0 (the load lifts off)
 //   always:    w1 crosses each spring stage's offset (kink); m2 reaches the floor (energy law);
 //              t reaches a breakpoint of a prescribed mass law.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -141,9 +142,14 @@ class MachineSystem {
       case GuardKind::Penetration: return x[kW2] - x[kW1];
       case GuardKind::RawForce: return raw_contact_force(x);
       case GuardKind::ForceRate: return contact_force_rate(t, x);
-      case GuardKind::RecoveringContact:
-        // Only meaningful while the surfaces still overlap; a constant below zero otherwise.
-        return x[kW2] - x[kW1] > 0.0 ? raw_contact_force(x) : -1.0;
+      case GuardKind::RecoveringContact: {
+        // Positive exactly when the surfaces overlap and the law pushes. Continuous in
+        // delta (no jump up through zero at delta = 0), which keeps the root finder fast;
+        // the scale only sets the units of the negative branch.
+        constexpr double kScale_n_per_m = 1e6;
+        const double delta = x[kW2] - x[kW1];
+        return delta > 0.0 ? std::min(kScale_n_per_m * delta, raw_contact_force(x)) : kScale_n_per_m * delta;
+      }
       case GuardKind::StickForce: return contact_force(t, x);
       case GuardKind::SpringStage: return x[kW1] - case_.support.extra_stages[gd.index].offset_m;
       case GuardKind::MassFloor: return x[kMass] - final_mass_;

@@ -7,12 +7,15 @@
 // measures a representative subset — every 8th point of the 64 x 64 grid in both directions
 // (8 x 8 = 64 points spread over the whole plane, so its regime mix is that of the map) —
 // and extrapolates: full_map_s = 4096 / points_per_s. Variants:
-//   threads 1 and 2 (scaling), early stop on and off (off: min_transient = max_transient,
-//   every start runs the whole 200-period budget), the 0-1 test on 256 instead of the default
-//   number of extra periods for starts without a period, and the durable store (fsync per point).
+//   threads 1 and 2 (scaling); early stop on and off (off: min_transient = max_transient and
+//   no capture, every start runs the whole 200-period budget); capture of later starts by the
+//   first start's attractor on and off; the 0-1 test on the transient's samples (the issue's
+//   200 + 24 periods) or on 1000 extra periods (the library default for single analyses); and
+//   the durable store (fsync per point).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <time.h>
@@ -34,6 +37,7 @@ Case paper_dual_spring() {
   c.name = "paper machine, dual springs";
   c.support = dual_spring(kC1, 6.0 * kC1, 0.030, 127680.0);
   c.output.write_timeseries = false;
+  if (const char* r = std::getenv("VI_RTOL")) { c.solver.relative_tolerance = std::atof(r); c.solver.absolute_tolerance_m = 1e-2 * std::atof(r); }
   return c;
 }
 
@@ -44,7 +48,7 @@ std::vector<double> subset(double lo, double hi) {
   return v;
 }
 
-SweepDefinition paper_study(bool early_stop, int chaos_test_periods = RegimeOptions{}.chaos_test_periods) {
+SweepDefinition paper_study(bool early_stop, int chaos_test_periods, bool capture) {
   SweepDefinition def;
   def.axes.push_back(SweepAxis{"support.offset", subset(0.020, 0.045), "support.offset=20mm:45mm:64 (every 8th)"});
   def.axes.push_back(
@@ -53,6 +57,7 @@ SweepDefinition paper_study(bool early_stop, int chaos_test_periods = RegimeOpti
   def.search.regime.max_transient_periods = 200;
   def.search.regime.analysis_periods = 24;
   def.search.regime.chaos_test_periods = chaos_test_periods;
+  if (!capture) def.search.regime.capture_tolerance = 0.0;
   if (!early_stop) def.search.regime.min_transient_periods = def.search.regime.max_transient_periods;
   return def;
 }
@@ -83,6 +88,11 @@ void report(benchmark::State& state, const SweepDefinition& def, const SweepResu
       ++classes[a.regime == RegimeClass::Periodic ? "k" + std::to_string(a.multiplicity) : to_string(a.regime)];
     }
   state.counters["mean_transient_periods"] = transient / std::max(attractors, 1);
+  double irregular_starts = 0.0;
+  for (const auto& p : r.points)
+    for (const auto& a : p->attractors)
+      if (a.regime == RegimeClass::Chaotic || a.regime == RegimeClass::QuasiPeriodic) irregular_starts += a.starts_reached;
+  state.counters["irregular_start_share"] = irregular_starts / (points * 4.0);
   for (const auto& [name, n] : classes) state.counters["attr_" + name] = n;
 }
 
@@ -90,8 +100,7 @@ void BM_PaperDualSpringMap(benchmark::State& state) {
   const unsigned threads = static_cast<unsigned>(state.range(0));
   const bool early_stop = state.range(1) != 0;
   const Case c = paper_dual_spring();
-  const SweepDefinition def = state.range(2) > 0 ? paper_study(early_stop, static_cast<int>(state.range(2)))
-                                                 : paper_study(early_stop);
+  const SweepDefinition def = paper_study(early_stop, static_cast<int>(state.range(2)), state.range(3) != 0);
   SweepRunOptions run;
   run.threads = threads;
   SweepResults r;
@@ -107,11 +116,14 @@ void BM_PaperDualSpringMap(benchmark::State& state) {
   report(state, def, r, wall / static_cast<double>(state.iterations()), cpu / static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_PaperDualSpringMap)
-    ->ArgNames({"threads", "early_stop", "chaos_periods"})  // chaos_periods 0: the library default
-    ->Args({1, 1, 0})
-    ->Args({2, 1, 0})
-    ->Args({2, 0, 0})
-    ->Args({2, 1, 256})
+    // chaos_periods 0: the 0-1 test on the transient's samples (the 200 + 24 periods);
+    // 1000 is the library default for single-case analyses.
+    ->ArgNames({"threads", "early_stop", "chaos_periods", "capture"})
+    ->Args({1, 1, 0, 1})
+    ->Args({2, 1, 0, 1})
+    ->Args({2, 0, 0, 0})
+    ->Args({2, 1, 0, 0})
+    ->Args({2, 1, 1000, 1})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);
@@ -119,7 +131,7 @@ BENCHMARK(BM_PaperDualSpringMap)
 /// The same with every point appended to the durable store (write + fdatasync per point).
 void BM_PaperDualSpringMapWithStore(benchmark::State& state) {
   const Case c = paper_dual_spring();
-  const SweepDefinition def = paper_study(true);
+  const SweepDefinition def = paper_study(true, 0, true);
   const auto file = std::filesystem::temp_directory_path() / ("vibroimpact_sweep_bench_" + std::to_string(getpid())) /
                     "sweep.store";
   SweepResults r;

@@ -83,8 +83,12 @@ bool same_attractor(const RegimeReport& a, const RegimeReport& b, double toleran
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
   const std::vector<MachineState> starts = initial_states(c, options.starts);
   std::vector<RegimeReport> reports(starts.size());
-  parallel_for(starts.size(), options.threads,
-               [&](std::size_t i) { reports[i] = analyse_regime(c, starts[i], options.regime); });
+  // The first start alone, then the rest with its attractor known (capture): the same
+  // dependency for any thread count, so the same result.
+  if (!starts.empty()) reports[0] = analyse_regime(c, starts[0], options.regime);
+  const std::vector<RegimeReport> known(reports.begin(), reports.begin() + (starts.empty() ? 0 : 1));
+  parallel_for(starts.size() > 1 ? starts.size() - 1 : 0, options.threads,
+               [&](std::size_t i) { reports[i + 1] = analyse_regime(c, starts[i + 1], options.regime, known); });
 
   AttractorSearch search;
   search.starts = static_cast<int>(starts.size());

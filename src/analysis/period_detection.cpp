@@ -34,9 +34,11 @@ PointScale scale_of(const std::vector<StroboscopicPoint>& points, double omega_r
 
 double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window,
                        PeriodTest test, const PointScale& scale) {
+  if (k < 1) return INFINITY;
   const std::size_t lag = static_cast<std::size_t>(k);
+  if (window == 0) window = default_settle_window(k);
   const std::size_t need = window + (test == PeriodTest::Repeat ? lag : 2 * lag);
-  if (points.size() < need || k < 1) return INFINITY;
+  if (points.size() < need) return INFINITY;
   double worst = 0.0;
   const std::size_t n_end = points.size();
   for (std::size_t n = n_end - window; n < n_end; ++n) {

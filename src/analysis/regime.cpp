@@ -46,6 +46,41 @@ int smallest_passing_divisor(const std::vector<StroboscopicPoint>& points, int k
   return k;
 }
 
+/// A known periodic orbit to capture starts by.
+struct KnownOrbit {
+  int index = -1;
+  std::vector<StroboscopicPoint> points;  // the k points in time order
+  PointScale scale;
+};
+
+std::vector<KnownOrbit> known_orbits(const std::vector<RegimeReport>& known, double omega) {
+  std::vector<KnownOrbit> orbits;
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    const RegimeReport& r = known[i];
+    const bool periodic = r.regime == RegimeClass::Periodic || r.regime == RegimeClass::NoImpacts;
+    if (!periodic || r.multiplicity < 1 || r.stroboscope.size() != static_cast<std::size_t>(r.multiplicity)) continue;
+    orbits.push_back({static_cast<int>(i), r.stroboscope, scale_of(r.stroboscope, omega)});
+  }
+  return orbits;
+}
+
+/// The known orbit whose points the last k + 2 samples follow, in order, within `tolerance`.
+std::optional<int> captured_by(const std::vector<StroboscopicPoint>& samples, const std::vector<KnownOrbit>& orbits,
+                               double tolerance) {
+  for (const KnownOrbit& orbit : orbits) {
+    const std::size_t k = orbit.points.size();
+    if (samples.size() < k + 2) continue;
+    for (std::size_t shift = 0; shift < k; ++shift) {
+      bool follows = true;
+      for (std::size_t j = 0; j < k + 2 && follows; ++j)
+        follows = scaled_distance(samples[samples.size() - 1 - j], orbit.points[(shift + k - j % k) % k], orbit.scale) <=
+                  tolerance;
+      if (follows) return orbit.index;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 double next_stroboscopic_instant(const Case& c, double t, double phase_rad) {
@@ -56,7 +91,8 @@ double next_stroboscopic_instant(const Case& c, double t, double phase_rad) {
   return offset + n * period;
 }
 
-RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, const RegimeOptions& o) {
+RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, const RegimeOptions& o,
+                            const std::vector<RegimeReport>& known) {
   RegimeReport report;
   report.excitation_frequency_hz = case_in.excitation.frequency_hz;
   Case c = case_in;
@@ -81,7 +117,10 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   const double period = c.excitation.period_s();
   const double omega = 2.0 * std::numbers::pi * c.excitation.frequency_hz;
   const int max_k = std::max(1, o.max_multiplicity);
-  const std::size_t window = static_cast<std::size_t>(o.settle_window > 0 ? o.settle_window : 2 * std::max(max_k, 3));
+  // Samples that must repeat: the option, or two cycles of the lag tested (at least six),
+  // so a harmonic regime is recognised without waiting for a window sized for k = max_k.
+  const std::size_t window = static_cast<std::size_t>(std::max(o.settle_window, 0));
+  const std::size_t scale_window = window > 0 ? window : default_settle_window(max_k);
   // Make sure the run starts after any frequency ramp: regimes are those of the working frequency.
   const double t_sample0 = next_stroboscopic_instant(c, start.t_s, o.stroboscope_phase_rad);
 
@@ -94,10 +133,15 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   so.record_impacts = false;
   so.stroboscope_period_s = period;
   so.stroboscope_offset_s = t_sample0;
+  // Capture needs a fixed orbit to compare with: constant or frozen mass only.
+  const std::vector<KnownOrbit> orbits =
+      o.capture_tolerance > 0.0 && test == PeriodTest::Repeat ? known_orbits(known, omega) : std::vector<KnownOrbit>{};
+  std::optional<int> captured;
   so.on_stroboscope = [&](const MachineState& s) {
     points.push_back(point_of(s));
+    if (!orbits.empty() && (captured = captured_by(points, orbits, o.capture_tolerance))) return false;
     if (static_cast<int>(points.size()) < o.min_transient_periods) return true;
-    found = detect_multiplicity(points, max_k, window, o.tolerance, test, tail_scale(points, window, omega));
+    found = detect_multiplicity(points, max_k, window, o.tolerance, test, tail_scale(points, scale_window, omega));
     return !found.has_value();
   };
   const double t_transient_end = t_sample0 + o.max_transient_periods * period + 1e-9 * period;
@@ -117,18 +161,31 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     report.end_state = transient.final_state;
     return report;
   }
+  if (captured) {
+    const int periods = static_cast<int>(points.size());
+    report = known[static_cast<std::size_t>(*captured)];
+    report.captured_by = *captured;
+    report.transient_periods = periods;
+    report.settled = true;
+    report.end_state = transient.final_state;
+    report.detail = mass_note + "captured after " + std::to_string(periods) +
+                    " periods: followed a known attractor's orbit for k + 2 periods within " +
+                    std::to_string(o.capture_tolerance);
+    report.method = "capture by a known attractor";
+    return report;
+  }
   MachineState state = transient.final_state;
   report.settled = found.has_value();
   bool loose = false;
   if (found)
-    found = smallest_passing_divisor(points, *found, window, o.tolerance, test, tail_scale(points, window, omega));
+    found = smallest_passing_divisor(points, *found, window, o.tolerance, test, tail_scale(points, scale_window, omega));
   int k = found.value_or(0);
   std::size_t transient_samples = points.size();
 
   // 2. No repeat within the limit: quasi-periodic or chaotic, by the 0-1 test on the
   //    stroboscopic samples of the coordinate that varies most (w1 is constant when the
   //    frame's motion is prescribed).
-  if (!found) {
+  if (!found && o.chaos_test_periods > 0) {
     std::vector<StroboscopicPoint> more_points;
     SimulateOptions more = so;
     more.on_stroboscope = [&](const MachineState& s) { more_points.push_back(point_of(s)); return true; };
@@ -143,7 +200,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     state = extra.final_state;
     // A very slowly converging periodic regime may have settled during the extra periods:
     // the repeat test on their end comes first, the 0-1 test only if it still fails.
-    const PointScale more_scale = tail_scale(more_points, window, omega);
+    const PointScale more_scale = tail_scale(more_points, scale_window, omega);
     if (const auto late = detect_multiplicity(more_points, max_k, window, o.tolerance, test, more_scale)) {
       found = late;
       report.settled = true;
@@ -160,6 +217,16 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     }
     transient_samples = points.size();
     points.insert(points.end(), more_points.begin(), more_points.end());
+  } else if (!found) {
+    // No extra periods: the loose repeat on the transient's end, then the 0-1 test on its
+    // second half (the first half is the most transient).
+    if (const auto slow = detect_multiplicity(points, max_k, window, o.loose_tolerance, test,
+                                              tail_scale(points, scale_window, omega))) {
+      k = smallest_passing_divisor(points, *slow, window, o.loose_tolerance, test, tail_scale(points, scale_window, omega));
+      found = k;
+      loose = true;
+    }
+    transient_samples = points.size() / 2;
   }
   if (!found) {
     const bool use_w2 = [&] {

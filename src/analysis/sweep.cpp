@@ -226,6 +226,7 @@ std::string sweep_definition_text(const SweepDefinition& def) {
   line("analysis periods", r.analysis_periods);
   line("chaos test periods", r.chaos_test_periods);
   line("chaos threshold", r.chaos_threshold);
+  line("capture tolerance", r.capture_tolerance);
   line("stroboscope phase", r.stroboscope_phase_rad);
   line("mass handling", r.mass_handling == MassHandling::FrozenMass ? "frozen" : "drift-compensated");
   line("frozen mass", r.frozen_mass_kg ? fmt::format("{} kg", *r.frozen_mass_kg) : std::string("initial mass"));

@@ -36,7 +36,7 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
   command.add_option("--analysis-periods", o.analysis_periods,
                      fmt::format("Periods recorded in the steady window (default {})", defaults.analysis_periods));
   command.add_option("--chaos-periods", o.chaos_periods,
-                     fmt::format("Extra periods for the 0-1 test when no period is found (default {})",
+                     fmt::format("Extra periods for the 0-1 test when no period is found; 0: test the transient's second half (default {})",
                                  defaults.chaos_test_periods));
   command.add_option("--tolerance", o.tolerance,
                      fmt::format("Scaled distance under which the stroboscopic map repeats (default {})", defaults.tolerance));
@@ -75,9 +75,14 @@ AttractorSearchOptions attractor_search_options(const StudyCommandOptions& o) {
     return v;
   };
   if (o.min_transient >= 0) r.min_transient_periods = o.min_transient;
+  auto chaos_periods = [](int v) {
+    if (v != 0 && v < 16)
+      throw InputError(fmt::format("--chaos-periods: must be 0 (test the transient's second half) or at least 16, got {}", v));
+    return v;
+  };
   if (o.max_transient != -1) r.max_transient_periods = count("--max-transient", o.max_transient, 1);
   if (o.analysis_periods != -1) r.analysis_periods = count("--analysis-periods", o.analysis_periods, 1);
-  if (o.chaos_periods != -1) r.chaos_test_periods = count("--chaos-periods", o.chaos_periods, 16);
+  if (o.chaos_periods != -1) r.chaos_test_periods = chaos_periods(o.chaos_periods);
   if (r.min_transient_periods > r.max_transient_periods)
     throw InputError(fmt::format("--min-transient ({}) is more than --max-transient ({})", r.min_transient_periods,
                                  r.max_transient_periods));

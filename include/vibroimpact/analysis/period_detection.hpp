@@ -33,13 +33,19 @@ double scaled_distance(const StroboscopicPoint& a, const StroboscopicPoint& b, c
 /// motionless sequence is not divided by zero.
 PointScale scale_of(const std::vector<StroboscopicPoint>& points, double omega_rad_s);
 
-/// Smallest k in [1, max_k] for which the last `window` samples satisfy the test, or nullopt.
+/// Samples that must repeat at lag k when no window is given: two cycles, and at least 12
+/// (a shorter window lets a slowly decaying alternation pass lag 2 before lag 1 settles).
+inline std::size_t default_settle_window(int k) { return 2 * static_cast<std::size_t>(k < 6 ? 6 : k); }
+
+/// Smallest k in [1, max_k] for which the last `window` samples (0: default_settle_window(k))
+/// satisfy the test, or nullopt.
 /// Needs window + k (Repeat) or window + 2k (DriftCompensated) samples.
 std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k,
                                        std::size_t window, double tolerance, PeriodTest test,
                                        const PointScale& scale);
 
-/// The residual of the test at lag k over the last `window` samples (for reporting).
+/// The residual of the test at lag k over the last `window` samples (0: the default), or
+/// infinity when there are too few samples.
 double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window,
                        PeriodTest test, const PointScale& scale);
 

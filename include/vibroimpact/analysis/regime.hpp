@@ -34,19 +34,25 @@ struct RegimeOptions {
   int max_multiplicity = 12;           // largest k looked for
   int min_transient_periods = 20;      // never decide before this many periods
   int max_transient_periods = 200;     // give up settling after this many periods
-  int settle_window = 0;               // samples that must repeat (0: 2 * max(k, 3))
+  int settle_window = 0;               // samples that must repeat at lag k (0: 2 * max(k, 6))
   double tolerance = 1e-5;             // scaled distance for "repeats"
   /// At max_transient_periods without a repeat at `tolerance`, a repeat at this looser
   /// tolerance still counts as periodic (slowly converging, settled = false).
   double loose_tolerance = 1e-3;
   int analysis_periods = 24;           // recorded steady window (rounded up to a multiple of k)
-  int chaos_test_periods = 1000;       // extra periods for the 0-1 test when no period is found
+  /// Extra periods for the 0-1 test when no period is found; 0: no extra periods, the test
+  /// runs on the second half of the transient's samples (fast, for large maps).
+  int chaos_test_periods = 1000;
   double chaos_threshold = 0.5;        // K above this: chaotic
   double stroboscope_phase_rad = 0.0;  // samples at omega t = 2 pi n + phase
   int portrait_samples_per_period = 200;
   MassHandling mass_handling = MassHandling::FrozenMass;
   std::optional<double> frozen_mass_kg;  // mass used when frozen (default: initial mass)
   bool record_portrait = true;
+  /// A start whose last k + 2 stroboscopic samples follow a known k-periodic attractor within
+  /// this scaled distance has reached it: the run stops there (see analyse_regime's `known`).
+  /// 0 disables capture.
+  double capture_tolerance = 1e-4;
 };
 
 /// One steady regime reached from one start.
@@ -73,6 +79,9 @@ struct RegimeReport {
   // Phase portrait and force history over one cycle of k periods (portrait_samples_per_period):
   std::vector<double> t_s, w1_m, v1_mps, w2_m, v2_mps, contact_force_n, support_force_n;
   MachineState end_state;              // state at the end of the analysis (for continuation)
+  /// Index into analyse_regime's `known` of the attractor this start was captured by (the
+  /// report is then a copy of that attractor's, with this start's transient), or -1.
+  int captured_by = -1;
 };
 
 /// First stroboscopic instant of the case at or after t, and after any frequency ramp:
@@ -80,7 +89,12 @@ struct RegimeReport {
 double next_stroboscopic_instant(const Case& c, double t, double phase_rad);
 
 /// Analyses the regime reached from `start` (time, state, mode). Pure: no I/O.
-RegimeReport analyse_regime(const Case& c, const MachineState& start, const RegimeOptions& options = {});
+/// `known`: reports of attractors already found for the same case. With constant (or frozen)
+/// mass and options.capture_tolerance > 0, a start that comes to follow one of their periodic
+/// orbits stops there, and its report is that attractor's (captured_by says which): the
+/// remaining transient and the steady window are not simulated again.
+RegimeReport analyse_regime(const Case& c, const MachineState& start, const RegimeOptions& options = {},
+                            const std::vector<RegimeReport>& known = {});
 
 /// The set of initial conditions: zero, static equilibrium, and `random_starts` points drawn
 /// (seeded, deterministic) uniformly from a box around the static equilibrium.
@@ -120,7 +134,9 @@ struct AttractorSearchOptions {
 };
 
 /// Runs analyse_regime from every start (in parallel, deterministic), merges equal attractors,
-/// counts their basins and computes sigma = Fmax(k) / Fmax(1).
+/// counts their basins and computes sigma = Fmax(k) / Fmax(1). The first start runs alone;
+/// the others run with its attractor as `known` (capture), so the result does not depend on
+/// the thread count.
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options = {});
 
 /// True when the two reports describe the same attractor (same class and k, and the

@@ -251,6 +251,7 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
   }
   double log_previous_error = std::log(1e-4);
   GuardValues<System::kMaxGuards> guards_at_start, guards_at_end;
+  bool just_rejected = false;
   int events_without_progress = 0;
   double last_event_t = -std::numeric_limits<double>::infinity();
 
@@ -271,6 +272,7 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
         ++result.counters.rejected_steps;
         const double factor = std::isfinite(err) ? std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.2;
         h = h_try * factor;
+        just_rejected = true;
         if (h < options.min_step) {
           result.status = IntegrationStatus::StepSizeUnderflow;
           break;
@@ -282,7 +284,10 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
       const double log_e = std::log(std::max(err, 1e-10));
       const double factor = std::clamp(0.9 * std::exp(-0.17 * log_e + 0.04 * log_previous_error), 0.2, 5.0);
       log_previous_error = std::max(log_e, std::log(1e-4));
-      h = h_try * factor;
+      // No growth right after a rejection (Hairer & Wanner): the step that just failed is
+      // the evidence, and growing again invites the next rejection.
+      h = h_try * (just_rejected ? std::min(factor, 1.0) : factor);
+      just_rejected = false;
     }
     ++result.counters.steps;
     stepper.dense(x, f, x_new, f_new, dense);

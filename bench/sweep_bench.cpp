@@ -7,6 +7,7 @@
 // measures a representative subset — every 8th point of the 64 x 64 grid in both directions
 // (8 x 8 = 64 points spread over the whole plane, so its regime mix is that of the map) —
 // and extrapolates: full_map_s = 4096 / points_per_s. Variants:
+//   The case runs at rtol 1e-7 (and once at the library default 1e-8, for comparison).
 //   threads 1 and 2 (scaling); early stop on and off (off: min_transient = max_transient and
 //   no capture, every start runs the whole 200-period budget); capture of later starts by the
 //   first start's attractor on and off; the 0-1 test on the transient's samples (the issue's
@@ -15,7 +16,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <time.h>
@@ -32,12 +32,15 @@ constexpr double kC1 = 5.28e6;
 constexpr int kGrid = 64;   // the full map
 constexpr int kStride = 8;  // subset: every 8th point in both directions
 
-Case paper_dual_spring() {
+/// rtol: the map runs at 1e-7 (its periodic classes on this subset match 1e-8 to one point of
+/// 64, see docs/regimes-and-sweeps.md); 1e-8 is the library default, for comparison.
+Case paper_dual_spring(double rtol = 1e-7) {
   Case c;  // defaults: the paper's machine, Kelvin-Voigt contact, 293 kN at 16 Hz
   c.name = "paper machine, dual springs";
   c.support = dual_spring(kC1, 6.0 * kC1, 0.030, 127680.0);
+  c.solver.relative_tolerance = rtol;
+  c.solver.absolute_tolerance_m = 1e-2 * rtol;
   c.output.write_timeseries = false;
-  if (const char* r = std::getenv("VI_RTOL")) { c.solver.relative_tolerance = std::atof(r); c.solver.absolute_tolerance_m = 1e-2 * std::atof(r); }
   return c;
 }
 
@@ -99,7 +102,7 @@ void report(benchmark::State& state, const SweepDefinition& def, const SweepResu
 void BM_PaperDualSpringMap(benchmark::State& state) {
   const unsigned threads = static_cast<unsigned>(state.range(0));
   const bool early_stop = state.range(1) != 0;
-  const Case c = paper_dual_spring();
+  const Case c = paper_dual_spring(static_cast<double>(state.range(4)) * 1e-9);
   const SweepDefinition def = paper_study(early_stop, static_cast<int>(state.range(2)), state.range(3) != 0);
   SweepRunOptions run;
   run.threads = threads;
@@ -118,12 +121,14 @@ void BM_PaperDualSpringMap(benchmark::State& state) {
 BENCHMARK(BM_PaperDualSpringMap)
     // chaos_periods 0: the 0-1 test on the transient's samples (the 200 + 24 periods);
     // 1000 is the library default for single-case analyses.
-    ->ArgNames({"threads", "early_stop", "chaos_periods", "capture"})
-    ->Args({1, 1, 0, 1})
-    ->Args({2, 1, 0, 1})
-    ->Args({2, 0, 0, 0})
-    ->Args({2, 1, 0, 0})
-    ->Args({2, 1, 1000, 1})
+    // rtol_e9: the solver's relative tolerance in units of 1e-9.
+    ->ArgNames({"threads", "early_stop", "chaos_periods", "capture", "rtol_e9"})
+    ->Args({1, 1, 0, 1, 100})
+    ->Args({2, 1, 0, 1, 100})
+    ->Args({2, 0, 0, 0, 100})
+    ->Args({2, 1, 0, 0, 100})
+    ->Args({2, 1, 1000, 1, 100})
+    ->Args({2, 1, 0, 1, 10})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);

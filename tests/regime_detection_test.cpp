@@ -119,6 +119,21 @@ TEST(RegimeDetection, ChaoticBouncingBallHasNoPeriod) {
   EXPECT_NE(r.method.find("0-1 test"), std::string::npos);
 }
 
+TEST(RegimeDetection, ChaosTestWithoutExtraPeriodsUsesTheTransientsSamples) {
+  // The same chaotic ball with chaos_test_periods = 0 (the large-map setting): the 0-1 test
+  // runs on the second half of the transient's samples and still says chaotic.
+  Case c = bouncing_ball(0.8, 4.0);
+  RegimeOptions o;
+  o.chaos_test_periods = 0;
+  o.max_transient_periods = 400;
+  const RegimeReport r = analyse_regime(c, initial_state(c), o);
+  EXPECT_EQ(r.regime, RegimeClass::Chaotic) << r.detail;
+  EXPECT_GT(r.zero_one_k, 0.9);
+  // Half of the 401 samples (the start and one per period), no extra periods run.
+  EXPECT_NE(r.method.find("on 201 stroboscopic samples"), std::string::npos) << r.method;
+  EXPECT_EQ(r.transient_periods, 401);
+}
+
 TEST(ZeroOneTest, LogisticMapIsChaoticRotationIsRegular) {
   // References: the logistic map at r = 4 is chaotic (Lyapunov exponent ln 2); an irrational
   // rotation is quasi-periodic; a period-5 sequence is periodic.
@@ -189,6 +204,38 @@ TEST(AttractorSearch, DeterministicAcrossThreadCountsAndSigmaOfHarmonicIsOne) {
   EXPECT_EQ(a.attractors[0].report.multiplicity, 1);
   EXPECT_DOUBLE_EQ(a.attractors[0].sigma, 1.0);
   EXPECT_DOUBLE_EQ(a.attractors[0].basin_share, 1.0);
+}
+
+TEST(AttractorSearch, CaptureByAKnownAttractorGivesTheSameAnswerSooner) {
+  // Consistency reference: a start analysed on its own, and the same start stopped once it
+  // follows the orbit another start has already found, reach the same attractor; the
+  // captured one in fewer periods. The orbit is the paper machine's harmonic regime.
+  Case c;
+  InitialConditionSet set;
+  set.random_starts = 1;
+  const std::vector<MachineState> starts = initial_states(c, set);  // zero, static, random
+  const RegimeReport first = analyse_regime(c, starts[0]);
+  ASSERT_EQ(first.regime, RegimeClass::Periodic) << first.detail;
+  for (std::size_t i = 1; i < starts.size(); ++i) {
+    const RegimeReport alone = analyse_regime(c, starts[i]);
+    const RegimeReport captured = analyse_regime(c, starts[i], RegimeOptions{}, {first});
+    EXPECT_EQ(alone.captured_by, -1);
+    EXPECT_EQ(captured.captured_by, 0) << captured.detail;
+    EXPECT_TRUE(same_attractor(alone, captured, 1e-3));
+    EXPECT_LT(captured.transient_periods, alone.transient_periods + alone.window_periods);
+  }
+  // Without capture the search finds the same attractor with the same basin.
+  AttractorSearchOptions with, without;
+  with.starts = without.starts = set;
+  without.regime.capture_tolerance = 0.0;
+  for (bool sequential : {false, true}) {
+    with.sequential_starts = without.sequential_starts = sequential;
+    const AttractorSearch a = find_attractors(c, with), b = find_attractors(c, without);
+    ASSERT_EQ(a.attractors.size(), 1u);
+    ASSERT_EQ(b.attractors.size(), 1u);
+    EXPECT_EQ(a.attractors[0].start_indices, b.attractors[0].start_indices);
+    EXPECT_EQ(a.attractors[0].report.max_impact_force_n, b.attractors[0].report.max_impact_force_n);
+  }
 }
 
 TEST(AttractorSearch, NoHarmonicRegimeMeansSigmaIsUndefinedAndSaid) {

@@ -85,10 +85,18 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
   std::vector<RegimeReport> reports(starts.size());
   // The first start alone, then the rest with its attractor known (capture): the same
   // dependency for any thread count, so the same result.
-  if (!starts.empty()) reports[0] = analyse_regime(c, starts[0], options.regime);
-  const std::vector<RegimeReport> known(reports.begin(), reports.begin() + (starts.empty() ? 0 : 1));
-  parallel_for(starts.size() > 1 ? starts.size() - 1 : 0, options.threads,
-               [&](std::size_t i) { reports[i + 1] = analyse_regime(c, starts[i + 1], options.regime, known); });
+  if (options.sequential_starts) {
+    std::vector<RegimeReport> known;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      reports[i] = analyse_regime(c, starts[i], options.regime, known);
+      if (reports[i].captured_by < 0) known.push_back(reports[i]);
+    }
+  } else {
+    if (!starts.empty()) reports[0] = analyse_regime(c, starts[0], options.regime);
+    const std::vector<RegimeReport> known(reports.begin(), reports.begin() + (starts.empty() ? 0 : 1));
+    parallel_for(starts.size() > 1 ? starts.size() - 1 : 0, options.threads,
+                 [&](std::size_t i) { reports[i + 1] = analyse_regime(c, starts[i + 1], options.regime, known); });
+  }
 
   AttractorSearch search;
   search.starts = static_cast<int>(starts.size());

@@ -2,6 +2,7 @@
 #include "vibroimpact/analysis/sweep.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -250,7 +251,8 @@ std::string sweep_definition_text(const SweepDefinition& def) {
 SweepPointResult compute_sweep_point(const Case& base, const SweepDefinition& def, std::size_t p) {
   const Case c = point_case(base, def, p);
   AttractorSearchOptions o = def.search;
-  o.threads = 1;
+  o.threads = 1;  // points run in parallel; the starts of one point one after another
+  o.sequential_starts = true;
   o.regime.record_portrait = false;
   const AttractorSearch search = find_attractors(c, o);
   SweepPointResult r;

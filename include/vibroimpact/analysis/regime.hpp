@@ -52,7 +52,13 @@ struct RegimeOptions {
   /// A start whose last k + 2 stroboscopic samples follow a known k-periodic attractor within
   /// this scaled distance has reached it: the run stops there (see analyse_regime's `known`).
   /// 0 disables capture.
-  double capture_tolerance = 1e-4;
+  double capture_tolerance = 1e-3;
+  /// Shooting (periodic_orbit.hpp): once the samples repeat at some lag k <= this within
+  /// loose_tolerance but not yet within tolerance (a slowly converging orbit), Newton on the
+  /// k-period flow map looks for the orbit; a stable one (Floquet multipliers inside the unit
+  /// circle) is the regime the start reaches. 0 disables.
+  int shooting_max_multiplicity = 0;
+  int shooting_retry_periods = 20;     // periods of plain simulation before another attempt
 };
 
 /// One steady regime reached from one start.
@@ -82,6 +88,9 @@ struct RegimeReport {
   /// Index into analyse_regime's `known` of the attractor this start was captured by (the
   /// report is then a copy of that attractor's, with this start's transient), or -1.
   int captured_by = -1;
+  /// Largest |Floquet multiplier| of the orbit when shooting found it (0 otherwise).
+  double max_floquet_multiplier = 0.0;
+  int shooting_periods = 0;            // periods simulated by shooting (not in transient_periods)
 };
 
 /// First stroboscopic instant of the case at or after t, and after any frequency ramp:
@@ -131,12 +140,16 @@ struct AttractorSearchOptions {
   unsigned threads = 0;                // 0: all cores
   double identity_tolerance = 1e-3;    // scaled distance under which two attractors are one
   std::optional<double> reference_force_n;  // sigma reference if no harmonic regime coexists
+  /// false: the first start runs alone, then the others in parallel, knowing its attractor.
+  /// true: the starts run one after another, each knowing every attractor found before it
+  /// (more capture, no parallelism across starts; sweeps parallelise over points instead).
+  bool sequential_starts = false;
 };
 
 /// Runs analyse_regime from every start (in parallel, deterministic), merges equal attractors,
-/// counts their basins and computes sigma = Fmax(k) / Fmax(1). The first start runs alone;
-/// the others run with its attractor as `known` (capture), so the result does not depend on
-/// the thread count.
+/// counts their basins and computes sigma = Fmax(k) / Fmax(1). Later starts know the
+/// attractors of earlier ones (capture, see sequential_starts); which ones they know is fixed
+/// by the options, so the result does not depend on the thread count.
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options = {});
 
 /// True when the two reports describe the same attractor (same class and k, and the

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "vibroimpact/analysis/chaos_test.hpp"
-#include "vibroimpact/analysis/periodic_orbit.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
@@ -138,47 +137,15 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   const std::vector<KnownOrbit> orbits =
       o.capture_tolerance > 0.0 && test == PeriodTest::Repeat ? known_orbits(known, omega) : std::vector<KnownOrbit>{};
   std::optional<int> captured;
-  // Shooting needs a fixed map too; it is tried when the samples nearly repeat.
-  const int shooting_max_k = test == PeriodTest::Repeat ? std::min(o.shooting_max_multiplicity, max_k) : 0;
-  std::optional<int> shoot_k;
-  MachineState shoot_from;
-  int last_shot = -o.shooting_retry_periods;
   so.on_stroboscope = [&](const MachineState& s) {
     points.push_back(point_of(s));
     if (!orbits.empty() && (captured = captured_by(points, orbits, o.capture_tolerance))) return false;
-    const int n = static_cast<int>(points.size());
-    if (n < o.min_transient_periods) return true;
-    const PointScale scale = tail_scale(points, scale_window, omega);
-    found = detect_multiplicity(points, max_k, window, o.tolerance, test, scale);
-    if (found) return false;
-    if (shooting_max_k > 0 && n - last_shot >= o.shooting_retry_periods &&
-        (shoot_k = detect_multiplicity(points, shooting_max_k, window, o.loose_tolerance, test, scale))) {
-      shoot_from = s;
-      last_shot = n;
-      return false;
-    }
-    return true;
+    if (static_cast<int>(points.size()) < o.min_transient_periods) return true;
+    found = detect_multiplicity(points, max_k, window, o.tolerance, test, tail_scale(points, scale_window, omega));
+    return !found.has_value();
   };
   const double t_transient_end = t_sample0 + o.max_transient_periods * period + 1e-9 * period;
-  SimulationResult transient;
-  std::optional<PeriodicOrbit> orbit;
-  for (MachineState from = start;;) {
-    shoot_k.reset();
-    transient = simulate_from(c, from, t_transient_end, so);
-    if (!shoot_k || transient.status != RunStatus::Finished) break;
-    ShootingOptions shooting;
-    shooting.tolerance = o.tolerance;
-    PeriodicOrbit candidate =
-        find_periodic_orbit(c, shoot_from, *shoot_k, tail_scale(points, scale_window, omega), shooting);
-    report.shooting_periods += candidate.periods_simulated;
-    if (candidate.converged && candidate.stable) {
-      orbit = std::move(candidate);
-      break;
-    }
-    // Not (yet) an attractor found this way: the trajectory goes on from the sample.
-    from = shoot_from;
-    so.stroboscope_offset_s = shoot_from.t_s + period;
-  }
+  SimulationResult transient = simulate_from(c, start, t_transient_end, so);
   report.transient_periods = static_cast<int>(points.size());
   if (transient.status == RunStatus::Diverged) {
     report.regime = RegimeClass::Diverged;
@@ -209,20 +176,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   }
   MachineState state = transient.final_state;
   bool loose = false;
-  if (orbit) {
-    // The orbit's own k points decide the smallest period (a fixed point of P^k may be one
-    // of P^d, d | k).
-    const PointScale scale = tail_scale(points, scale_window, omega);
-    int k_orbit = orbit->multiplicity;
-    for (int d = 1; d < k_orbit; ++d)
-      if (k_orbit % d == 0 && scaled_distance(orbit->points[0], orbit->points[static_cast<std::size_t>(d)], scale) <= o.tolerance) {
-        k_orbit = d;
-        break;
-      }
-    found = k_orbit;
-    state = orbit->state;
-    report.max_floquet_multiplier = orbit->max_multiplier_modulus;
-  } else if (found) {
+  if (found) {
     found = smallest_passing_divisor(points, *found, window, o.tolerance, test, tail_scale(points, scale_window, omega));
   }
   report.settled = found.has_value();
@@ -300,19 +254,12 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     report.regime = RegimeClass::Periodic;
     report.multiplicity = k;
     const PointScale scale = scale_of(points, omega);
-    report.period_residual = orbit ? orbit->residual : period_residual(points, k, window, test, scale);
-    report.method = orbit ? "shooting: " + orbit->message
-                          : std::string(to_string(test)) + (loose ? " at the loose tolerance (slow convergence)" : "");
+    report.period_residual = period_residual(points, k, window, test, scale);
+    report.method = std::string(to_string(test)) + (loose ? " at the loose tolerance (slow convergence)" : "");
     std::ostringstream s;
-    s << mass_note;
-    if (orbit) {
-      s << "orbit found by shooting after " << points.size() << " periods (+" << report.shooting_periods
-        << " periods of shooting); residual " << report.period_residual << " <= tolerance " << o.tolerance;
-    } else {
-      s << (loose ? "not settled within " : "settled after ") << points.size() << " periods; residual "
-        << report.period_residual << (loose ? " <= loose tolerance " : " <= tolerance ")
-        << (loose ? o.loose_tolerance : o.tolerance);
-    }
+    s << mass_note << (loose ? "not settled within " : "settled after ") << points.size() << " periods; residual "
+      << report.period_residual << (loose ? " <= loose tolerance " : " <= tolerance ")
+      << (loose ? o.loose_tolerance : o.tolerance);
     report.detail = s.str();
   }
 

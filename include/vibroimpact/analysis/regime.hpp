@@ -53,12 +53,6 @@ struct RegimeOptions {
   /// this scaled distance has reached it: the run stops there (see analyse_regime's `known`).
   /// 0 disables capture.
   double capture_tolerance = 1e-3;
-  /// Shooting (periodic_orbit.hpp): once the samples repeat at some lag k <= this within
-  /// loose_tolerance but not yet within tolerance (a slowly converging orbit), Newton on the
-  /// k-period flow map looks for the orbit; a stable one (Floquet multipliers inside the unit
-  /// circle) is the regime the start reaches. 0 disables.
-  int shooting_max_multiplicity = 0;
-  int shooting_retry_periods = 20;     // periods of plain simulation before another attempt
 };
 
 /// One steady regime reached from one start.
@@ -88,9 +82,6 @@ struct RegimeReport {
   /// Index into analyse_regime's `known` of the attractor this start was captured by (the
   /// report is then a copy of that attractor's, with this start's transient), or -1.
   int captured_by = -1;
-  /// Largest |Floquet multiplier| of the orbit when shooting found it (0 otherwise).
-  double max_floquet_multiplier = 0.0;
-  int shooting_periods = 0;            // periods simulated by shooting (not in transient_periods)
 };
 
 /// First stroboscopic instant of the case at or after t, and after any frequency ramp:

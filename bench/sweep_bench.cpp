@@ -102,7 +102,7 @@ void report(benchmark::State& state, const SweepDefinition& def, const SweepResu
 void BM_PaperDualSpringMap(benchmark::State& state) {
   const unsigned threads = static_cast<unsigned>(state.range(0));
   const bool early_stop = state.range(1) != 0;
-  const Case c = paper_dual_spring(static_cast<double>(state.range(4)) * 1e-9);
+  const Case c = paper_dual_spring(static_cast<double>(state.range(4)) / 1e9);
   const SweepDefinition def = paper_study(early_stop, static_cast<int>(state.range(2)), state.range(3) != 0);
   SweepRunOptions run;
   run.threads = threads;

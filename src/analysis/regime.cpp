@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vibroimpact/analysis/chaos_test.hpp"
+#include "vibroimpact/analysis/fixed_point_extrapolation.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
@@ -37,12 +38,13 @@ PointScale tail_scale(const std::vector<StroboscopicPoint>& points, std::size_t 
   return scale_of({points.end() - static_cast<long>(n), points.end()}, omega);
 }
 
-/// A slowly decaying alternation can make k*m pass before k: the smallest divisor of k whose
-/// residual is within ten times the tolerance.
+/// A slowly decaying alternation, or a slow spiral whose rotation is near d/k, can make lag k
+/// pass before its divisor d: the smallest divisor of k whose residual is within
+/// `divisor_tolerance`.
 int smallest_passing_divisor(const std::vector<StroboscopicPoint>& points, int k, std::size_t window,
-                             double tolerance, PeriodTest test, const PointScale& scale) {
+                             double divisor_tolerance, PeriodTest test, const PointScale& scale) {
   for (int d = 1; d < k; ++d)
-    if (k % d == 0 && period_residual(points, d, window, test, scale) <= 10.0 * tolerance) return d;
+    if (k % d == 0 && period_residual(points, d, window, test, scale) <= divisor_tolerance) return d;
   return k;
 }
 
@@ -137,15 +139,61 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   const std::vector<KnownOrbit> orbits =
       o.capture_tolerance > 0.0 && test == PeriodTest::Repeat ? known_orbits(known, omega) : std::vector<KnownOrbit>{};
   std::optional<int> captured;
+  // Extrapolation needs a fixed map and smooth dependence on the state (soft contact).
+  const bool may_extrapolate = o.extrapolate && test == PeriodTest::Repeat &&
+                               !std::holds_alternative<NewtonRestitutionContact>(c.contact);
+  std::optional<MachineState> jump_to;
+  std::size_t last_jump = 0;  // sample count at the last jump (later samples are post-jump)
   so.on_stroboscope = [&](const MachineState& s) {
     points.push_back(point_of(s));
     if (!orbits.empty() && (captured = captured_by(points, orbits, o.capture_tolerance))) return false;
-    if (static_cast<int>(points.size()) < o.min_transient_periods) return true;
-    found = detect_multiplicity(points, max_k, window, o.tolerance, test, tail_scale(points, scale_window, omega));
-    return !found.has_value();
+    const std::size_t n = points.size();
+    if (static_cast<int>(n) < o.min_transient_periods) return true;
+    const PointScale scale = tail_scale(points, scale_window, omega);
+    found = detect_multiplicity(points, max_k, window, o.tolerance, test, scale);
+    if (found || !may_extrapolate) return !found.has_value();
+    // Seven lag-k samples after the last jump (two estimates, one cycle apart).
+    const auto near = detect_multiplicity(points, max_k, window, o.extrapolation_trigger, test, scale);
+    if (!near) return true;
+    const std::size_t k = static_cast<std::size_t>(*near);
+    if (n - last_jump < 6 * k + 1) return true;
+    const std::vector<StroboscopicPoint> since(points.begin() + static_cast<long>(last_jump), points.end());
+    const std::vector<StroboscopicPoint> earlier(since.begin(), since.end() - static_cast<long>(k));
+    const auto estimate = extrapolate_fixed_point(since, *near, scale);
+    const auto previous = extrapolate_fixed_point(earlier, *near, scale);
+    if (!estimate || !previous) return true;
+    // Only towards an attractor: both fitted maps contracting, the two estimates (one cycle
+    // apart, so at the same point of the k-cycle) agreeing, and the jump not too long.
+    if (!(std::max(estimate->largest_multiplier, previous->largest_multiplier) < o.max_extrapolated_multiplier))
+      return true;
+    const StroboscopicPoint* limit = &estimate->limit;
+    const double jump = scaled_distance(*limit, points.back(), scale);
+    if (!(jump <= o.max_extrapolation_jump) || jump <= o.tolerance) return true;
+    if (!(scaled_distance(*limit, previous->limit, scale) <= 0.3 * jump)) return true;
+    MachineState to = s;
+    to.x[kW2] = limit->w2;
+    to.x[kV2] = limit->v2;
+    if (c.excitation.kind != ExcitationKind::PrescribedMotion) {
+      to.x[kW1] = limit->w1;
+      to.x[kV1] = limit->v1;
+    }
+    to.mode = consistent_contact_mode(c, to.x);
+    points.back() = point_of(to);
+    last_jump = n - 1;
+    jump_to = to;
+    return false;
   };
   const double t_transient_end = t_sample0 + o.max_transient_periods * period + 1e-9 * period;
-  SimulationResult transient = simulate_from(c, start, t_transient_end, so);
+  SimulationResult transient;
+  for (MachineState from = start;;) {
+    transient = simulate_from(c, from, t_transient_end, so);
+    if (!jump_to || transient.status != RunStatus::Finished) break;
+    // Go on from the extrapolated state, at the sample's instant (already in `points`).
+    from = *jump_to;
+    jump_to.reset();
+    so.stroboscope_offset_s = from.t_s + period;
+    ++report.extrapolations;
+  }
   report.transient_periods = static_cast<int>(points.size());
   if (transient.status == RunStatus::Diverged) {
     report.regime = RegimeClass::Diverged;
@@ -176,8 +224,11 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   }
   MachineState state = transient.final_state;
   bool loose = false;
+  const double strict_divisor_tolerance = std::max(10.0 * o.tolerance, o.loose_tolerance);
   if (found) {
-    found = smallest_passing_divisor(points, *found, window, o.tolerance, test, tail_scale(points, scale_window, omega));
+    // A k-orbit whose points are within the loose tolerance of a d-orbit is that d-orbit.
+    found = smallest_passing_divisor(points, *found, window, strict_divisor_tolerance, test,
+                                     tail_scale(points, scale_window, omega));
   }
   report.settled = found.has_value();
   int k = found.value_or(0);
@@ -212,7 +263,8 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
       loose = true;
     }
     if (found) {
-      k = smallest_passing_divisor(more_points, *found, window, loose ? o.loose_tolerance : o.tolerance, test, more_scale);
+      k = smallest_passing_divisor(more_points, *found, window, loose ? 10.0 * o.loose_tolerance : strict_divisor_tolerance,
+                                   test, more_scale);
       found = k;
       report.transient_periods += static_cast<int>(more_points.size());
     }
@@ -223,7 +275,8 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     // second half (the first half is the most transient).
     if (const auto slow = detect_multiplicity(points, max_k, window, o.loose_tolerance, test,
                                               tail_scale(points, scale_window, omega))) {
-      k = smallest_passing_divisor(points, *slow, window, o.loose_tolerance, test, tail_scale(points, scale_window, omega));
+      k = smallest_passing_divisor(points, *slow, window, 10.0 * o.loose_tolerance, test,
+                                   tail_scale(points, scale_window, omega));
       found = k;
       loose = true;
     }

@@ -381,13 +381,14 @@ SweepResults run_sweep(const Case& base, const SweepDefinition& def, SweepResult
     if (!done.points[p]) tasks.push_back({Kind::Point, BranchDirection::Up, p});
   total_units += done.points.size() - done.points_done();
 
-  std::mutex mutex;  // guards `done`, on_record and on_progress
+  std::mutex mutex;  // guards `done` and on_progress
   std::size_t units_done = 0;
   std::atomic<bool> failed{false};  // a unit threw (e.g. the store could not be written): stop
   auto cancelled = [&] { return failed.load() || (run.cancel && run.cancel->load()); };
   auto finish = [&](SweepRecord record) {
-    std::lock_guard lock(mutex);
+    // Outside the lock: a durable store's sync then holds up only this worker.
     if (run.on_record) run.on_record(record);
+    std::lock_guard lock(mutex);
     if (record.point) {
       const std::size_t p = record.point->index;
       done.points[p] = std::move(*record.point);

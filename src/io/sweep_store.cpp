@@ -515,8 +515,12 @@ SweepResults SweepStore::read(const fs::path& file, const SweepDefinition& def, 
 
 void SweepStore::append(const SweepRecord& record) {
   const std::string line = sweep_record_line(record);
-  std::lock_guard lock(mutex_);
-  write_all(fd_, line, file_);
+  {
+    std::lock_guard lock(mutex_);
+    write_all(fd_, line, file_);
+  }
+  // The sync covers this record (and any other thread's written before it); concurrent syncs
+  // of one descriptor are safe, so workers do not queue behind each other's disk waits.
   if (durability_ == Durability::SyncEveryRecord && ::fdatasync(fd_) != 0)
     throw OutputError(fmt::format("cannot sync the sweep store {}: {}", file_.string(), std::strerror(errno)));
 }

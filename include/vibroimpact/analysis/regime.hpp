@@ -53,6 +53,16 @@ struct RegimeOptions {
   /// this scaled distance has reached it: the run stops there (see analyse_regime's `known`).
   /// 0 disables capture.
   double capture_tolerance = 1e-3;
+  /// Extrapolation (fixed_point_extrapolation.hpp): once the samples nearly repeat at some
+  /// lag k (within extrapolation_trigger, scaled), the run jumps to the extrapolated limit of
+  /// its last six lag-k samples, if the map fitted to them contracts (every multiplier below
+  /// max_extrapolated_multiplier), the estimate from one cycle earlier agrees and the jump is
+  /// shorter than max_extrapolation_jump. The repeat test then decides as always, on
+  /// samples after the jump only. Soft contact laws at constant (or frozen) mass only.
+  bool extrapolate = true;
+  double extrapolation_trigger = 0.1;
+  double max_extrapolation_jump = 0.3;
+  double max_extrapolated_multiplier = 0.95;  // fitted |multiplier| at or above: no jump
 };
 
 /// One steady regime reached from one start.
@@ -82,6 +92,7 @@ struct RegimeReport {
   /// Index into analyse_regime's `known` of the attractor this start was captured by (the
   /// report is then a copy of that attractor's, with this start's transient), or -1.
   int captured_by = -1;
+  int extrapolations = 0;              // jumps to an extrapolated limit during the transient
 };
 
 /// First stroboscopic instant of the case at or after t, and after any frequency ramp:

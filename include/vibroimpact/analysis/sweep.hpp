@@ -158,8 +158,9 @@ struct SweepRecord {
 
 struct SweepRunOptions {
   unsigned threads = 0;                // 0: all cores
-  /// Called once per finished point or branch step, serialised (never concurrently), in
-  /// completion order. Throwing from it stops the study (rethrown by run_sweep).
+  /// Called once per finished point or branch step, from the worker that finished it (so
+  /// possibly concurrently: SweepStore::append is thread-safe). Throwing from it stops the
+  /// study (rethrown by run_sweep).
   std::function<void(const SweepRecord&)> on_record;
   /// Called after each unit of work: units done in this run, units this run has to do.
   std::function<void(std::size_t done, std::size_t total)> on_progress;

@@ -228,6 +228,9 @@ std::string sweep_definition_text(const SweepDefinition& def) {
   line("chaos test periods", r.chaos_test_periods);
   line("chaos threshold", r.chaos_threshold);
   line("capture tolerance", r.capture_tolerance);
+  line("extrapolation", r.extrapolate ? fmt::format("trigger {} max jump {} max multiplier {}", r.extrapolation_trigger,
+                                                    r.max_extrapolation_jump, r.max_extrapolated_multiplier)
+                                      : std::string("off"));
   line("stroboscope phase", r.stroboscope_phase_rad);
   line("mass handling", r.mass_handling == MassHandling::FrozenMass ? "frozen" : "drift-compensated");
   line("frozen mass", r.frozen_mass_kg ? fmt::format("{} kg", *r.frozen_mass_kg) : std::string("initial mass"));

@@ -56,6 +56,8 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
                      "sigma reference force where no harmonic regime coexists, e.g. \"120 kN\"");
   command.add_flag("-q,--quiet", o.quiet, "No progress line on stderr");
   command.add_flag("--no-plots", o.no_plots, "Do not draw figures or report.html");
+  command.add_flag("--no-extrapolation", o.no_extrapolation,
+                   "Do not jump slowly converging transients to their extrapolated limit (docs/regimes-and-sweeps.md)");
 }
 
 AttractorSearchOptions attractor_search_options(const StudyCommandOptions& o) {
@@ -70,6 +72,7 @@ AttractorSearchOptions attractor_search_options(const StudyCommandOptions& o) {
   s.regime.max_multiplicity = o.max_k;
   s.threads = o.threads;
   RegimeOptions& r = s.regime;
+  r.extrapolate = !o.no_extrapolation;
   auto count = [](const char* name, int v, int min) {
     if (v < min) throw InputError(fmt::format("{}: must be at least {}, got {}", name, min, v));
     return v;

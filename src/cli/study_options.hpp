@@ -31,6 +31,7 @@ struct StudyCommandOptions {
   std::string reference_force;      // sigma reference if no harmonic regime coexists
   bool quiet = false;
   bool no_plots = false;
+  bool no_extrapolation = false;
 };
 
 /// Adds --starts, --seed, --max-k, --threads, --min-transient, --max-transient,

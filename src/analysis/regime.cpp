@@ -83,6 +83,40 @@ std::optional<int> captured_by(const std::vector<StroboscopicPoint>& samples, co
   return std::nullopt;
 }
 
+/// The extrapolated limit to jump to from sample `s` (the last of `points`), or nullopt.
+/// Six lag-k samples after the last jump are needed for one estimate, seven for two, one
+/// cycle apart (so at the same point of the k-cycle). Only towards an attractor: both fitted
+/// maps contracting, the two estimates agreeing, and the jump neither tiny nor too long.
+std::optional<MachineState> extrapolation_jump(const Case& c, const MachineState& s,
+                                               const std::vector<StroboscopicPoint>& points, std::size_t last_jump,
+                                               int max_k, std::size_t window, PeriodTest test, const PointScale& scale,
+                                               const RegimeOptions& o) {
+  const auto near = detect_multiplicity(points, max_k, window, o.extrapolation_trigger, test, scale);
+  if (!near) return std::nullopt;
+  const std::size_t k = static_cast<std::size_t>(*near);
+  if (points.size() - last_jump < 6 * k + 1) return std::nullopt;
+  const std::vector<StroboscopicPoint> since(points.begin() + static_cast<long>(last_jump), points.end());
+  const std::vector<StroboscopicPoint> earlier(since.begin(), since.end() - static_cast<long>(k));
+  const auto estimate = extrapolate_fixed_point(since, *near, scale);
+  const auto previous = extrapolate_fixed_point(earlier, *near, scale);
+  if (!estimate || !previous) return std::nullopt;
+  if (!(std::max(estimate->largest_multiplier, previous->largest_multiplier) < o.max_extrapolated_multiplier))
+    return std::nullopt;
+  const StroboscopicPoint& limit = estimate->limit;
+  const double jump = scaled_distance(limit, points.back(), scale);
+  if (!(jump <= o.max_extrapolation_jump) || jump <= o.tolerance) return std::nullopt;
+  if (!(scaled_distance(limit, previous->limit, scale) <= 0.3 * jump)) return std::nullopt;
+  MachineState to = s;
+  to.x[kW2] = limit.w2;
+  to.x[kV2] = limit.v2;
+  if (c.excitation.kind != ExcitationKind::PrescribedMotion) {  // a prescribed frame stays on its motion
+    to.x[kW1] = limit.w1;
+    to.x[kV1] = limit.v1;
+  }
+  to.mode = consistent_contact_mode(c, to.x);
+  return to;
+}
+
 }  // namespace
 
 double next_stroboscopic_instant(const Case& c, double t, double phase_rad) {
@@ -152,35 +186,11 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     const PointScale scale = tail_scale(points, scale_window, omega);
     found = detect_multiplicity(points, max_k, window, o.tolerance, test, scale);
     if (found || !may_extrapolate) return !found.has_value();
-    // Seven lag-k samples after the last jump (two estimates, one cycle apart).
-    const auto near = detect_multiplicity(points, max_k, window, o.extrapolation_trigger, test, scale);
-    if (!near) return true;
-    const std::size_t k = static_cast<std::size_t>(*near);
-    if (n - last_jump < 6 * k + 1) return true;
-    const std::vector<StroboscopicPoint> since(points.begin() + static_cast<long>(last_jump), points.end());
-    const std::vector<StroboscopicPoint> earlier(since.begin(), since.end() - static_cast<long>(k));
-    const auto estimate = extrapolate_fixed_point(since, *near, scale);
-    const auto previous = extrapolate_fixed_point(earlier, *near, scale);
-    if (!estimate || !previous) return true;
-    // Only towards an attractor: both fitted maps contracting, the two estimates (one cycle
-    // apart, so at the same point of the k-cycle) agreeing, and the jump not too long.
-    if (!(std::max(estimate->largest_multiplier, previous->largest_multiplier) < o.max_extrapolated_multiplier))
-      return true;
-    const StroboscopicPoint* limit = &estimate->limit;
-    const double jump = scaled_distance(*limit, points.back(), scale);
-    if (!(jump <= o.max_extrapolation_jump) || jump <= o.tolerance) return true;
-    if (!(scaled_distance(*limit, previous->limit, scale) <= 0.3 * jump)) return true;
-    MachineState to = s;
-    to.x[kW2] = limit->w2;
-    to.x[kV2] = limit->v2;
-    if (c.excitation.kind != ExcitationKind::PrescribedMotion) {
-      to.x[kW1] = limit->w1;
-      to.x[kV1] = limit->v1;
-    }
-    to.mode = consistent_contact_mode(c, to.x);
-    points.back() = point_of(to);
+    const std::optional<MachineState> to = extrapolation_jump(c, s, points, last_jump, max_k, window, test, scale, o);
+    if (!to) return true;
+    points.back() = point_of(*to);
     last_jump = n - 1;
-    jump_to = to;
+    jump_to = *to;
     return false;
   };
   const double t_transient_end = t_sample0 + o.max_transient_periods * period + 1e-9 * period;

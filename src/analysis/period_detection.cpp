@@ -56,6 +56,19 @@ double period_residual(const std::vector<StroboscopicPoint>& points, int k, std:
   return worst;
 }
 
+std::optional<int> smallest_lag_within(const std::vector<double>& residuals, double tolerance) {
+  for (std::size_t i = 0; i < residuals.size(); ++i)
+    if (residuals[i] <= tolerance) return static_cast<int>(i) + 1;
+  return std::nullopt;
+}
+
+std::vector<double> period_residuals(const std::vector<StroboscopicPoint>& points, int max_k, std::size_t window,
+                                     PeriodTest test, const PointScale& scale) {
+  std::vector<double> r;
+  for (int k = 1; k <= max_k; ++k) r.push_back(period_residual(points, k, window, test, scale));
+  return r;
+}
+
 std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k,
                                        std::size_t window, double tolerance, PeriodTest test,
                                        const PointScale& scale) {

@@ -83,15 +83,15 @@ std::optional<int> captured_by(const std::vector<StroboscopicPoint>& samples, co
   return std::nullopt;
 }
 
-/// The extrapolated limit to jump to from sample `s` (the last of `points`), or nullopt.
+/// The extrapolated limit to jump to from sample `s` (the last of `points`), or nullopt;
+/// `near` is the smallest lag that repeats within the extrapolation trigger.
 /// Six lag-k samples after the last jump are needed for one estimate, seven for two, one
 /// cycle apart (so at the same point of the k-cycle). Only towards an attractor: both fitted
 /// maps contracting, the two estimates agreeing, and the jump neither tiny nor too long.
 std::optional<MachineState> extrapolation_jump(const Case& c, const MachineState& s,
                                                const std::vector<StroboscopicPoint>& points, std::size_t last_jump,
-                                               int max_k, std::size_t window, PeriodTest test, const PointScale& scale,
+                                               std::optional<int> near, const PointScale& scale,
                                                const RegimeOptions& o) {
-  const auto near = detect_multiplicity(points, max_k, window, o.extrapolation_trigger, test, scale);
   if (!near) return std::nullopt;
   const std::size_t k = static_cast<std::size_t>(*near);
   if (points.size() - last_jump < 6 * k + 1) return std::nullopt;
@@ -184,9 +184,11 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     const std::size_t n = points.size();
     if (static_cast<int>(n) < o.min_transient_periods) return true;
     const PointScale scale = tail_scale(points, scale_window, omega);
-    found = detect_multiplicity(points, max_k, window, o.tolerance, test, scale);
+    const std::vector<double> residuals = period_residuals(points, max_k, window, test, scale);
+    found = smallest_lag_within(residuals, o.tolerance);
     if (found || !may_extrapolate) return !found.has_value();
-    const std::optional<MachineState> to = extrapolation_jump(c, s, points, last_jump, max_k, window, test, scale, o);
+    const std::optional<MachineState> to =
+        extrapolation_jump(c, s, points, last_jump, smallest_lag_within(residuals, o.extrapolation_trigger), scale, o);
     if (!to) return true;
     points.back() = point_of(*to);
     last_jump = n - 1;

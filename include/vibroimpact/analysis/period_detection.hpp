@@ -44,6 +44,13 @@ std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& poi
                                        std::size_t window, double tolerance, PeriodTest test,
                                        const PointScale& scale);
 
+/// Smallest k in [1, residuals.size()] whose residual (residuals[k - 1]) is within tolerance.
+std::optional<int> smallest_lag_within(const std::vector<double>& residuals, double tolerance);
+
+/// period_residual for every lag 1..max_k (one pass serves several tolerances).
+std::vector<double> period_residuals(const std::vector<StroboscopicPoint>& points, int max_k, std::size_t window,
+                                     PeriodTest test, const PointScale& scale);
+
 /// The residual of the test at lag k over the last `window` samples (0: the default), or
 /// infinity when there are too few samples.
 double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window,

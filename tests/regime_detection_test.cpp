@@ -2,6 +2,8 @@
 // Regime detection on systems whose answer is known independently of our code.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <numbers>
 
@@ -236,6 +238,44 @@ TEST(AttractorSearch, CaptureByAKnownAttractorGivesTheSameAnswerSooner) {
     EXPECT_EQ(a.attractors[0].start_indices, b.attractors[0].start_indices);
     EXPECT_EQ(a.attractors[0].report.max_impact_force_n, b.attractors[0].report.max_impact_force_n);
   }
+}
+
+TEST(AttractorSearch, StroboscopicCloudsOverlapOnlyForOneSet) {
+  // Constructed reference: two independent samples of 24 points (a window's worth) of one
+  // set, uniform on a 1 mm square in (w1, w2), overlap; the same set moved by twice its size
+  // does not. Ten seed pairs each.
+  auto cloud = [](unsigned seed, double shift_mm) {
+    std::mt19937_64 rng(seed);
+    auto u = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    std::vector<StroboscopicPoint> p;
+    for (int n = 0; n < 24; ++n) p.push_back({1e-3 * (u() + shift_mm), 0.0, 1e-3 * (u() + shift_mm), 0.0});
+    return p;
+  };
+  const double omega = 2.0 * std::numbers::pi * 16.0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    EXPECT_TRUE(clouds_overlap(cloud(seed, 0.0), cloud(100 + seed, 0.0), omega)) << seed;
+    EXPECT_FALSE(clouds_overlap(cloud(seed, 0.0), cloud(100 + seed, 2.0), omega)) << seed;
+  }
+  EXPECT_FALSE(clouds_overlap(cloud(1, 0.0), {}, omega));  // too few points to tell
+}
+
+TEST(AttractorSearch, OneChaoticSetReachedFromEveryStartIsOneAttractor) {
+  // Dual springs at 22 mm, C2 = 12 C1 (chaotic in the paper map): the starts sample one
+  // chaotic set whose 24-period Fmax varies by +-8 % from window to window (six starts here). The clouds say it is
+  // one set; its Fmax is the largest of the windows.
+  Case c;
+  c.support = dual_spring(5.28e6, 12 * 5.28e6, 0.022, 127680.0);
+  AttractorSearchOptions o;
+  o.starts.random_starts = 4;
+  o.regime.record_portrait = false;
+  const AttractorSearch s = find_attractors(c, o);
+  ASSERT_EQ(s.attractors.size(), 1u);
+  EXPECT_EQ(s.attractors[0].report.regime, RegimeClass::Chaotic);
+  EXPECT_DOUBLE_EQ(s.attractors[0].basin_share, 1.0);
+  double largest = 0.0;
+  for (const MachineState& start : initial_states(c, o.starts))
+    largest = std::max(largest, analyse_regime(c, start, o.regime).max_impact_force_n);
+  EXPECT_DOUBLE_EQ(s.attractors[0].report.max_impact_force_n, largest);
 }
 
 TEST(AttractorSearch, NoHarmonicRegimeMeansSigmaIsUndefinedAndSaid) {

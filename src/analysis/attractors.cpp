@@ -21,6 +21,41 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
 
 int class_rank(RegimeClass c) { return static_cast<int>(c); }
 
+/// Median over the points of `from` of the distance to the nearest point of `to` (another
+/// point than itself when the two are the same set).
+double median_nearest_distance(const std::vector<StroboscopicPoint>& from, const std::vector<StroboscopicPoint>& to,
+                               const PointScale& scale, bool same_set) {
+  std::vector<double> d;
+  d.reserve(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < to.size(); ++j)
+      if (!same_set || i != j) nearest = std::min(nearest, scaled_distance(from[i], to[j], scale));
+    d.push_back(nearest);
+  }
+  std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+}  // namespace
+
+bool clouds_overlap(const std::vector<StroboscopicPoint>& a, const std::vector<StroboscopicPoint>& b,
+                    double omega_rad_s) {
+  constexpr std::size_t kMinPoints = 8;
+  constexpr double kMaxRatio = 3.0;
+  if (a.size() < kMinPoints || b.size() < kMinPoints) return false;
+  std::vector<StroboscopicPoint> both = a;
+  both.insert(both.end(), b.begin(), b.end());
+  const PointScale scale = scale_of(both, omega_rad_s);
+  const double within_a = median_nearest_distance(a, a, scale, true);
+  const double within_b = median_nearest_distance(b, b, scale, true);
+  if (!(within_a > 0.0) || !(within_b > 0.0)) return false;
+  return median_nearest_distance(a, b, scale, false) <= kMaxRatio * within_a &&
+         median_nearest_distance(b, a, scale, false) <= kMaxRatio * within_b;
+}
+
+namespace {
+
 }  // namespace
 
 std::vector<MachineState> initial_states(const Case& c, const InitialConditionSet& set) {
@@ -57,10 +92,14 @@ bool same_attractor(const RegimeReport& a, const RegimeReport& b, double toleran
   if (a.regime != b.regime) return false;
   if (a.regime == RegimeClass::Diverged || a.regime == RegimeClass::Failed) return true;
   if (a.regime != RegimeClass::Periodic) {
-    // Irregular or impact-free regimes: compare their loads.
+    // Irregular or impact-free regimes: the same loads, or stroboscopic clouds that overlap
+    // (the maximum of a chaotic force over a short window is too noisy to tell alone).
     const double fa = a.max_impact_force_n, fb = b.max_impact_force_n;
-    return std::abs(fa - fb) <= 0.02 * std::max({fa, fb, 1.0}) &&
-           std::abs(a.frame_amplitude_m - b.frame_amplitude_m) <= 0.02 * std::max(a.frame_amplitude_m, 1e-6);
+    const bool same_loads =
+        std::abs(fa - fb) <= 0.02 * std::max({fa, fb, 1.0}) &&
+        std::abs(a.frame_amplitude_m - b.frame_amplitude_m) <= 0.02 * std::max(a.frame_amplitude_m, 1e-6);
+    return same_loads || clouds_overlap(a.stroboscope, b.stroboscope,
+                                        2.0 * std::numbers::pi * std::max(a.excitation_frequency_hz, 1e-9));
   }
   if (a.multiplicity != b.multiplicity) return false;
   const std::size_t k = a.stroboscope.size();
@@ -109,6 +148,13 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
       a.report = std::move(reports[i]);
       search.attractors.push_back(std::move(a));
       it = search.attractors.end() - 1;
+    } else if (it->report.regime == RegimeClass::Chaotic || it->report.regime == RegimeClass::QuasiPeriodic) {
+      // Each start's window is another sample of the irregular set: its loads are the largest seen.
+      RegimeReport& r = it->report;
+      r.max_impact_force_n = std::max(r.max_impact_force_n, reports[i].max_impact_force_n);
+      r.max_support_force_n = std::max(r.max_support_force_n, reports[i].max_support_force_n);
+      r.frame_amplitude_m = std::max(r.frame_amplitude_m, reports[i].frame_amplitude_m);
+      r.load_amplitude_m = std::max(r.load_amplitude_m, reports[i].load_amplitude_m);
     }
     ++it->starts_reached;
     it->start_indices.push_back(static_cast<int>(i));

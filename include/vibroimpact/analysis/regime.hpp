@@ -121,7 +121,9 @@ std::vector<MachineState> initial_states(const Case& c, const InitialConditionSe
 
 /// An attractor found from one or more starts.
 struct Attractor {
-  RegimeReport report;                 // the representative (first start that reached it)
+  /// The representative (first start that reached it). For an irregular attractor its force
+  /// and amplitude maxima are the largest over all starts that reached it.
+  RegimeReport report;
   int starts_reached = 0;              // how many starts ended here
   double basin_share = 0.0;            // starts_reached / number of starts
   std::vector<int> start_indices;
@@ -154,8 +156,16 @@ struct AttractorSearchOptions {
 /// by the options, so the result does not depend on the thread count.
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options = {});
 
-/// True when the two reports describe the same attractor (same class and k, and the
-/// stroboscopic points coincide up to a cyclic shift).
+/// True when two samples of stroboscopic points (at least 8 each) look like samples of one
+/// set: a point of either is, in the median, no farther from the other sample than three
+/// times the spacing within its own sample (median nearest-neighbour distances, scaled).
+/// Two windows of one chaotic attractor pass; two separate sets do not.
+bool clouds_overlap(const std::vector<StroboscopicPoint>& a, const std::vector<StroboscopicPoint>& b,
+                    double omega_rad_s);
+
+/// True when the two reports describe the same attractor: same class and k, and for periodic
+/// ones the stroboscopic points coincide up to a cyclic shift; for irregular ones the loads
+/// agree within 2 % or the stroboscopic clouds overlap (clouds_overlap).
 bool same_attractor(const RegimeReport& a, const RegimeReport& b, double tolerance);
 
 }  // namespace vibroimpact

@@ -5,7 +5,7 @@
 set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev          # dense linear algebra (identification covariance, Floquet later)
+  libeigen3-dev          # dense linear algebra (identification covariance, shooting and Floquet multipliers, extrapolation)
   libceres-dev           # nonlinear least squares (identify)
   libtomlplusplus-dev    # case files
   libcli11-dev           # command line

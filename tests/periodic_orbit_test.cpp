@@ -71,7 +71,9 @@ TEST(PeriodicOrbit, FloquetMultipliersOfALinearMachineAreTheEigenvaluesOfExpAT) 
 
   // On the orbit the period map returns the state: the residual is at the tolerance, and one
   // more period from the orbit's state lands on it again.
-  const MachineState again = flow_map(c, orbit.state, 1);
+  const std::optional<MachineState> again_or = flow_map(c, orbit.state, 1);
+  ASSERT_TRUE(again_or.has_value());
+  const MachineState& again = *again_or;
   EXPECT_NEAR(again.x[kW1], orbit.state.x[kW1], 1e-5 * scale.length_m);
   EXPECT_NEAR(again.x[kV2], orbit.state.x[kV2], 1e-5 * scale.velocity_mps);
 }

@@ -54,10 +54,6 @@ bool clouds_overlap(const std::vector<StroboscopicPoint>& a, const std::vector<S
          median_nearest_distance(b, a, scale, false) <= kMaxRatio * within_b;
 }
 
-namespace {
-
-}  // namespace
-
 std::vector<MachineState> initial_states(const Case& c, const InitialConditionSet& set) {
   std::vector<MachineState> states;
   Case cz = c;
@@ -122,8 +118,8 @@ bool same_attractor(const RegimeReport& a, const RegimeReport& b, double toleran
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
   const std::vector<MachineState> starts = initial_states(c, options.starts);
   std::vector<RegimeReport> reports(starts.size());
-  // The first start alone, then the rest with its attractor known (capture): the same
-  // dependency for any thread count, so the same result.
+  // Which attractors a start knows (for capture) is fixed by the options, never by the
+  // thread count: sequentially, all found before it; otherwise the first start's.
   if (options.sequential_starts) {
     std::vector<RegimeReport> known;
     for (std::size_t i = 0; i < starts.size(); ++i) {

@@ -18,7 +18,7 @@ Eigen::Vector4d scaled(const StroboscopicPoint& p, const PointScale& s) {
 
 }  // namespace
 
-std::optional<FixedPointEstimate> extrapolate_fixed_point(const std::vector<StroboscopicPoint>& samples, int k,
+std::optional<FixedPointEstimate> extrapolate_fixed_point(std::span<const StroboscopicPoint> samples, int k,
                                                           const PointScale& scale) {
   if (k < 1) return std::nullopt;
   const std::size_t lag = static_cast<std::size_t>(k);

@@ -72,10 +72,7 @@ std::vector<double> period_residuals(const std::vector<StroboscopicPoint>& point
 std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k,
                                        std::size_t window, double tolerance, PeriodTest test,
                                        const PointScale& scale) {
-  for (int k = 1; k <= max_k; ++k) {
-    if (period_residual(points, k, window, test, scale) <= tolerance) return k;
-  }
-  return std::nullopt;
+  return smallest_lag_within(period_residuals(points, max_k, window, test, scale), tolerance);
 }
 
 }  // namespace vibroimpact

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "vibroimpact/simulation/simulate.hpp"
@@ -26,8 +25,6 @@ std::vector<std::size_t> free_coordinates(const Case& c) {
 double coordinate_scale(std::size_t i, const PointScale& s) {
   return i == kW1 || i == kW2 ? s.length_m : s.velocity_mps;
 }
-
-StroboscopicPoint point_of(const MachineState& s) { return {s.x[kW1], s.x[kV1], s.x[kW2], s.x[kV2]}; }
 
 /// x with the free coordinates replaced, its contact mode made consistent with the new state.
 MachineState with_coordinates(const Case& c, const MachineState& x, const std::vector<std::size_t>& coords,
@@ -54,7 +51,8 @@ double scaled_norm(const Eigen::VectorXd& d, const std::vector<std::size_t>& coo
 
 }  // namespace
 
-MachineState flow_map(const Case& c, const MachineState& start, int periods, std::vector<StroboscopicPoint>* samples) {
+std::optional<MachineState> flow_map(const Case& c, const MachineState& start, int periods,
+                                     std::vector<StroboscopicPoint>* samples) {
   const double period = c.excitation.period_s();
   const double t_end = start.t_s + periods * period;
   SimulateOptions so;
@@ -67,13 +65,12 @@ MachineState flow_map(const Case& c, const MachineState& start, int periods, std
   const SimulationResult r = simulate_from(c, start, t_end, so);
   if (samples) {
     samples->clear();
-    samples->push_back(point_of(start));
+    samples->push_back(stroboscopic_point(start));
     for (const MachineState& s : r.stroboscope)
-      if (s.t_s > start.t_s + 0.5 * period && s.t_s < t_end - 0.5 * period) samples->push_back(point_of(s));
+      if (s.t_s > start.t_s + 0.5 * period && s.t_s < t_end - 0.5 * period) samples->push_back(stroboscopic_point(s));
   }
-  MachineState end = r.final_state;
-  if (r.status != RunStatus::Finished) end.t_s = std::numeric_limits<double>::quiet_NaN();  // marks failure
-  return end;
+  if (r.status != RunStatus::Finished) return std::nullopt;
+  return r.final_state;
 }
 
 PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int k, const PointScale& scale,
@@ -91,9 +88,10 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
   Eigen::MatrixXd jacobian(n, n);
   for (int iteration = 0; iteration <= o.max_iterations; ++iteration) {
     std::vector<StroboscopicPoint> points;
-    const MachineState image = flow_map(c, x, k, &points);
+    const std::optional<MachineState> mapped = flow_map(c, x, k, &points);
     orbit.periods_simulated += k;
-    if (!std::isfinite(image.t_s)) return fail("the flow map failed (solver or divergence)");
+    if (!mapped) return fail("the flow map failed (solver or divergence)");
+    const MachineState& image = *mapped;
     const Eigen::VectorXd x0 = coordinates_of(x, coords);
     const Eigen::VectorXd residual = coordinates_of(image, coords) - x0;
     orbit.residual = scaled_norm(residual, coords, scale);
@@ -109,10 +107,10 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
       const double step = o.relative_perturbation * coordinate_scale(coords[static_cast<std::size_t>(j)], scale);
       Eigen::VectorXd xp = x0;
       xp[j] += step;
-      const MachineState perturbed = flow_map(c, with_coordinates(c, x, coords, xp), k);
+      const std::optional<MachineState> perturbed = flow_map(c, with_coordinates(c, x, coords, xp), k);
       orbit.periods_simulated += k;
-      if (!std::isfinite(perturbed.t_s)) return fail("the flow map failed on a perturbed state");
-      jacobian.col(j) = (coordinates_of(perturbed, coords) - coordinates_of(image, coords)) / step;
+      if (!perturbed) return fail("the flow map failed on a perturbed state");
+      jacobian.col(j) = (coordinates_of(*perturbed, coords) - coordinates_of(image, coords)) / step;
     }
     const Eigen::MatrixXd a = jacobian - Eigen::MatrixXd::Identity(n, n);
     Eigen::FullPivLU<Eigen::MatrixXd> lu(a);

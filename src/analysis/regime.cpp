@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <sstream>
 
 #include "vibroimpact/analysis/chaos_test.hpp"
@@ -25,10 +26,6 @@ const char* to_string(RegimeClass c) {
 }
 
 namespace {
-
-StroboscopicPoint point_of(const MachineState& s) {
-  return {s.x[kW1], s.x[kV1], s.x[kW2], s.x[kV2]};
-}
 
 bool is_constant_mass(const MassLaw& law) { return std::holds_alternative<ConstantMass>(law); }
 
@@ -94,18 +91,20 @@ std::optional<MachineState> extrapolation_jump(const Case& c, const MachineState
                                                const RegimeOptions& o) {
   if (!near) return std::nullopt;
   const std::size_t k = static_cast<std::size_t>(*near);
+  // Both estimates read only samples after the last jump (the last 5 k + 1, and those one
+  // cycle earlier).
   if (points.size() - last_jump < 6 * k + 1) return std::nullopt;
-  const std::vector<StroboscopicPoint> since(points.begin() + static_cast<long>(last_jump), points.end());
-  const std::vector<StroboscopicPoint> earlier(since.begin(), since.end() - static_cast<long>(k));
-  const auto estimate = extrapolate_fixed_point(since, *near, scale);
-  const auto previous = extrapolate_fixed_point(earlier, *near, scale);
+  const std::span<const StroboscopicPoint> all(points);
+  const auto estimate = extrapolate_fixed_point(all, *near, scale);
+  const auto previous = extrapolate_fixed_point(all.first(all.size() - k), *near, scale);
   if (!estimate || !previous) return std::nullopt;
   if (!(std::max(estimate->largest_multiplier, previous->largest_multiplier) < o.max_extrapolated_multiplier))
     return std::nullopt;
   const StroboscopicPoint& limit = estimate->limit;
   const double jump = scaled_distance(limit, points.back(), scale);
   if (!(jump <= o.max_extrapolation_jump) || jump <= o.tolerance) return std::nullopt;
-  if (!(scaled_distance(limit, previous->limit, scale) <= 0.3 * jump)) return std::nullopt;
+  constexpr double kEstimateAgreement = 0.3;  // of the jump
+  if (!(scaled_distance(limit, previous->limit, scale) <= kEstimateAgreement * jump)) return std::nullopt;
   MachineState to = s;
   to.x[kW2] = limit.w2;
   to.x[kV2] = limit.v2;
@@ -179,7 +178,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   std::optional<MachineState> jump_to;
   std::size_t last_jump = 0;  // sample count at the last jump (later samples are post-jump)
   so.on_stroboscope = [&](const MachineState& s) {
-    points.push_back(point_of(s));
+    points.push_back(stroboscopic_point(s));
     if (!orbits.empty() && (captured = captured_by(points, orbits, o.capture_tolerance))) return false;
     const std::size_t n = points.size();
     if (static_cast<int>(n) < o.min_transient_periods) return true;
@@ -190,7 +189,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     const std::optional<MachineState> to =
         extrapolation_jump(c, s, points, last_jump, smallest_lag_within(residuals, o.extrapolation_trigger), scale, o);
     if (!to) return true;
-    points.back() = point_of(*to);
+    points.back() = stroboscopic_point(*to);
     last_jump = n - 1;
     jump_to = *to;
     return false;
@@ -252,7 +251,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   if (!found && o.chaos_test_periods > 0) {
     std::vector<StroboscopicPoint> more_points;
     SimulateOptions more = so;
-    more.on_stroboscope = [&](const MachineState& s) { more_points.push_back(point_of(s)); return true; };
+    more.on_stroboscope = [&](const MachineState& s) { more_points.push_back(stroboscopic_point(s)); return true; };
     more.stroboscope_offset_s = next_stroboscopic_instant(c, state.t_s, o.stroboscope_phase_rad);
     const SimulationResult extra = simulate_from(c, state, state.t_s + o.chaos_test_periods * period, more);
     if (extra.status == RunStatus::Diverged) {
@@ -368,7 +367,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   report.load_amplitude_m = w.load_amplitude_m;
   const std::size_t keep = report.regime == RegimeClass::Periodic ? static_cast<std::size_t>(cycle) : w.stroboscope.size();
   for (std::size_t i = w.stroboscope.size() >= keep ? w.stroboscope.size() - keep : 0; i < w.stroboscope.size(); ++i)
-    report.stroboscope.push_back(point_of(w.stroboscope[i]));
+    report.stroboscope.push_back(stroboscopic_point(w.stroboscope[i]));
   if (o.record_portrait) {
     const double t_cycle_end = t_window0 + cycle * period * (1.0 + 1e-9);
     const TimeSeries& s = w.series;

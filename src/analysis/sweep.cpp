@@ -2,7 +2,6 @@
 #include "vibroimpact/analysis/sweep.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <mutex>

@@ -11,7 +11,7 @@
 // gives a poor estimate; the caller only uses it as a new start and lets the ordinary repeat
 // test decide.
 #include <optional>
-#include <vector>
+#include <span>
 
 #include "vibroimpact/analysis/period_detection.hpp"
 
@@ -28,7 +28,7 @@ struct FixedPointEstimate {
 /// The estimated limit of the samples at lag k: the last six samples k apart (needs
 /// 5 k + 1 samples), in the scaled coordinates of `scale`. nullopt when there are too few
 /// samples or the least-squares problem is degenerate.
-std::optional<FixedPointEstimate> extrapolate_fixed_point(const std::vector<StroboscopicPoint>& samples, int k,
+std::optional<FixedPointEstimate> extrapolate_fixed_point(std::span<const StroboscopicPoint> samples, int k,
                                                           const PointScale& scale);
 
 }  // namespace vibroimpact

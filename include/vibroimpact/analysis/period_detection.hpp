@@ -11,12 +11,17 @@
 #include <optional>
 #include <vector>
 
+#include "vibroimpact/simulation/machine_state.hpp"
+
 namespace vibroimpact {
 
 /// One stroboscopic sample reduced to what classification compares: w1, v1, w2, v2 (SI).
 struct StroboscopicPoint {
   double w1 = 0.0, v1 = 0.0, w2 = 0.0, v2 = 0.0;
 };
+
+/// The stroboscopic point of a machine state.
+inline StroboscopicPoint stroboscopic_point(const MachineState& s) { return {s.x[kW1], s.x[kV1], s.x[kW2], s.x[kV2]}; }
 
 enum class PeriodTest { Repeat, DriftCompensated };
 const char* to_string(PeriodTest t);

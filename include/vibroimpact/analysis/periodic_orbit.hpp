@@ -12,6 +12,7 @@
 // perturbation is a grazing bifurcation); there the difference Jacobian is meaningless,
 // Newton does not converge, and the result says so.
 #include <complex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,10 +44,11 @@ struct PeriodicOrbit {
   std::string message;
 };
 
-/// The state one excitation period after `start` (which must be at a stroboscopic instant),
-/// and the states at the intermediate instants when `periods` > 1.
-MachineState flow_map(const Case& c, const MachineState& start, int periods,
-                      std::vector<StroboscopicPoint>* samples = nullptr);
+/// P^periods: the state `periods` excitation periods after `start` (which must be at a
+/// stroboscopic instant), and in `samples` the start and the intermediate stroboscopic
+/// points. nullopt when the run does not finish (solver failure or divergence).
+std::optional<MachineState> flow_map(const Case& c, const MachineState& start, int periods,
+                                     std::vector<StroboscopicPoint>* samples = nullptr);
 
 /// Newton's method on P^k(x) = x from `guess` (at a stroboscopic instant). The mass is
 /// taken as it is in the case (freeze it first for a variable-mass law).

@@ -85,8 +85,8 @@ double error_norm(const Vector<N>& error, const Vector<N>& x0, const Vector<N>& 
 
 }  // namespace detail
 
-/// Guard values at one end of a step, kept so that the next step (which starts where this
-/// one ended, with the same guards when no event intervened) need not evaluate them again.
+/// Guard values at a step's start when known: the previous step's end values, valid while no
+/// event has changed the state or the guards in between.
 template <std::size_t kMaxGuards>
 struct GuardValues {
   bool valid = false;
@@ -98,20 +98,21 @@ struct GuardValues {
 /// Each guard is sampled at `samples` + 1 points (one interpolation per point serves all
 /// guards; guards for which System::guard_is_scanned(i) is false are sampled at the ends
 /// only), crossings are bracketed, grazes between samples found by maximising around the
-/// sampled extremum, and the earliest root refined. `start` holds the guards at t0 when
-/// known; `end` receives them at t1. Returns the guard index or -1.
+/// sampled extremum, and the earliest root refined. `known` holds the guards at t0 when
+/// valid, and on return those at t1 (valid only when no guard fired, since the step is then
+/// cut and the event's reset changes the state). Returns the guard index or -1.
 template <class System, class Dense>
 int find_earliest_crossing(const System& system, const Dense& dense, const Vector<System::kDimension>& x0,
                            const Vector<System::kDimension>& f0, const Vector<System::kDimension>& x1,
                            const Vector<System::kDimension>& f1, int samples,
-                           const GuardValues<System::kMaxGuards>& start, GuardValues<System::kMaxGuards>& end,
-                           double& t_event, double* g_event = nullptr) {
+                           GuardValues<System::kMaxGuards>& known, double& t_event, double* g_event = nullptr) {
   constexpr std::size_t N = System::kDimension;
   constexpr std::size_t kMaxGuards = System::kMaxGuards;
   constexpr int kMaxSamples = 32;
   const std::size_t guards = system.guard_count();
   t_event = dense.t1();
-  end.valid = false;
+  const bool start_known = known.valid;
+  known.valid = false;
   if (guards == 0) return -1;
   const int count = std::clamp(samples, 1, kMaxSamples);
   const double t0 = dense.t0, h = dense.t1() - dense.t0;
@@ -120,8 +121,8 @@ int find_earliest_crossing(const System& system, const Dense& dense, const Vecto
   Vector<N> x;
   for (int j = 0; j <= count; ++j) {
     time[j] = j == count ? t0 + h : t0 + h * static_cast<double>(j) / count;
-    if (j == 0 && start.valid) {
-      for (std::size_t i = 0; i < guards; ++i) value[i][0] = start.value[i];
+    if (j == 0 && start_known) {
+      for (std::size_t i = 0; i < guards; ++i) value[i][0] = known.value[i];
       continue;
     }
     const Vector<N>* at = &x;
@@ -131,8 +132,7 @@ int find_earliest_crossing(const System& system, const Dense& dense, const Vecto
     for (std::size_t i = 0; i < guards; ++i)
       if (j == 0 || j == count || system.guard_is_scanned(i)) value[i][j] = system.guard(i, time[j], *at);
   }
-  for (std::size_t i = 0; i < guards; ++i) end.value[i] = value[i][count];
-  end.valid = true;
+  for (std::size_t i = 0; i < guards; ++i) known.value[i] = value[i][count];
   // Events are located to 1e-10 of the step (far below the integration error; the state at
   // the event then comes from a full step to it) or to rounding, whichever is larger.
   // Slopes at the step ends (one-sided differences over a tiny fraction of the step) reveal
@@ -223,6 +223,7 @@ int find_earliest_crossing(const System& system, const Dense& dense, const Vecto
     }
   }
   t_event = best_t;
+  known.valid = best < 0;
   return best;
 }
 
@@ -250,7 +251,7 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
     h = options.fixed_step;
   }
   double log_previous_error = std::log(1e-4);
-  GuardValues<System::kMaxGuards> guards_at_start, guards_at_end;
+  GuardValues<System::kMaxGuards> guards_at_start;
   bool just_rejected = false;
   int events_without_progress = 0;
   double last_event_t = -std::numeric_limits<double>::infinity();
@@ -294,11 +295,8 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
 
     double t_event = 0.0;
     double g_event = 0.0;
-    const int guard = find_earliest_crossing(system, dense, x, f, x_new, f_new, options.guard_samples,
-                                             guards_at_start, guards_at_end, t_event, &g_event);
-    // The next step starts at this one's end with the same guards unless an event intervenes.
-    guards_at_start = guards_at_end;
-    if (guard >= 0) guards_at_start.valid = false;
+    const int guard =
+        find_earliest_crossing(system, dense, x, f, x_new, f_new, options.guard_samples, guards_at_start, t_event, &g_event);
     if (guard < 0) {
       if (!system.state_is_valid(x_new)) {
         t = dense.t1(); x = x_new;

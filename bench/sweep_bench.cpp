@@ -22,7 +22,7 @@
 #include <unistd.h>
 
 #include "vibroimpact/analysis/sweep.hpp"
-#include "vibroimpact/io/sweep_store.hpp"
+#include "vibroimpact/output/sweep_store.hpp"
 
 namespace {
 

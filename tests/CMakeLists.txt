@@ -32,3 +32,8 @@ add_test(NAME example.identify_paper_taylor_contact
 add_test(NAME example.regime_paper_dual_spring
          COMMAND vibroimpact regime ${PROJECT_SOURCE_DIR}/examples/paper_dual_spring.toml
                  -o ${CMAKE_BINARY_DIR}/example_out/regime_dual_spring --quiet)
+
+# The layer order of docs/architecture.md, checked on every #include of the library.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME architecture.layer_order
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})

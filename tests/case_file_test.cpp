@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Case-file reading, writing and error reporting. Reference for the values: the case files
 // themselves (and the paper's parameters for the examples, section 2 of the paper).
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <numbers>
 
 #include "support/test_helpers.hpp"
-#include "vibroimpact/io/case_enum_names.hpp"
-#include "vibroimpact/io/case_keys.hpp"
-#include "vibroimpact/io/mass_table_csv.hpp"
+#include "vibroimpact/formats/case_enum_names.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/formats/mass_table_csv.hpp"
 
 namespace vibroimpact {
 namespace {

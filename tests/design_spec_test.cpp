@@ -12,7 +12,7 @@
 #include "support/test_helpers.hpp"
 #include "vibroimpact/design/design_spec.hpp"
 #include "vibroimpact/design/envelope_check.hpp"
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -23,13 +23,13 @@
 #include "vibroimpact/errors.hpp"
 #include <nlohmann/json.hpp>
 
-#include "vibroimpact/identification/identification_report.hpp"
+#include "vibroimpact/output/identification_report.hpp"
 #include "vibroimpact/identification/identify.hpp"
 #include "vibroimpact/identification/model_sampling.hpp"
 #include "vibroimpact/identification/signal_estimates.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/io/case_keys.hpp"
-#include "vibroimpact/io/measurement_csv.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/identification/measurement_csv.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "support/test_helpers.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/measurement_csv.hpp"
+#include "vibroimpact/identification/measurement_csv.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -34,7 +34,7 @@ TEST(MeasurementCsv, ConvertsHeaderUnitsToSi) {
 }
 
 TEST(MeasurementCsv, ReadsASimulationTimeseriesAsIs) {
-  // The header `vibroimpact simulate` writes (io/result_writers.cpp); extra columns ignored.
+  // The header `vibroimpact simulate` writes (output/result_writers.cpp); extra columns ignored.
   const MeasuredData d = parse(
       "t_s,w1_m,w2_m,v1_mps,v2_mps,m2_kg,contact_force_n,support_force_n,dissipated_energy_j\n"
       "0,0.0389,0.0414,0,0,5000,49050,205600,0\n"

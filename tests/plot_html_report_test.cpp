@@ -13,7 +13,7 @@
 #include "support/cli_runner.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/plot/gnuplot.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/output/html_report.hpp"
 
 namespace vibroimpact::plot {
 namespace {

@@ -13,7 +13,7 @@
 #include "plot_image_checks.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/plot/gnuplot.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 
 namespace vibroimpact::plot {

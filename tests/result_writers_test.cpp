@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Result files: exact round trip of doubles (shortest representation, C++17 to_chars
 // guarantee), headers as documented, atomic writes leave no temporary files.
-#include "vibroimpact/io/result_writers.hpp"
+#include "vibroimpact/output/result_writers.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "support/test_helpers.hpp"
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -17,7 +17,7 @@
 
 #include "support/test_helpers.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/sweep_store.hpp"
+#include "vibroimpact/output/sweep_store.hpp"
 
 namespace vibroimpact {
 namespace {

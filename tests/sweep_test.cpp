@@ -16,9 +16,9 @@
 #include "support/test_helpers.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/io/study_output.hpp"
-#include "vibroimpact/io/sweep_store.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/output/study_output.hpp"
+#include "vibroimpact/output/sweep_store.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Reference: SI definitions of the units (BIPM SI brochure); values are exact conversions.
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 #include <gtest/gtest.h>
 

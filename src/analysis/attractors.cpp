@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "vibroimpact/analysis/parallel_for.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 

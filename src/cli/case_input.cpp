@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 namespace vibroimpact::cli {
 

@@ -13,7 +13,7 @@
 
 #include "case_input.hpp"
 #include "commands.hpp"
-#include "vibroimpact/design/design_report.hpp"
+#include "vibroimpact/output/design_report.hpp"
 #include "vibroimpact/design/design_spec.hpp"
 #include "vibroimpact/errors.hpp"
 
@@ -67,7 +67,7 @@ void run_design(DesignCommandOptions o) {
       o.output_dir.empty() ? default_output_dir(o.input.case_file) / "design" : o.output_dir;
   DesignOutputOptions out_options;
   out_options.plots = !o.no_plots;
-  const DesignOutput written = write_design_result(dir, current, check, rec ? &*rec : nullptr, out_options);
+  const WrittenOutput written = write_design_result(dir, current, check, rec ? &*rec : nullptr, out_options);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   std::fputs(design_text_summary(current, check, rec ? &*rec : nullptr).c_str(), stdout);
   std::printf("  %-13s%s\n", "output", dir.string().c_str());

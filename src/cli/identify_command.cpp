@@ -14,11 +14,11 @@
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/identification/identification_report.hpp"
+#include "vibroimpact/output/identification_report.hpp"
 #include "vibroimpact/identification/identify.hpp"
-#include "vibroimpact/io/case_keys.hpp"
-#include "vibroimpact/io/measurement_csv.hpp"
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/identification/measurement_csv.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact::cli {
 namespace {
@@ -220,7 +220,7 @@ void run_identify(const IdentifyCommandOptions& o) {
   const IdentificationResult result = identify(problem);
   IdentificationOutputOptions out_options;
   out_options.plots = !o.no_plots;
-  const IdentificationOutput written = write_identification_result(dir, problem, result, out_options);
+  const WrittenOutput written = write_identification_result(dir, problem, result, out_options);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(problem, result, dir);
   if (result.status != IdentificationStatus::Converged) throw CLI::RuntimeError(1);

@@ -10,7 +10,7 @@
 
 #include "commands.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/atomic_file.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
 
 #ifndef VIBROIMPACT_VERSION_STRING
 #define VIBROIMPACT_VERSION_STRING "0.1.0"

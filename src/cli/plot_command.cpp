@@ -14,8 +14,8 @@
 
 #include "commands.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 
 namespace vibroimpact::cli {
@@ -69,7 +69,7 @@ void run_plot(const PlotCommandOptions& o) {
     throw InputError("nothing to compare:" + why);
   }
 
-  plot::ReportContent report;
+  ReportContent report;
   report.title = "Comparison of " + std::to_string(o.compare.size()) + " runs";
   for (std::size_t i = 0; i < o.compare.size(); ++i) {
     const auto& dir = o.compare[i];
@@ -78,11 +78,11 @@ void run_plot(const PlotCommandOptions& o) {
     if (std::filesystem::is_regular_file(case_file))
       report.case_toml_text += "# ---- " + dir.string() + "/case.toml ----\n" + read_text(case_file) + "\n";
   }
-  report.figures = plot::report_figures(plots);
+  report.figures = report_figures(plots);
   report.warnings = plots.warnings;
-  plot::WrittenReport written;
+  WrittenReport written;
   try {
-    written = plot::write_html_report(o.output_dir, report);
+    written = write_html_report(o.output_dir, report);
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }

@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "study_options.hpp"
 #include "vibroimpact/analysis/regime.hpp"
-#include "vibroimpact/io/study_output.hpp"
+#include "vibroimpact/output/study_output.hpp"
 
 namespace vibroimpact::cli {
 namespace {
@@ -57,7 +57,7 @@ void run_regime(const RegimeCommandOptions& o) {
   const AttractorSearch search = find_attractors(c, search_options);
   StudyOutputOptions out;
   out.plots = !o.study.no_plots;
-  const WrittenStudy written = write_regime_outputs(dir, c, search, search_options, out);
+  const WrittenOutput written = write_regime_outputs(dir, c, search, search_options, out);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_table(c, search, dir);
 }

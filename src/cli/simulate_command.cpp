@@ -11,9 +11,9 @@
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "progress_line.hpp"
-#include "vibroimpact/io/result_writers.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/output/result_writers.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -100,7 +100,7 @@ void run_simulate(const SimulateCommandOptions& o) {
       for (const std::string& warning : plots.warnings)
         std::fprintf(stderr, "vibroimpact: warning: %s\n", warning.c_str());
       // One self-contained page with the case, the key numbers, the figures and the warnings.
-      plot::ReportContent report;
+      ReportContent report;
       report.title = c.name;
       report.case_toml_text = case_to_toml(c);
       report.summary = {
@@ -115,10 +115,10 @@ void run_simulate(const SimulateCommandOptions& o) {
           {"solver", fmt::format("{} steps, {} rejected, {} events, {} right-hand sides", result.stats.steps,
                                  result.stats.rejected_steps, result.stats.events, result.stats.rhs_evaluations)},
           {"wall time", format_duration(result.wall_time_s)}};
-      report.figures = plot::report_figures(plots);
+      report.figures = report_figures(plots);
       report.warnings = plots.warnings;
       if (result.status != RunStatus::Finished) report.warnings.push_back("run ended early: " + result.status_message);
-      const plot::WrittenReport written = plot::write_html_report(dir, report);
+      const WrittenReport written = write_html_report(dir, report);
       for (const std::string& warning : written.warnings)
         std::fprintf(stderr, "vibroimpact: warning: %s\n", warning.c_str());
     } catch (const std::exception& e) {

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact::cli {
 namespace {

@@ -18,8 +18,8 @@
 #include "study_options.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/study_output.hpp"
-#include "vibroimpact/io/sweep_store.hpp"
+#include "vibroimpact/output/study_output.hpp"
+#include "vibroimpact/output/sweep_store.hpp"
 
 namespace vibroimpact::cli {
 namespace {
@@ -157,7 +157,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
     throw std::runtime_error(fmt::format("the store {} lacks records that were appended", store_file.string()));
   StudyOutputOptions out;
   out.plots = !o.study.no_plots;
-  const WrittenStudy written = write_sweep_outputs(dir, base, def, stored, out);
+  const WrittenOutput written = write_sweep_outputs(dir, base, def, stored, out);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(def, stored, dir, computed, wall);
 }

@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/analysis/parallel_for.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/case_keys.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
 
 namespace vibroimpact {
 namespace {

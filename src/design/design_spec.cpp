@@ -11,10 +11,10 @@
 #include <toml++/toml.h>
 
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/io/case_keys.hpp"
-#include "vibroimpact/io/key_suggestion.hpp"
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/formats/key_suggestion.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/analysis/parallel_for.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {

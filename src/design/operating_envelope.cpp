@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/case_keys.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
 
 namespace vibroimpact {
 namespace {

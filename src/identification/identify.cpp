@@ -18,7 +18,7 @@
 
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/identification/model_sampling.hpp"
-#include "vibroimpact/io/case_keys.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/io/case_keys.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
 
 namespace vibroimpact::plot {
 namespace {

@@ -4,7 +4,7 @@
 // regime.hpp at every point, and (1-D) bifurcation diagrams by continuation.
 //
 // Grid. Axis 0 varies fastest: point index p = i0 + n0 * i1. Every point is the base case with
-// the axis values set through the case-key registry (io/case_keys.hpp) and validated.
+// the axis values set through the case-key registry (formats/case_keys.hpp) and validated.
 //
 // Determinism. A point's result depends only on the base case, the study definition and the
 // point index, never on the thread that computed it or on the order points finish in. The
@@ -24,26 +24,11 @@
 #include <vector>
 
 #include "vibroimpact/analysis/regime.hpp"
+#include "vibroimpact/formats/sweep_axis.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
-
-/// One varied key and its values (SI, in the order given).
-struct SweepAxis {
-  std::string key;               // dotted case key, e.g. "support.offset"
-  std::vector<double> values;    // SI values, distinct
-  std::string spec;              // the option as written, "support.offset=20mm:45mm:64"
-};
-
-/// Parses one `--vary` option against the case (for the key's dimension):
-///   KEY=FROM:TO:COUNT   COUNT >= 1 evenly spaced values from FROM to TO inclusive
-///                       (FROM > TO runs downward; COUNT = 1 needs FROM = TO)
-///   KEY=V1,V2,...       the listed values, in that order, distinct
-/// Values are quantities with units ("20mm", "6 kN/m") or bare SI numbers. Throws InputError
-/// "--vary 'SPEC': why" for a malformed option, an unknown or inapplicable key, a value of the
-/// wrong dimension, a bad count, repeated values, or a value the key rejects.
-SweepAxis parse_sweep_axis(std::string_view spec, const Case& c);
 
 /// Bifurcation diagram by continuation along the (only) axis.
 struct BifurcationOptions {

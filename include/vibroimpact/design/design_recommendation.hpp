@@ -26,7 +26,7 @@
 namespace vibroimpact {
 
 struct DesignVariable {
-  std::string key;        // numeric case key (io/case_keys.hpp)
+  std::string key;        // numeric case key (formats/case_keys.hpp)
   double min = 0.0;       // SI, < max
   double max = 0.0;       // SI
   int points = 5;         // grid points over [min, max], >= 2

@@ -4,7 +4,7 @@
 //
 //   theta* = argmin_theta  1/2 sum_channels sum_i ((y_sim(t_i; theta) - y_meas(t_i)) / sigma_ch)^2
 //
-// over any numeric case keys theta (io/case_keys.hpp: typically the Taylor coefficients
+// over any numeric case keys theta (formats/case_keys.hpp: typically the Taylor coefficients
 // contact.alpha_pk, also support stiffness or damping, excitation amplitude or phase, the mass
 // law's load.ke), each with a start value and bounds. y are the measured channels w1, w2, v1,
 // v2, m2; sigma_ch is the noise standard deviation of each channel (given, or estimated from

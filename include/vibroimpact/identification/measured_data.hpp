@@ -2,7 +2,7 @@
 #pragma once
 // Measured motion of the machine: sample times and any of the channels w1, w2 (displacements,
 // m, positive down as in docs/model.md), v1, v2 (velocities, m/s) and m2 (load mass, kg), all
-// in SI units. io/measurement_csv.hpp reads it from a CSV file; identification/identify.hpp
+// in SI units. identification/measurement_csv.hpp reads it from a CSV file; identification/identify.hpp
 // compares it with simulations. Sampling may be non-uniform; times must strictly increase.
 #include <array>
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact {
 

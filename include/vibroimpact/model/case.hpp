@@ -2,7 +2,7 @@
 #pragma once
 // A Case is the immutable description of one vibroimpact machine and of how to simulate it.
 // It is a plain value: copy it, change a field, simulate again (sweeps do exactly this).
-// All quantities are SI. The TOML reader (io/case_file.hpp) fills it; validate() checks it.
+// All quantities are SI. The TOML reader (formats/case_file.hpp) fills it; validate() checks it.
 #include <array>
 #include <limits>
 #include <string>

@@ -22,7 +22,7 @@
 
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/plot/figure.hpp"
 

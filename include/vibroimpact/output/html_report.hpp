@@ -11,7 +11,7 @@
 
 #include "vibroimpact/plot/render.hpp"
 
-namespace vibroimpact::plot {
+namespace vibroimpact {
 
 struct ReportFigure {
   std::string file;     // PNG file name relative to the report's folder, e.g. "displacements.png"
@@ -27,15 +27,33 @@ struct ReportContent {
 };
 
 /// ReportFigures for the figures of a PlotResult (PNG file names relative to their folder).
-std::vector<ReportFigure> report_figures(const PlotResult& plots);
+std::vector<ReportFigure> report_figures(const plot::PlotResult& plots);
 
 struct WrittenReport {
   std::filesystem::path file;           // <dir>/report.html
   std::vector<std::string> warnings;    // e.g. a figure file that does not exist (not linked)
 };
 
+/// What an output writer wrote, and what went wrong without stopping it (e.g. no gnuplot).
+struct WrittenOutput {
+  std::vector<std::filesystem::path> files;  // everything written
+  std::vector<std::string> warnings;
+};
+
+/// Options of every writer that can draw figures.
+struct FigureOutputOptions {
+  bool plots = true;                 // draw the figures and report.html
+  plot::PlotOptions plot{};
+};
+
+/// Draws `figures` into `dir`, then writes report.html with them; the figures' warnings are
+/// added to the report's. Files and warnings are appended to `out`. Neither a figure nor a
+/// report that cannot be written throws: both become warnings.
+void write_figures_and_report(const std::filesystem::path& dir, const std::vector<plot::Figure>& figures,
+                              const plot::PlotOptions& options, ReportContent report, WrittenOutput& out);
+
 /// Writes <dir>/report.html. Figures whose file does not exist are listed as missing, never
 /// linked. Throws std::runtime_error when the file cannot be written.
 WrittenReport write_html_report(const std::filesystem::path& dir, const ReportContent& content);
 
-}  // namespace vibroimpact::plot
+}  // namespace vibroimpact

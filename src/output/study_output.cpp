@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/study_output.hpp"
+#include "vibroimpact/output/study_output.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/study_figures.hpp"
 
 namespace vibroimpact {
@@ -34,7 +34,7 @@ std::string csv_text(const std::string& s) {
 
 std::string num(double v) { return fmt::format("{}", v); }  // shortest round trip; nan, inf
 
-void write_text(const fs::path& file, const std::string& text, WrittenStudy& w) {
+void write_text(const fs::path& file, const std::string& text, WrittenOutput& w) {
   write_file_atomically(file, text);
   w.files.push_back(file);
 }
@@ -45,21 +45,6 @@ std::string regime_name(const RegimeReport& r) {
 
 std::string short_number(double v, const char* fmtspec = "{:.4g}") {
   return std::isfinite(v) ? fmt::format(fmt::runtime(fmtspec), v) : "n/a";
-}
-
-void add_plots(const fs::path& dir, const std::vector<plot::Figure>& figures, plot::ReportContent report,
-               const StudyOutputOptions& out, WrittenStudy& w) {
-  plot::PlotResult plots;
-  if (!figures.empty()) {
-    plots = plot::write_figures(figures, dir, out.plot);
-    w.files.insert(w.files.end(), plots.files.begin(), plots.files.end());
-    w.warnings.insert(w.warnings.end(), plots.warnings.begin(), plots.warnings.end());
-  }
-  report.figures = plot::report_figures(plots);
-  report.warnings.insert(report.warnings.end(), w.warnings.begin(), w.warnings.end());
-  const plot::WrittenReport r = plot::write_html_report(dir, report);
-  w.files.push_back(r.file);
-  w.warnings.insert(w.warnings.end(), r.warnings.begin(), r.warnings.end());
 }
 
 std::string header_keys(const SweepDefinition& def) {
@@ -134,9 +119,9 @@ std::string regime_json(const Case& c, const AttractorSearch& search, const Attr
   return j.dump(2) + "\n";
 }
 
-WrittenStudy write_regime_outputs(const fs::path& dir, const Case& c, const AttractorSearch& search,
+WrittenOutput write_regime_outputs(const fs::path& dir, const Case& c, const AttractorSearch& search,
                                   const AttractorSearchOptions& options, const StudyOutputOptions& out) {
-  WrittenStudy w;
+  WrittenOutput w;
   write_text(dir / "regime.json", regime_json(c, search, options), w);
   write_text(dir / "case.toml", case_to_toml(c), w);
   for (std::size_t i = 0; i < search.attractors.size(); ++i) {
@@ -158,7 +143,7 @@ WrittenStudy write_regime_outputs(const fs::path& dir, const Case& c, const Attr
     write_text(dir / fmt::format("attractor_{}_stroboscope.csv", i + 1), fmt::to_string(s), w);
   }
   if (!out.plots) return w;
-  plot::ReportContent report;
+  ReportContent report;
   report.title = "Regimes — " + c.name;
   report.case_toml_text = case_to_toml(c);
   report.summary.push_back({"starts", std::to_string(search.starts)});
@@ -176,7 +161,8 @@ WrittenStudy write_regime_outputs(const fs::path& dir, const Case& c, const Attr
                      short_number(r.frame_amplitude_m * 1e3), short_number(r.load_amplitude_m * 1e3),
                      short_number(a.sigma, "{:.3f}"), a.sigma_reference, r.method)});
   }
-  add_plots(dir, plot::regime_figures(c, search), std::move(report), out, w);
+  report.warnings = w.warnings;
+  write_figures_and_report(dir, plot::regime_figures(c, search), out.plot, std::move(report), w);
   return w;
 }
 
@@ -249,9 +235,9 @@ std::string bifurcation_steps_csv(const SweepDefinition& def, const SweepResults
                     });
 }
 
-WrittenStudy write_sweep_outputs(const fs::path& dir, const Case& base, const SweepDefinition& def,
+WrittenOutput write_sweep_outputs(const fs::path& dir, const Case& base, const SweepDefinition& def,
                                  const SweepResults& results, const StudyOutputOptions& out) {
-  WrittenStudy w;
+  WrittenOutput w;
   write_text(dir / "sweep.csv", sweep_csv(def, results), w);
   write_text(dir / "case.toml", case_to_toml(base), w);
   if (def.bifurcation.enabled) {
@@ -261,7 +247,7 @@ WrittenStudy write_sweep_outputs(const fs::path& dir, const Case& base, const Sw
   }
   if (!out.plots) return w;
   const auto sigma = resolve_sigma(def, results);
-  plot::ReportContent report;
+  ReportContent report;
   report.title = "Parameter study — " + base.name;
   report.case_toml_text = case_to_toml(base);
   for (const auto& a : def.axes)
@@ -287,7 +273,8 @@ WrittenStudy write_sweep_outputs(const fs::path& dir, const Case& base, const Sw
   for (const auto& [name, count] : classes)
     report.summary.push_back({"dominant regime: " + name, fmt::format("{} points", count)});
   if (std::isfinite(sigma_max)) report.summary.push_back({"largest sigma", fmt::format("{:.4f} at {}", sigma_max, sigma_where)});
-  add_plots(dir, plot::sweep_figures(base, def, results, sigma), std::move(report), out, w);
+  report.warnings = w.warnings;
+  write_figures_and_report(dir, plot::sweep_figures(base, def, results, sigma), out.plot, std::move(report), w);
   return w;
 }
 

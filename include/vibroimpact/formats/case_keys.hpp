@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 #include "vibroimpact/model/case.hpp"
 
 namespace vibroimpact {

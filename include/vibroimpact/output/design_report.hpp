@@ -21,6 +21,7 @@
 #include "vibroimpact/design/design_check.hpp"
 #include "vibroimpact/design/design_recommendation.hpp"
 #include "vibroimpact/plot/figure.hpp"
+#include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/render.hpp"
 
 namespace vibroimpact {
@@ -41,19 +42,11 @@ std::string design_text_summary(const Case& current, const DesignCheck& check,
 /// A design-variable value in engineering units: "40 mm", "31680 kN/m", "16 Hz".
 std::string format_design_value(const std::string& key, double si_value);
 
-struct DesignOutputOptions {
-  bool plots = true;                 // draw the figures and report.html
-  plot::PlotOptions plot_options{};
-};
-
-struct DesignOutput {
-  std::vector<std::filesystem::path> files;  // everything written
-  std::vector<std::string> warnings;         // e.g. gnuplot missing: figures not drawn
-};
+using DesignOutputOptions = FigureOutputOptions;
 
 /// Writes the files listed above into `dir` (created if missing). Throws OutputError when a
 /// data file cannot be written; figure trouble ends up in the warnings.
-DesignOutput write_design_result(const std::filesystem::path& dir, const Case& current, const DesignCheck& check,
+WrittenOutput write_design_result(const std::filesystem::path& dir, const Case& current, const DesignCheck& check,
                                  const DesignRecommendation* recommendation, const DesignOutputOptions& options = {});
 
 }  // namespace vibroimpact

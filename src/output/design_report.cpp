@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/design/design_report.hpp"
+#include "vibroimpact/output/design_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/io/case_keys.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/output/html_report.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -625,9 +625,9 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
   return s;
 }
 
-DesignOutput write_design_result(const std::filesystem::path& dir, const Case& current, const DesignCheck& check,
+WrittenOutput write_design_result(const std::filesystem::path& dir, const Case& current, const DesignCheck& check,
                                  const DesignRecommendation* rec, const DesignOutputOptions& options) {
-  DesignOutput out;
+  WrittenOutput out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw OutputError(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
@@ -641,11 +641,7 @@ DesignOutput write_design_result(const std::filesystem::path& dir, const Case& c
     out.files.push_back(dir / "recommended_case.toml");
   }
   if (!options.plots) return out;
-  const auto figures = design_figures(current, check, rec);
-  const plot::PlotResult plots = plot::write_figures(figures, dir, options.plot_options);
-  out.files.insert(out.files.end(), plots.files.begin(), plots.files.end());
-  out.warnings.insert(out.warnings.end(), plots.warnings.begin(), plots.warnings.end());
-  plot::ReportContent report;
+  ReportContent report;
   report.title = "Design check — " + current.name;
   report.case_toml_text = case_to_toml(current);
   report.summary.emplace_back("verdict", check.verdict.summary);
@@ -658,15 +654,7 @@ DesignOutput write_design_result(const std::filesystem::path& dir, const Case& c
     report.summary.emplace_back(to_string(f.kind), f.where + ": " + f.what);
   }
   report.summary.emplace_back("summary", design_text_summary(current, check, rec));
-  report.figures = plot::report_figures(plots);
-  for (const auto& w : plots.warnings) report.warnings.push_back(w);
-  try {
-    const plot::WrittenReport written = plot::write_html_report(dir, report);
-    out.files.push_back(written.file);
-    out.warnings.insert(out.warnings.end(), written.warnings.begin(), written.warnings.end());
-  } catch (const std::exception& e) {
-    out.warnings.push_back(fmt::format("report.html not written: {}", e.what()));
-  }
+  write_figures_and_report(dir, design_figures(current, check, rec), options.plot, std::move(report), out);
   return out;
 }
 

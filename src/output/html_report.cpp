@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/output/html_report.hpp"
 
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
 
-namespace vibroimpact::plot {
+#include <fmt/format.h>
+
+namespace vibroimpact {
 namespace {
 
 std::string html_escape(std::string_view text) {
@@ -86,9 +88,9 @@ details summary { cursor: pointer; }
 
 }  // namespace
 
-std::vector<ReportFigure> report_figures(const PlotResult& plots) {
+std::vector<ReportFigure> report_figures(const plot::PlotResult& plots) {
   std::vector<ReportFigure> out;
-  for (const WrittenFigure& f : plots.figures)
+  for (const plot::WrittenFigure& f : plots.figures)
     if (!f.png.empty()) out.push_back({f.png.filename().string(), f.caption.empty() ? f.title : f.caption});
   return out;
 }
@@ -168,4 +170,21 @@ WrittenReport write_html_report(const std::filesystem::path& dir, const ReportCo
   return report;
 }
 
-}  // namespace vibroimpact::plot
+void write_figures_and_report(const std::filesystem::path& dir, const std::vector<plot::Figure>& figures,
+                              const plot::PlotOptions& options, ReportContent report, WrittenOutput& out) {
+  plot::PlotResult plots;
+  if (!figures.empty()) plots = plot::write_figures(figures, dir, options);
+  out.files.insert(out.files.end(), plots.files.begin(), plots.files.end());
+  out.warnings.insert(out.warnings.end(), plots.warnings.begin(), plots.warnings.end());
+  report.figures = report_figures(plots);
+  report.warnings.insert(report.warnings.end(), plots.warnings.begin(), plots.warnings.end());
+  try {
+    const WrittenReport written = write_html_report(dir, report);
+    out.files.push_back(written.file);
+    out.warnings.insert(out.warnings.end(), written.warnings.begin(), written.warnings.end());
+  } catch (const std::exception& e) {
+    out.warnings.push_back(fmt::format("report.html not written: {}", e.what()));
+  }
+}
+
+}  // namespace vibroimpact

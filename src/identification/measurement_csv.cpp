@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/measurement_csv.hpp"
+#include "vibroimpact/identification/measurement_csv.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact {
 namespace {

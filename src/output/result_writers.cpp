@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/result_writers.hpp"
+#include "vibroimpact/output/result_writers.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Writing a SimulationResult to a run folder. Every file is written atomically
-// (io/atomic_file.hpp) with full double precision (shortest round-trip representation).
+// (formats/atomic_file.hpp) with full double precision (shortest round-trip representation).
 //
 //   timeseries.csv  t_s,w1_m,w2_m,v1_mps,v2_mps,m2_kg,contact_force_n,support_force_n,
 //                   dissipated_energy_j  (one row per output sample; skipped when the case has
@@ -29,7 +29,7 @@ std::string simulation_summary_json(const Case& c, const SimulationResult& resul
 void write_summary_json(const std::filesystem::path& file, const Case& c, const SimulationResult& result);
 
 /// Writes all the files above into `dir` (created if missing); returns the paths written.
-/// Throws OutputError (io/atomic_file.hpp) when a file cannot be written.
+/// Throws OutputError (formats/atomic_file.hpp) when a file cannot be written.
 std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const Case& c,
                                                            const SimulationResult& result);
 

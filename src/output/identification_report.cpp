@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/identification/identification_report.hpp"
+#include "vibroimpact/output/identification_report.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/io/case_file.hpp"
-#include "vibroimpact/plot/html_report.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/output/html_report.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -208,10 +208,10 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
   return figures;
 }
 
-IdentificationOutput write_identification_result(const std::filesystem::path& dir, const IdentificationProblem& problem,
+WrittenOutput write_identification_result(const std::filesystem::path& dir, const IdentificationProblem& problem,
                                                  const IdentificationResult& r,
                                                  const IdentificationOutputOptions& options) {
-  IdentificationOutput out;
+  WrittenOutput out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw OutputError(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
@@ -253,12 +253,7 @@ IdentificationOutput write_identification_result(const std::filesystem::path& di
 
   if (!options.plots || !r.fitted.has(r.channels.empty() ? MeasuredChannel::W1 : r.channels.front().channel))
     return out;
-  const auto figures = identification_figures(r);
-  const plot::PlotResult plots = plot::write_figures(figures, dir, options.plot_options);
-  out.files.insert(out.files.end(), plots.files.begin(), plots.files.end());
-  out.warnings.insert(out.warnings.end(), plots.warnings.begin(), plots.warnings.end());
-
-  plot::ReportContent report;
+  ReportContent report;
   report.title = fmt::format("Identification — {}", problem.base_case.name);
   report.case_toml_text = toml;
   report.summary.emplace_back("status", fmt::format("{}: {}", to_string(r.status), r.message));
@@ -276,16 +271,8 @@ IdentificationOutput write_identification_result(const std::filesystem::path& di
   report.summary.emplace_back("impacts in the window", fmt::format("{}", r.impacts_in_window));
   report.summary.emplace_back("simulations", fmt::format("{} ({} iterations, {} starts, {:.3g} s)", r.simulations,
                                                          r.iterations, r.starts.size(), r.wall_time_s));
-  report.figures = plot::report_figures(plots);
   for (const auto& w : r.warnings) report.warnings.push_back(w.message);
-  for (const auto& w : plots.warnings) report.warnings.push_back(w);
-  try {
-    const plot::WrittenReport written = plot::write_html_report(dir, report);
-    out.files.push_back(written.file);
-    out.warnings.insert(out.warnings.end(), written.warnings.begin(), written.warnings.end());
-  } catch (const std::exception& e) {
-    out.warnings.push_back(fmt::format("report.html not written: {}", e.what()));
-  }
+  write_figures_and_report(dir, identification_figures(r), options.plot, std::move(report), out);
   return out;
 }
 

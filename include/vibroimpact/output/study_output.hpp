@@ -27,25 +27,17 @@
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/model/case.hpp"
-#include "vibroimpact/plot/render.hpp"
+#include "vibroimpact/output/html_report.hpp"
 
 namespace vibroimpact {
 
-struct StudyOutputOptions {
-  bool plots = true;                 // figures and report.html
-  plot::PlotOptions plot;
-};
-
-struct WrittenStudy {
-  std::vector<std::filesystem::path> files;
-  std::vector<std::string> warnings;  // e.g. gnuplot missing
-};
+using StudyOutputOptions = FigureOutputOptions;
 
 /// regime.json text.
 std::string regime_json(const Case& c, const AttractorSearch& search, const AttractorSearchOptions& options);
 
 /// Writes the regime folder. Throws OutputError when a file cannot be written.
-WrittenStudy write_regime_outputs(const std::filesystem::path& dir, const Case& c, const AttractorSearch& search,
+WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const Case& c, const AttractorSearch& search,
                                   const AttractorSearchOptions& options, const StudyOutputOptions& out = {});
 
 /// sweep.csv text, points in index order, attractors in find_attractors() order. Columns:
@@ -60,7 +52,7 @@ std::string bifurcation_impacts_csv(const SweepDefinition& def, const SweepResul
 std::string bifurcation_steps_csv(const SweepDefinition& def, const SweepResults& results);
 
 /// Writes the sweep folder's result files (not the store). Throws OutputError.
-WrittenStudy write_sweep_outputs(const std::filesystem::path& dir, const Case& base, const SweepDefinition& def,
+WrittenOutput write_sweep_outputs(const std::filesystem::path& dir, const Case& base, const SweepDefinition& def,
                                  const SweepResults& results, const StudyOutputOptions& out = {});
 
 }  // namespace vibroimpact

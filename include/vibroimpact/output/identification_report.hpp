@@ -15,6 +15,7 @@
 
 #include "vibroimpact/identification/identify.hpp"
 #include "vibroimpact/plot/figure.hpp"
+#include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/render.hpp"
 
 namespace vibroimpact {
@@ -28,19 +29,11 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
 /// the +-1 noise-std band (bottom).
 std::vector<plot::Figure> identification_figures(const IdentificationResult& result);
 
-struct IdentificationOutputOptions {
-  bool plots = true;               // draw the figures and report.html
-  plot::PlotOptions plot_options{};
-};
-
-struct IdentificationOutput {
-  std::vector<std::filesystem::path> files;  // everything written
-  std::vector<std::string> warnings;         // e.g. gnuplot missing: figures not drawn
-};
+using IdentificationOutputOptions = FigureOutputOptions;
 
 /// Writes the files listed above into `dir` (created if missing). Throws OutputError when a
 /// data file cannot be written; figure trouble (no gnuplot) ends up in the warnings.
-IdentificationOutput write_identification_result(const std::filesystem::path& dir,
+WrittenOutput write_identification_result(const std::filesystem::path& dir,
                                                  const IdentificationProblem& problem,
                                                  const IdentificationResult& result,
                                                  const IdentificationOutputOptions& options = {});

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/sweep_store.hpp"
+#include "vibroimpact/output/sweep_store.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -20,8 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/atomic_file.hpp"
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/key_suggestion.hpp"
+#include "vibroimpact/formats/key_suggestion.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Case files (TOML, docs/case-file-schema.md): reading, `--set` overrides, and writing a
-// complete case back. Numeric keys go through the registry in io/case_keys.hpp; values may be
+// complete case back. Numeric keys go through the registry in formats/case_keys.hpp; values may be
 // plain SI numbers or quantity strings with units ("5280 kN/m"), checked by dimension.
 #include <filesystem>
 #include <span>

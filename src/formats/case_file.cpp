@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/case_file.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +13,11 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "vibroimpact/io/case_enum_names.hpp"
-#include "vibroimpact/io/case_keys.hpp"
-#include "vibroimpact/io/key_suggestion.hpp"
-#include "vibroimpact/io/mass_table_csv.hpp"
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/case_enum_names.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/formats/key_suggestion.hpp"
+#include "vibroimpact/formats/mass_table_csv.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/mass_table_csv.hpp"
+#include "vibroimpact/formats/mass_table_csv.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -12,7 +12,7 @@
 // Default column names (matched case-insensitively): time "t", "time" or "t_s"; channels
 // "w1" or "w1_m", "w2" or "w2_m", "v1" or "v1_mps", "v2" or "v2_mps", "m2" or "m2_kg" (so a
 // timeseries.csv written by `vibroimpact simulate` reads as is). Units, in the unit syntax
-// of the case file (io/units.hpp): from the header, else from the options, else SI.
+// of the case file (formats/units.hpp): from the header, else from the options, else SI.
 //
 // Every error is an InputError whose message starts "FILE:LINE: column N 'NAME': ..." (or
 // "FILE:LINE: ..." when no column is concerned): a missing required column, no channel at

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/units.hpp"
+#include "vibroimpact/formats/units.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/atomic_file.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
 
 #include <fstream>
 #include <random>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/case_enum_names.hpp"
+#include "vibroimpact/formats/case_enum_names.hpp"
 
 #include <array>
 #include <utility>

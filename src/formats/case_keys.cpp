@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "vibroimpact/io/case_keys.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
 
 #include <cmath>
 #include <functional>
@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/io/case_enum_names.hpp"
-#include "vibroimpact/io/key_suggestion.hpp"
+#include "vibroimpact/formats/case_enum_names.hpp"
+#include "vibroimpact/formats/key_suggestion.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "regime_setup.hpp"
+
+#include <algorithm>
+#include <numbers>
+#include <sstream>
+#include <variant>
+
+namespace vibroimpact {
+
+PointScale RegimeSetup::tail_scale(const std::vector<StroboscopicPoint>& points) const {
+  const std::size_t n = std::min(points.size(), scale_window);
+  return scale_of({points.end() - static_cast<long>(n), points.end()}, omega_rad_s);
+}
+
+RegimeSetup prepare_regime(const Case& case_in, const MachineState& start, const RegimeOptions& o) {
+  RegimeSetup setup(case_in, start, o);
+  Case& c = setup.c;
+  c.output.write_timeseries = false;
+  if (!std::holds_alternative<ConstantMass>(c.load_mass)) {
+    if (o.mass_handling == MassHandling::FrozenMass) {
+      const double m = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));
+      c.load_mass = ConstantMass{m};
+      setup.start.x[kMass] = m;
+      setup.start.mass_at_floor = false;
+      std::ostringstream s;
+      s << "load mass frozen at " << m << " kg; ";
+      setup.mass_note = s.str();
+    } else {
+      setup.test = PeriodTest::DriftCompensated;
+      setup.mass_note = "variable mass, slow drift compensated; ";
+    }
+  }
+  setup.period_s = c.excitation.period_s();
+  setup.omega_rad_s = 2.0 * std::numbers::pi * c.excitation.frequency_hz;
+  setup.max_k = std::max(1, o.max_multiplicity);
+  // Samples that must repeat: the option, or two cycles of the lag tested (at least six),
+  // so a harmonic regime is recognised without waiting for a window sized for k = max_k.
+  setup.window = static_cast<std::size_t>(std::max(o.settle_window, 0));
+  setup.scale_window = setup.window > 0 ? setup.window : default_settle_window(setup.max_k);
+  return setup;
+}
+
+}  // namespace vibroimpact

@@ -7,6 +7,7 @@
 
 #include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/analysis/regime.hpp"
+#include "vibroimpact/analysis/sigma_reference.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
@@ -163,31 +164,19 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
     return x.report.max_impact_force_n < y.report.max_impact_force_n;
   });
 
-  // sigma = Fmax(k) / Fmax(1): the reference is the coexisting harmonic impacting regime with
-  // the largest basin; failing that the caller's reference; failing that, none (NaN).
-  const Attractor* harmonic = nullptr;
-  for (const auto& a : search.attractors)
-    if (a.report.regime == RegimeClass::Periodic && a.report.multiplicity == 1 && a.report.impacts_in_window > 0 &&
-        (!harmonic || a.starts_reached > harmonic->starts_reached))
-      harmonic = &a;
-  double reference = std::numeric_limits<double>::quiet_NaN();
-  std::string reference_note;
-  if (harmonic) {
-    reference = harmonic->report.max_impact_force_n;
-    search.harmonic_force_n = reference;
-    reference_note = "coexisting harmonic regime (k = 1)";
+  // sigma (sigma_reference.hpp): the coexisting harmonic regime, else the caller's force, else none.
+  SigmaReference reference;
+  if (const Attractor* harmonic = coexisting_harmonic(search.attractors)) {
+    reference = {harmonic->report.max_impact_force_n, "coexisting harmonic regime (k = 1)"};
+    search.harmonic_force_n = reference.force_n;
   } else if (options.reference_force_n) {
-    reference = *options.reference_force_n;
-    reference_note = "given reference force (no stable harmonic regime coexists)";
+    reference = {*options.reference_force_n, "given reference force (no stable harmonic regime coexists)"};
     search.note = "no stable harmonic regime coexists; sigma uses the given reference force";
   } else {
-    reference_note = "none: no stable harmonic regime coexists";
+    reference.source = "none: no stable harmonic regime coexists";
     search.note = "no stable harmonic regime coexists: sigma is undefined (NaN) here";
   }
-  for (auto& a : search.attractors) {
-    a.sigma = reference > 0.0 ? a.report.max_impact_force_n / reference : std::numeric_limits<double>::quiet_NaN();
-    a.sigma_reference = reference_note;
-  }
+  apply_sigma_reference(search.attractors, reference);
   return search;
 }
 

@@ -8,16 +8,13 @@
 #include <fmt/format.h>
 
 #include "vibroimpact/util/parallel_for.hpp"
+#include "vibroimpact/analysis/sigma_reference.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-bool is_harmonic_impacting(const RegimeReport& r) {
-  return r.regime == RegimeClass::Periodic && r.multiplicity == 1 && r.impacts_in_window > 0;
-}
 
 std::string regime_name(const RegimeReport& r) {
   if (r.regime == RegimeClass::Periodic) return r.multiplicity == 1 ? "harmonic (k = 1)" : fmt::format("k = {}", r.multiplicity);
@@ -38,6 +35,21 @@ std::optional<double> single_spring_reference(const Case& point_case, const Attr
   return r.max_impact_force_n;
 }
 
+/// The sigma reference of one envelope point; re-bases the attractors' sigma on the
+/// single-spring machine when that is the reference (one more regime run, counted in `runs`).
+SigmaReference point_sigma_reference(const Case& c, const AttractorSearchOptions& so,
+                                     const EnvelopeCheckOptions& options, AttractorSearch& search, int& runs) {
+  if (search.harmonic_force_n) return {*search.harmonic_force_n, "coexisting harmonic regime"};
+  if (!options.single_spring_sigma_reference || c.support.extra_count == 0)
+    return {kNaN, "none (no harmonic regime coexists)"};
+  ++runs;
+  const auto ref = single_spring_reference(c, so);
+  if (!ref) return {kNaN, "none (no harmonic regime coexists, nor for the single-spring machine)"};
+  SigmaReference single{*ref, "harmonic regime of the single-spring machine (C1 only) at this point"};
+  apply_sigma_reference(search.attractors, single);
+  return single;
+}
+
 EnvelopePointCheck check_point(const Case& design, const EnvelopePoint& p, const DesignLimits& limits,
                                const EnvelopeCheckOptions& options, int& runs) {
   EnvelopePointCheck out;
@@ -48,26 +60,9 @@ EnvelopePointCheck check_point(const Case& design, const EnvelopePoint& p, const
   out.search = find_attractors(c, so);
   runs = out.search.starts;
   // sigma reference (see the header): coexisting harmonic, else the single-spring machine.
-  if (out.search.harmonic_force_n) {
-    out.sigma_reference_n = *out.search.harmonic_force_n;
-    out.sigma_reference = "coexisting harmonic regime";
-  } else if (options.single_spring_sigma_reference && c.support.extra_count > 0) {
-    ++runs;
-    if (const auto ref = single_spring_reference(c, so)) {
-      out.sigma_reference_n = *ref;
-      out.sigma_reference = "harmonic regime of the single-spring machine (C1 only) at this point";
-      for (auto& a : out.search.attractors) {
-        a.sigma = a.report.max_impact_force_n / *ref;
-        a.sigma_reference = out.sigma_reference;
-      }
-    } else {
-      out.sigma_reference_n = kNaN;
-      out.sigma_reference = "none (no harmonic regime coexists, nor for the single-spring machine)";
-    }
-  } else {
-    out.sigma_reference_n = kNaN;
-    out.sigma_reference = "none (no harmonic regime coexists)";
-  }
+  const SigmaReference reference = point_sigma_reference(c, so, options, out.search, runs);
+  out.sigma_reference_n = reference.force_n;
+  out.sigma_reference = reference.source;
   bool sigma_undefined = false;
   for (const auto& a : out.search.attractors) {
     const RegimeReport& r = a.report;

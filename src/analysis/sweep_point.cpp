@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// One point of a study: the attractor search at the point, reduced to what the study keeps.
+#include <limits>
+
+#include "vibroimpact/analysis/sweep.hpp"
+
+namespace vibroimpact {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// What a study keeps of an attractor.
+SweepAttractor reduce(const Attractor& a) {
+  SweepAttractor r;
+  const RegimeReport& rep = a.report;
+  r.regime = rep.regime;
+  r.multiplicity = rep.multiplicity;
+  r.basin_share = a.basin_share;
+  r.starts_reached = a.starts_reached;
+  r.impacts_per_cycle = rep.impacts_per_cycle;
+  r.max_impact_force_n = rep.max_impact_force_n;
+  r.max_support_force_n = rep.max_support_force_n;
+  r.frame_amplitude_m = rep.frame_amplitude_m;
+  r.load_amplitude_m = rep.load_amplitude_m;
+  r.mean_impact_velocity_mps = rep.mean_impact_velocity_mps;
+  r.sigma = a.sigma;
+  r.sigma_reference = a.sigma_reference;
+  r.method = rep.method;
+  r.transient_periods = rep.transient_periods;
+  r.settled = rep.settled;
+  for (const auto& p : rep.stroboscope) r.stroboscope_w1_m.push_back(p.w1);
+  return r;
+}
+
+}  // namespace
+
+SweepPointResult compute_sweep_point(const Case& base, const SweepDefinition& def, std::size_t p) {
+  const Case c = point_case(base, def, p);
+  AttractorSearchOptions o = def.search;
+  o.threads = 1;  // points run in parallel; the starts of one point one after another
+  o.sequential_starts = true;
+  o.regime.record_portrait = false;
+  const AttractorSearch search = find_attractors(c, o);
+  SweepPointResult r;
+  r.index = p;
+  r.values = def.point_values(p);
+  for (const auto& a : search.attractors) r.attractors.push_back(reduce(a));
+  r.harmonic_force_n = search.harmonic_force_n;
+  r.note = search.note;
+  return r;
+}
+
+std::size_t dominant_attractor(const SweepPointResult& p) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < p.attractors.size(); ++i)
+    if (p.attractors[i].starts_reached > p.attractors[best].starts_reached) best = i;
+  return best;
+}
+
+double multiplicity_code(const SweepAttractor& a) {
+  switch (a.regime) {
+    case RegimeClass::Periodic: return static_cast<double>(a.multiplicity);
+    case RegimeClass::QuasiPeriodic:
+    case RegimeClass::Chaotic: return 0.0;
+    case RegimeClass::NoImpacts: return -1.0;
+    case RegimeClass::Diverged: return -2.0;
+    case RegimeClass::Failed: return kNaN;
+  }
+  return kNaN;
+}
+
+}  // namespace vibroimpact

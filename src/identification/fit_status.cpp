@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#include "fit_status.hpp"
+
+#include <fmt/format.h>
+
+namespace vibroimpact {
+
+FitStatus fit_status(const IdentificationResult& result, bool have_point, bool have_jacobian) {
+  FitStatus out;
+  if (result.best_start < 0 || !have_point) {
+    out.status = IdentificationStatus::Failed;
+    out.message = result.best_start < 0
+        ? fmt::format("no start produced a usable fit (first start: {})", result.starts.front().message)
+        : "the simulation at the best parameters failed";
+    return out;
+  }
+  const StartOutcome& best = result.starts[static_cast<std::size_t>(result.best_start)];
+  if (best.converged) {
+    out.status = IdentificationStatus::Converged;
+    out.message = fmt::format("converged (start {} of {}): {}", result.best_start + 1, result.starts.size(), best.message);
+  } else {
+    out.status = IdentificationStatus::NoConvergence;
+    out.message = fmt::format("best start ({} of {}) did not converge: {}", result.best_start + 1, result.starts.size(),
+                              best.message);
+  }
+  if (!have_jacobian) out.message += "; the Jacobian at the optimum could not be formed (no covariance)";
+  return out;
+}
+
+}  // namespace vibroimpact

@@ -116,35 +116,42 @@ bool same_attractor(const RegimeReport& a, const RegimeReport& b, double toleran
   return false;
 }
 
-AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
-  const std::vector<MachineState> starts = initial_states(c, options.starts);
+namespace {
+
+/// The report of every start. Which attractors a start knows (for capture) is fixed by the
+/// options, never by the thread count: sequentially, all found before it; otherwise the
+/// first start's.
+std::vector<RegimeReport> analyse_starts(const Case& c, const std::vector<MachineState>& starts,
+                                         const AttractorSearchOptions& options) {
   std::vector<RegimeReport> reports(starts.size());
-  // Which attractors a start knows (for capture) is fixed by the options, never by the
-  // thread count: sequentially, all found before it; otherwise the first start's.
   if (options.sequential_starts) {
     std::vector<RegimeReport> known;
     for (std::size_t i = 0; i < starts.size(); ++i) {
       reports[i] = analyse_regime(c, starts[i], options.regime, known);
       if (reports[i].captured_by < 0) known.push_back(reports[i]);
     }
-  } else {
-    if (!starts.empty()) reports[0] = analyse_regime(c, starts[0], options.regime);
-    const std::vector<RegimeReport> known(reports.begin(), reports.begin() + (starts.empty() ? 0 : 1));
-    parallel_for(starts.size() > 1 ? starts.size() - 1 : 0, options.threads,
-                 [&](std::size_t i) { reports[i + 1] = analyse_regime(c, starts[i + 1], options.regime, known); });
+    return reports;
   }
+  if (!starts.empty()) reports[0] = analyse_regime(c, starts[0], options.regime);
+  const std::vector<RegimeReport> known(reports.begin(), reports.begin() + (starts.empty() ? 0 : 1));
+  parallel_for(starts.size() > 1 ? starts.size() - 1 : 0, options.threads,
+               [&](std::size_t i) { reports[i + 1] = analyse_regime(c, starts[i + 1], options.regime, known); });
+  return reports;
+}
 
-  AttractorSearch search;
-  search.starts = static_cast<int>(starts.size());
+/// Equal reports merged into attractors (same_attractor), in order of first appearance, with
+/// their starts counted.
+std::vector<Attractor> merge_attractors(std::vector<RegimeReport> reports, double identity_tolerance) {
+  std::vector<Attractor> attractors;
   for (std::size_t i = 0; i < reports.size(); ++i) {
-    auto it = std::find_if(search.attractors.begin(), search.attractors.end(), [&](const Attractor& a) {
-      return same_attractor(a.report, reports[i], options.identity_tolerance);
+    auto it = std::find_if(attractors.begin(), attractors.end(), [&](const Attractor& a) {
+      return same_attractor(a.report, reports[i], identity_tolerance);
     });
-    if (it == search.attractors.end()) {
+    if (it == attractors.end()) {
       Attractor a;
       a.report = std::move(reports[i]);
-      search.attractors.push_back(std::move(a));
-      it = search.attractors.end() - 1;
+      attractors.push_back(std::move(a));
+      it = attractors.end() - 1;
     } else if (it->report.regime == RegimeClass::Chaotic || it->report.regime == RegimeClass::QuasiPeriodic) {
       // Each start's window is another sample of the irregular set: its loads are the largest seen.
       RegimeReport& r = it->report;
@@ -156,6 +163,32 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
     ++it->starts_reached;
     it->start_indices.push_back(static_cast<int>(i));
   }
+  return attractors;
+}
+
+/// sigma (sigma_reference.hpp): the coexisting harmonic regime, else the caller's force, else none.
+void set_sigma(AttractorSearch& search, const std::optional<double>& reference_force_n) {
+  SigmaReference reference;
+  if (const Attractor* harmonic = coexisting_harmonic(search.attractors)) {
+    reference = {harmonic->report.max_impact_force_n, "coexisting harmonic regime (k = 1)"};
+    search.harmonic_force_n = reference.force_n;
+  } else if (reference_force_n) {
+    reference = {*reference_force_n, "given reference force (no stable harmonic regime coexists)"};
+    search.note = "no stable harmonic regime coexists; sigma uses the given reference force";
+  } else {
+    reference.source = "none: no stable harmonic regime coexists";
+    search.note = "no stable harmonic regime coexists: sigma is undefined (NaN) here";
+  }
+  apply_sigma_reference(search.attractors, reference);
+}
+
+}  // namespace
+
+AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
+  const std::vector<MachineState> starts = initial_states(c, options.starts);
+  AttractorSearch search;
+  search.starts = static_cast<int>(starts.size());
+  search.attractors = merge_attractors(analyse_starts(c, starts, options), options.identity_tolerance);
   for (auto& a : search.attractors) a.basin_share = static_cast<double>(a.starts_reached) / search.starts;
   std::stable_sort(search.attractors.begin(), search.attractors.end(), [](const Attractor& x, const Attractor& y) {
     if (class_rank(x.report.regime) != class_rank(y.report.regime))
@@ -163,20 +196,7 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
     if (x.report.multiplicity != y.report.multiplicity) return x.report.multiplicity < y.report.multiplicity;
     return x.report.max_impact_force_n < y.report.max_impact_force_n;
   });
-
-  // sigma (sigma_reference.hpp): the coexisting harmonic regime, else the caller's force, else none.
-  SigmaReference reference;
-  if (const Attractor* harmonic = coexisting_harmonic(search.attractors)) {
-    reference = {harmonic->report.max_impact_force_n, "coexisting harmonic regime (k = 1)"};
-    search.harmonic_force_n = reference.force_n;
-  } else if (options.reference_force_n) {
-    reference = {*options.reference_force_n, "given reference force (no stable harmonic regime coexists)"};
-    search.note = "no stable harmonic regime coexists; sigma uses the given reference force";
-  } else {
-    reference.source = "none: no stable harmonic regime coexists";
-    search.note = "no stable harmonic regime coexists: sigma is undefined (NaN) here";
-  }
-  apply_sigma_reference(search.attractors, reference);
+  set_sigma(search, options.reference_force_n);
   return search;
 }
 

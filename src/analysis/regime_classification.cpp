@@ -83,7 +83,8 @@ RegimeClassification periodic_classification(const RegimeSetup& setup, const std
   out.method = std::string(to_string(setup.test)) + (loose ? " at the loose tolerance (slow convergence)" : "");
   std::ostringstream s;
   s << setup.mass_note << (loose ? "not settled within " : "settled after ") << points.size() << " periods; residual "
-    << out.period_residual << (loose ? " <= loose tolerance " : " <= tolerance ") << (loose ? o.loose_tolerance : o.tolerance);
+    << out.period_residual << (loose ? " <= loose tolerance " : " <= tolerance ")
+    << (loose ? o.loose_tolerance : o.tolerance);
   out.detail = s.str();
   return out;
 }
@@ -97,11 +98,8 @@ struct ExtraPeriods {
 ExtraPeriods run_extra_periods(const RegimeSetup& setup, const MachineState& state) {
   const RegimeOptions& o = setup.options;
   ExtraPeriods out;
-  SimulateOptions more;
-  more.record_timeseries = false;
-  more.record_impacts = false;
-  more.stroboscope_period_s = setup.period_s;
-  more.stroboscope_offset_s = next_stroboscopic_instant(setup.c, state.t_s, o.stroboscope_phase_rad);
+  const double first_sample_s = next_stroboscopic_instant(setup.c, state.t_s, o.stroboscope_phase_rad);
+  SimulateOptions more = setup.stroboscope_only(first_sample_s);
   more.on_stroboscope = [&](const MachineState& s) { out.points.push_back(stroboscopic_point(s)); return true; };
   out.run = simulate_from(setup.c, state, state.t_s + o.chaos_test_periods * setup.period_s, more);
   return out;

@@ -13,6 +13,15 @@ PointScale RegimeSetup::tail_scale(const std::vector<StroboscopicPoint>& points)
   return scale_of({points.end() - static_cast<long>(n), points.end()}, omega_rad_s);
 }
 
+SimulateOptions RegimeSetup::stroboscope_only(double first_sample_s) const {
+  SimulateOptions so;
+  so.record_timeseries = false;
+  so.record_impacts = false;
+  so.stroboscope_period_s = period_s;
+  so.stroboscope_offset_s = first_sample_s;
+  return so;
+}
+
 RegimeSetup prepare_regime(const Case& case_in, const MachineState& start, const RegimeOptions& o) {
   RegimeSetup setup(case_in, start, o);
   Case& c = setup.c;

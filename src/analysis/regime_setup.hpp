@@ -10,6 +10,7 @@
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
+#include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
 
@@ -31,6 +32,10 @@ struct RegimeSetup {
 
   /// Scale of the last scale_window samples (the settled part), for the period tests.
   PointScale tail_scale(const std::vector<StroboscopicPoint>& points) const;
+
+  /// Run options that record nothing but the stroboscope, once per period from
+  /// `first_sample_s` (on_stroboscope still to be set).
+  SimulateOptions stroboscope_only(double first_sample_s) const;
 };
 
 /// The setup of one analysis: the case without output, a variable load mass frozen at

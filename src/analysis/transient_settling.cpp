@@ -84,11 +84,7 @@ SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<Re
   const double t_end = t_sample0 + o.max_transient_periods * setup.period_s + 1e-9 * setup.period_s;
   TransientSampler sampler(setup, known);
   TransientDecision decision = KeepSampling{};
-  SimulateOptions so;
-  so.record_timeseries = false;
-  so.record_impacts = false;
-  so.stroboscope_period_s = setup.period_s;
-  so.stroboscope_offset_s = t_sample0;
+  SimulateOptions so = setup.stroboscope_only(t_sample0);
   // The stroboscope stops the run on any decision but "keep sampling"; the loop acts on it.
   so.on_stroboscope = [&](const MachineState& s) {
     decision = sampler.judge(s);

@@ -27,7 +27,8 @@ ChannelResidual channel_residual(const UsedChannel& ch, std::size_t k, std::size
     if (have_point) sr += (residuals[k * samples + i] * ch.sigma) * (residuals[k * samples + i] * ch.sigma);
   }
   cr.rms_measured = std::sqrt(ss / static_cast<double>(samples));
-  cr.rms_residual = have_point ? std::sqrt(sr / static_cast<double>(samples)) : std::numeric_limits<double>::quiet_NaN();
+  cr.rms_residual =
+      have_point ? std::sqrt(sr / static_cast<double>(samples)) : std::numeric_limits<double>::quiet_NaN();
   return cr;
 }
 
@@ -42,9 +43,11 @@ FitOptimum evaluate_optimum(const ResidualModel& model, const DifferenceScheme& 
   const std::vector<UsedChannel>& channels = model.channels();
   const std::size_t N = model.times().size();
   out.residuals.resize(m);
-  for (std::size_t k = 0; k < channels.size(); ++k)
+  for (std::size_t k = 0; k < channels.size(); ++k) {
+    const UsedChannel& ch = channels[k];
     for (std::size_t i = 0; i < N; ++i)
-      out.residuals[k * N + i] = (out.fitted.motion[channels[k].channel][i] - channels[k].measured[i]) / channels[k].sigma;
+      out.residuals[k * N + i] = (out.fitted.motion[ch.channel][i] - ch.measured[i]) / ch.sigma;
+  }
   out.jacobian.resize(m * n);
   if (!finite_difference_jacobian(model, scheme, best.data(), out.residuals.data(), out.jacobian.data()))
     out.jacobian.clear();

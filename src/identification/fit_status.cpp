@@ -17,7 +17,8 @@ FitStatus fit_status(const IdentificationResult& result, bool have_point, bool h
   const StartOutcome& best = result.starts[static_cast<std::size_t>(result.best_start)];
   if (best.converged) {
     out.status = IdentificationStatus::Converged;
-    out.message = fmt::format("converged (start {} of {}): {}", result.best_start + 1, result.starts.size(), best.message);
+    out.message =
+        fmt::format("converged (start {} of {}): {}", result.best_start + 1, result.starts.size(), best.message);
   } else {
     out.status = IdentificationStatus::NoConvergence;
     out.message = fmt::format("best start ({} of {}) did not converge: {}", result.best_start + 1, result.starts.size(),

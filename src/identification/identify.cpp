@@ -154,7 +154,8 @@ IdentificationResult identify(const IdentificationProblem& problem) {
 
   const std::vector<double> best = best_parameters(result, scaled);
   result.fitted_case = problem.base_case;
-  for (std::size_t j = 0; j < best.size(); ++j) set_case_value(result.fitted_case, scaled.keys[j], best[j] * scaled.scales[j]);
+  for (std::size_t j = 0; j < best.size(); ++j)
+    set_case_value(result.fitted_case, scaled.keys[j], best[j] * scaled.scales[j]);
   result.parameters = parameter_estimates(params, scaled, best, o);
   result.residual_count = model.residual_count();
 

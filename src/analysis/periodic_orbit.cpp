@@ -52,11 +52,12 @@ double scaled_norm(const Eigen::VectorXd& d, const std::vector<std::size_t>& coo
 }  // namespace
 
 std::optional<MachineState> flow_map(const Case& c, const MachineState& start, int periods,
-                                     std::vector<StroboscopicPoint>* samples) {
+                                     std::vector<StroboscopicPoint>* samples, const SolverOptions& solver) {
   const double period = c.excitation.period_s();
   const double t_end = start.t_s + periods * period;
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = solver;
+  so.output.timeseries = false;
   so.record_impacts = false;
   if (samples && periods > 1) {
     so.stroboscope_period_s = period;
@@ -88,7 +89,7 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
   Eigen::MatrixXd jacobian(n, n);
   for (int iteration = 0; iteration <= o.max_iterations; ++iteration) {
     std::vector<StroboscopicPoint> points;
-    const std::optional<MachineState> mapped = flow_map(c, x, k, &points);
+    const std::optional<MachineState> mapped = flow_map(c, x, k, &points, o.solver);
     orbit.periods_simulated += k;
     if (!mapped) return fail("the flow map failed (solver or divergence)");
     const MachineState& image = *mapped;
@@ -107,7 +108,7 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
       const double step = o.relative_perturbation * coordinate_scale(coords[static_cast<std::size_t>(j)], scale);
       Eigen::VectorXd xp = x0;
       xp[j] += step;
-      const std::optional<MachineState> perturbed = flow_map(c, with_coordinates(c, x, coords, xp), k);
+      const std::optional<MachineState> perturbed = flow_map(c, with_coordinates(c, x, coords, xp), k, nullptr, o.solver);
       orbit.periods_simulated += k;
       if (!perturbed) return fail("the flow map failed on a perturbed state");
       jacobian.col(j) = (coordinates_of(*perturbed, coords) - coordinates_of(image, coords)) / step;

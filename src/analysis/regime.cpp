@@ -131,7 +131,6 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   RegimeReport report;
   report.excitation_frequency_hz = case_in.excitation.frequency_hz;
   Case c = case_in;
-  c.output.write_timeseries = false;
   MachineState start = start_in;
   PeriodTest test = PeriodTest::Repeat;
   std::string mass_note;
@@ -164,7 +163,8 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   points.reserve(static_cast<std::size_t>(o.max_transient_periods) + 1);
   std::optional<int> found;
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = o.solver;
+  so.output.timeseries = false;
   so.record_impacts = false;
   so.stroboscope_period_s = period;
   so.stroboscope_offset_s = t_sample0;
@@ -330,11 +330,10 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   // 3. Steady window: record impacts, forces, amplitudes and the portrait over k periods.
   const int cycle = std::max(1, k);
   const int window_periods = ((std::max(o.analysis_periods, cycle) + cycle - 1) / cycle) * cycle;
-  Case cw = c;
-  cw.output.write_timeseries = o.record_portrait;
-  cw.output.sample_rate_hz = o.portrait_samples_per_period / period;
   SimulateOptions wo;
-  wo.record_timeseries = o.record_portrait;
+  wo.solver = o.solver;
+  wo.output.timeseries = o.record_portrait;
+  wo.output.sample_rate_hz = o.portrait_samples_per_period / period;
   wo.record_impacts = true;
   wo.steady_fraction = 1.0;
   wo.stroboscope_period_s = period;
@@ -343,12 +342,13 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   // Start the window on a stroboscopic instant so its samples and portrait align with the map.
   if (t_window0 > state.t_s) {
     SimulateOptions align;
-    align.record_timeseries = false;
+    align.solver = o.solver;
+    align.output.timeseries = false;
     align.record_impacts = false;
     const SimulationResult a = simulate_from(c, state, t_window0, align);
     state = a.final_state;
   }
-  const SimulationResult w = simulate_from(cw, state, t_window0 + window_periods * period, wo);
+  const SimulationResult w = simulate_from(c, state, t_window0 + window_periods * period, wo);
   report.window_periods = window_periods;
   report.end_state = w.final_state;
   if (w.status == RunStatus::Diverged) {

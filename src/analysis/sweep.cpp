@@ -90,8 +90,8 @@ void SweepDefinition::validate() const {
   if (starts < 1) throw InputError("--starts: must be at least 1");
 }
 
-Case point_case(const Case& base, const SweepDefinition& def, std::size_t p) {
-  Case c = base;
+CaseFile point_case(const CaseFile& base, const SweepDefinition& def, std::size_t p) {
+  CaseFile c = base;
   const auto values = def.point_values(p);
   for (std::size_t i = 0; i < def.axes.size(); ++i) set_case_value(c, def.axes[i].key, values[i]);
   try {
@@ -105,7 +105,7 @@ Case point_case(const Case& base, const SweepDefinition& def, std::size_t p) {
   return c;
 }
 
-void validate_sweep_points(const Case& base, const SweepDefinition& def) {
+void validate_sweep_points(const CaseFile& base, const SweepDefinition& def) {
   def.validate();
   for (std::size_t p = 0; p < def.point_count(); ++p) (void)point_case(base, def, p);
 }
@@ -156,13 +156,14 @@ std::string sweep_definition_text(const SweepDefinition& def) {
 // ---------------------------------------------------------------------------------------------
 // Work units
 
-SweepPointResult compute_sweep_point(const Case& base, const SweepDefinition& def, std::size_t p) {
-  const Case c = point_case(base, def, p);
+SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p) {
+  const CaseFile point = point_case(base, def, p);
   AttractorSearchOptions o = def.search;
+  o.regime.solver = point.solver;
   o.threads = 1;  // points run in parallel; the starts of one point one after another
   o.sequential_starts = true;
   o.regime.record_portrait = false;
-  const AttractorSearch search = find_attractors(c, o);
+  const AttractorSearch search = find_attractors(point.machine, o);
   SweepPointResult r;
   r.index = p;
   r.values = def.point_values(p);
@@ -183,7 +184,7 @@ std::vector<std::size_t> branch_order(const SweepAxis& axis, BranchDirection d) 
   return order;
 }
 
-BifurcationStep compute_bifurcation_step(const Case& base, const SweepDefinition& def, BranchDirection d,
+BifurcationStep compute_bifurcation_step(const CaseFile& base, const SweepDefinition& def, BranchDirection d,
                                          std::size_t step, const std::optional<MachineState>& start) {
   const SweepAxis& axis = def.axes.at(0);
   BifurcationStep r;
@@ -191,8 +192,10 @@ BifurcationStep compute_bifurcation_step(const Case& base, const SweepDefinition
   r.step = step;
   r.value_index = branch_order(axis, d).at(step);
   r.value = axis.values[r.value_index];
-  const Case c = point_case(base, def, r.value_index);
+  const CaseFile point = point_case(base, def, r.value_index);
+  const Case& c = point.machine;
   RegimeOptions o = def.search.regime;
+  o.solver = point.solver;
   o.record_portrait = false;
 
   MachineState s;
@@ -224,7 +227,8 @@ BifurcationStep compute_bifurcation_step(const Case& base, const SweepDefinition
   const double period = c.excitation.period_s();
   const MachineState from = rep.end_state;
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = o.solver;
+  so.output.timeseries = false;
   so.record_impacts = true;
   so.steady_fraction = 1.0;
   so.stroboscope_period_s = period;
@@ -268,7 +272,7 @@ bool SweepResults::complete(const SweepDefinition& def) const {
   return up.size() == n && down.size() == n;
 }
 
-SweepResults run_sweep(const Case& base, const SweepDefinition& def, SweepResults done, const SweepRunOptions& run) {
+SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepResults done, const SweepRunOptions& run) {
   def.validate();
   if (done.points.size() != def.point_count()) done.points.resize(def.point_count());
   const std::size_t branch_length = def.bifurcation.enabled ? def.axes.at(0).values.size() : 0;

@@ -7,13 +7,23 @@ namespace vibroimpact {
 
 void DesignCheckOptions::validate(const Case& c) const {
   vibroimpact::validate(c);
+  vibroimpact::validate(solver);
   envelope.validate(c);
   limits.validate();
   if (check_startup) startup.validate(c);
   if (check_loads) loads.validate();
 }
 
-DesignCheck check_design(const Case& design, const DesignCheckOptions& o) {
+DesignCheckOptions DesignCheckOptions::with_solver_everywhere() const {
+  DesignCheckOptions o = *this;
+  o.envelope_check.search.regime.solver = solver;
+  o.startup.solver = solver;
+  o.loads.solver = solver;
+  return o;
+}
+
+DesignCheck check_design(const Case& design, const DesignCheckOptions& options) {
+  const DesignCheckOptions o = options.with_solver_everywhere();
   o.validate(design);
   const auto wall0 = std::chrono::steady_clock::now();
   DesignCheck check;

@@ -54,6 +54,7 @@ void DesignVariable::validate(const Case& c) const {
       throw InvalidCase(field, e.what());
     }
   }
+  if (is_run_setting_key(key)) throw InvalidCase(field, "is a run setting, not a property of the machine");
   if (!case_key_applies(c, key))
     throw InvalidCase(field, "does not apply to this case (" + find_case_key(key)->applies_to + " needed)");
   if (!(std::isfinite(min) && std::isfinite(max) && min < max))
@@ -81,7 +82,8 @@ Case apply_design(const Case& c, std::span<const DesignVariable> variables, std:
 }
 
 DesignRecommendation recommend_design(const Case& current, const DesignSearchOptions& search,
-                                      const DesignCheckOptions& check) {
+                                      const DesignCheckOptions& check_options) {
+  const DesignCheckOptions check = check_options.with_solver_everywhere();
   search.validate(current);
   check.validate(current);
   const auto wall0 = std::chrono::steady_clock::now();

@@ -99,11 +99,11 @@ ShakeOutLoads shake_out_loads(const Case& design, const ShakeOutLoadOptions& o) 
   Case c = design;
   c.duration_s = shake_out_cycle_duration(design, o);
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
-  c.output.write_timeseries = true;
-  c.output.sample_rate_hz = o.samples_per_period * c.excitation.frequency_hz;
   validate(c);
   SimulateOptions so;
-  so.record_timeseries = true;
+  so.solver = o.solver;
+  so.output.timeseries = true;
+  so.output.sample_rate_hz = o.samples_per_period * c.excitation.frequency_hz;
   so.record_impacts = true;
   const SimulationResult run = simulate(c, so);
   ShakeOutLoads out = count_loads(run, c.duration_s, o);

@@ -35,13 +35,19 @@ Case transient_case(const Case& design, double mass, const StartupOptions& o) {
     c.excitation.kind = ExcitationKind::UnbalancedMass;
     c.excitation.unbalance_kg_m = design.excitation.force_amplitude_n / (w * w);
   }
-  const double f_max = design.excitation.frequency_hz;
-  // Output at the working rate; steps bounded by the working period (the ramp's end
-  // frequency may be far lower and would allow steps too long for the working regime).
-  c.output.write_timeseries = true;
-  c.output.sample_rate_hz = o.samples_per_period * f_max;
-  c.solver.max_step_s = c.solver.max_step_s > 0.0 ? std::min(c.solver.max_step_s, 0.2 / f_max) : 0.2 / f_max;
   return c;
+}
+
+/// Output at the working rate; steps bounded by the working period (the ramp's end
+/// frequency may be far lower and would allow steps too long for the working regime).
+SimulateOptions transient_run_options(const Case& design, const StartupOptions& o) {
+  const double f_max = design.excitation.frequency_hz;
+  SimulateOptions so;
+  so.solver = o.solver;
+  so.solver.max_step_s = o.solver.max_step_s > 0.0 ? std::min(o.solver.max_step_s, 0.2 / f_max) : 0.2 / f_max;
+  so.output.timeseries = true;
+  so.output.sample_rate_hz = o.samples_per_period * f_max;
+  return so;
 }
 
 struct Segment {
@@ -110,7 +116,7 @@ TransientPassage run_up(const Case& design, const StartupOptions& o, double f_wi
   p.to_hz = design.excitation.frequency_hz;
   p.ramp_duration_s = c.excitation.ramp_end_s();
   const double t_end = p.ramp_duration_s + o.settle_s;
-  const SimulationResult r = simulate_from(c, initial_state(c), t_end);
+  const SimulationResult r = simulate_from(c, initial_state(c), t_end, transient_run_options(design, o));
   set_status(p, r);
   if (p.status == RunStatus::Finished) p.status_message = "reached the end time";
   append(p, r, 0.0, c.excitation, true);
@@ -129,7 +135,8 @@ TransientPassage run_down(const Case& design, const StartupOptions& o, double f_
   p.to_hz = o.run_down_end_hz;
   // Settle at the working frequency, then ramp down from the reached state; the ramp's phase
   // continues the settled excitation's phase so the force has no jump.
-  const SimulationResult settled = simulate_from(steady, initial_state(steady), o.settle_s);
+  const SimulationResult settled =
+      simulate_from(steady, initial_state(steady), o.settle_s, transient_run_options(design, o));
   set_status(p, settled);
   append(p, settled, -o.settle_s, steady.excitation, false);
   p.working_frame_amplitude_m = working_amplitude(p, -1.0 / p.from_hz, 0.0);
@@ -141,7 +148,7 @@ TransientPassage run_down(const Case& design, const StartupOptions& o, double f_
   p.ramp_duration_s = c.excitation.ramp_end_s();
   MachineState start = settled.final_state;
   start.t_s = 0.0;
-  const SimulationResult r = simulate_from(c, start, p.ramp_duration_s);
+  const SimulationResult r = simulate_from(c, start, p.ramp_duration_s, transient_run_options(design, o));
   set_status(p, r);
   if (p.status == RunStatus::Finished) p.status_message = "reached the end time";
   append(p, r, 0.0, c.excitation, true);

@@ -82,15 +82,15 @@ class CaseReader {
  public:
   CaseReader(toml::table doc, std::string source) : doc_(std::move(doc)), source_(std::move(source)) {}
 
-  Case read() {
-    Case c;
-    read_support_layout(c);
+  CaseFile read() {
+    CaseFile f;
+    read_support_layout(f.machine);
     report_unknown_keys();
-    read_choices(c);
-    read_numeric_keys(c);
-    read_mass_table(c);
-    validate_at_lines(c);
-    return c;
+    read_choices(f);
+    read_numeric_keys(f);
+    read_mass_table(f.machine);
+    validate_at_lines(f);
+    return f;
   }
 
  private:
@@ -164,7 +164,8 @@ class CaseReader {
                                          did_you_mean(*name, options), names));
   }
 
-  void read_choices(Case& c) {
+  void read_choices(CaseFile& f) {
+    Case& c = f.machine;
     if (const auto name = choice("name")) c.name = *name;
     c.load_mass = choose<MassLaw>("load.law", &mass_law_from_name, mass_law_names(), c.load_mass);
     c.reactive_term = choose<ReactiveTerm>("load.reactive_term", &reactive_term_from_name, reactive_term_names(),
@@ -174,12 +175,12 @@ class CaseReader {
                                                excitation_kind_names(), c.excitation.kind);
     c.initial.kind = choose<InitialConditionKind>("initial.kind", &initial_condition_kind_from_name,
                                                   initial_condition_kind_names(), c.initial.kind);
-    c.solver.method = choose<IntegrationMethod>("solver.method", &integration_method_from_name,
-                                                integration_method_names(), c.solver.method);
+    f.solver.method = choose<IntegrationMethod>("solver.method", &integration_method_from_name,
+                                                integration_method_names(), f.solver.method);
     if (const toml::node* n = find("output.timeseries")) {
       if (!n->is_boolean())
         fail_at(*n, "output.timeseries", fmt::format("expected true or false, got {}", node_type_name(*n)));
-      c.output.write_timeseries = n->as_boolean()->get();
+      f.output.timeseries = n->as_boolean()->get();
     }
     if (const toml::node* ramp = find("excitation.ramp")) {
       if (!ramp->is_table())
@@ -230,7 +231,7 @@ class CaseReader {
     return unit == "1" ? "0.5" : "1 " + unit;
   }
 
-  void read_numeric_keys(Case& c) {
+  void read_numeric_keys(CaseFile& c) {
     for (const KeyInfo& info : numeric_case_keys()) {
       const std::string& key = info.key;
       // The shorthand and stage 2 are one field: read whichever spelling the file uses.
@@ -326,7 +327,7 @@ class CaseReader {
   }
 
   // validate(), with each InvalidCase placed at the line of its key.
-  void validate_at_lines(const Case& c) const {
+  void validate_at_lines(const CaseFile& c) const {
     try {
       validate(c);
     } catch (const InvalidCase& e) {
@@ -376,7 +377,7 @@ std::string toml_number(double v) {
 
 class TomlWriter {
  public:
-  explicit TomlWriter(const Case& c) : c_(c) {}
+  explicit TomlWriter(const CaseFile& c) : c_(c) {}
 
   void line(const std::string& text) { out_ += text + "\n"; }
   void table(const std::string& name) { out_ += "\n[" + name + "]\n"; }
@@ -407,7 +408,7 @@ class TomlWriter {
   std::string str() && { return std::move(out_); }
 
  private:
-  const Case& c_;
+  const CaseFile& c_;
   std::string out_;
 };
 
@@ -437,7 +438,7 @@ CaseFileError::CaseFileError(std::string file, long line, std::string key, std::
       key_(std::move(key)),
       why_(std::move(why)) {}
 
-Case parse_case_toml(std::string_view text, std::string source_name) {
+CaseFile parse_case_toml(std::string_view text, std::string source_name) {
   toml::table doc;
   try {
     doc = toml::parse(text, source_name);
@@ -448,7 +449,7 @@ Case parse_case_toml(std::string_view text, std::string source_name) {
   return CaseReader(std::move(doc), std::move(source_name)).read();
 }
 
-Case read_case_file(const std::filesystem::path& path) {
+CaseFile read_case_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the case file", path.string()));
   std::ostringstream buffer;
@@ -456,7 +457,7 @@ Case read_case_file(const std::filesystem::path& path) {
   return parse_case_toml(buffer.str(), path.string());
 }
 
-void apply_override(Case& c, std::string_view assignment) {
+void apply_override(CaseFile& c, std::string_view assignment) {
   const auto eq = assignment.find('=');
   const auto fail = [&assignment](const std::string& key, const std::string& why) {
     throw InputError(key.empty() ? fmt::format("--set '{}': {}", assignment, why)
@@ -484,7 +485,7 @@ void apply_override(Case& c, std::string_view assignment) {
   }
 }
 
-void apply_overrides(Case& c, std::span<const std::string> assignments) {
+void apply_overrides(CaseFile& c, std::span<const std::string> assignments) {
   for (const auto& a : assignments) apply_override(c, a);
   try {
     validate(c);
@@ -498,8 +499,15 @@ void apply_overrides(Case& c, std::span<const std::string> assignments) {
   }
 }
 
-std::string case_to_toml(const Case& c) {
-  TomlWriter w(c);
+void validate(const CaseFile& file) {
+  validate(file.machine);
+  validate(file.solver);
+  validate(file.output);
+}
+
+std::string case_to_toml(const CaseFile& file) {
+  const Case& c = file.machine;
+  TomlWriter w(file);
   w.line("# vibroimpact case: every value in SI units (see docs/case-file-schema.md)");
   w.line("name = " + toml_string(c.name));
   w.numbers_in("");
@@ -536,12 +544,12 @@ std::string case_to_toml(const Case& c) {
   w.numbers_in("initial");
 
   w.table("solver");
-  w.choice("method", integration_method_name(c.solver.method), integration_method_names());
+  w.choice("method", integration_method_name(file.solver.method), integration_method_names());
   w.numbers_in("solver");
 
   w.table("output");
   w.numbers_in("output");
-  w.line(fmt::format("timeseries = {}", c.output.write_timeseries ? "true" : "false"));
+  w.line(fmt::format("timeseries = {}", file.output.timeseries ? "true" : "false"));
 
   if (c.support.extra_count > 1) {
     for (std::size_t i = 0; i < c.support.extra_count; ++i) {

@@ -16,15 +16,18 @@ namespace {
 
 using namespace dimensions;
 
-// Where a key lives in a Case; monostate when the key does not apply to that case.
+// Where a key lives; monostate when the key does not apply to that case.
 using FieldRef = std::variant<std::monostate, double*, long*, int*>;
 
 struct Entry {
   KeyInfo info;
   std::string selector;  // what decides applicability: "contact.law", "load.law", ... or ""
-  std::function<FieldRef(Case&)> locate;
-  std::function<Dimension(const Case&)> dimension;  // empty: info.dimension
+  std::function<FieldRef(Case&)> locate;             // a machine key; empty for a run setting
+  std::function<FieldRef(CaseFile&)> locate_setting; // a run setting (solver.*, output.*)
+  std::function<Dimension(const Case&)> dimension;   // empty: info.dimension
 };
+
+FieldRef locate_in(const Entry& e, CaseFile& f) { return e.locate ? e.locate(f.machine) : e.locate_setting(f); }
 
 template <class Law, class Variant>
 FieldRef member_of(Variant& v, double Law::*member) {
@@ -54,13 +57,19 @@ std::string describe_selector(const Case& c, const std::string& selector) {
 Entry always(std::string key, Dimension d, std::string doc, std::function<FieldRef(Case&)> locate,
              bool required = false) {
   return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), "", false, required}, "",
+               std::move(locate), {}, {}};
+}
+
+// A run setting: always applies, lives in CaseFile::solver or CaseFile::output.
+Entry setting(std::string key, Dimension d, std::string doc, std::function<FieldRef(CaseFile&)> locate) {
+  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), "", false, false}, "", {},
                std::move(locate), {}};
 }
 
 Entry when(std::string key, Dimension d, std::string doc, std::string selector, std::string applies_to,
            std::function<FieldRef(Case&)> locate, bool required) {
   return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), std::move(applies_to), false, required},
-               std::move(selector), std::move(locate), {}};
+               std::move(selector), std::move(locate), {}, {}};
 }
 
 std::vector<Entry> build_registry() {
@@ -255,36 +264,36 @@ std::vector<Entry> build_registry() {
   r.push_back(when("initial.v2", kVelocity, "initial load velocity, m/s (down)", "initial.kind",
                    "initial.kind = given", given(&InitialConditions::v2_mps), false));
 
-  // Solver.
-  r.push_back(always("solver.rtol", kDimensionless, "relative error tolerance, 1",
-                     [](Case& c) { return FieldRef{&c.solver.relative_tolerance}; }));
-  r.push_back(always("solver.atol", kLength, "absolute tolerance on displacements (velocities: times omega), m",
-                     [](Case& c) { return FieldRef{&c.solver.absolute_tolerance_m}; }));
-  r.push_back(always("solver.max_step", kTime, "largest step, s (0: period / 20)",
-                     [](Case& c) { return FieldRef{&c.solver.max_step_s}; }));
-  r.push_back(always("solver.rk4_step", kTime, "fixed RK4 step, s (0: period / 2000)",
-                     [](Case& c) { return FieldRef{&c.solver.rk4_step_s}; }));
-  r.push_back(always("solver.min_step", kTime, "smallest step before giving up (step-size underflow), s",
-                     [](Case& c) { return FieldRef{&c.solver.min_step_s}; }));
+  // Solver (run settings: in CaseFile::solver, not in the machine).
+  r.push_back(setting("solver.rtol", kDimensionless, "relative error tolerance, 1",
+                     [](CaseFile& f) { return FieldRef{&f.solver.relative_tolerance}; }));
+  r.push_back(setting("solver.atol", kLength, "absolute tolerance on displacements (velocities: times omega), m",
+                     [](CaseFile& f) { return FieldRef{&f.solver.absolute_tolerance_m}; }));
+  r.push_back(setting("solver.max_step", kTime, "largest step, s (0: period / 20)",
+                     [](CaseFile& f) { return FieldRef{&f.solver.max_step_s}; }));
+  r.push_back(setting("solver.rk4_step", kTime, "fixed RK4 step, s (0: period / 2000)",
+                     [](CaseFile& f) { return FieldRef{&f.solver.rk4_step_s}; }));
+  r.push_back(setting("solver.min_step", kTime, "smallest step before giving up (step-size underflow), s",
+                     [](CaseFile& f) { return FieldRef{&f.solver.min_step_s}; }));
   {
-    Entry e = always("solver.max_steps", kDimensionless, "step budget of the run, 1",
-                     [](Case& c) { return FieldRef{&c.solver.max_steps}; });
+    Entry e = setting("solver.max_steps", kDimensionless, "step budget of the run, 1",
+                     [](CaseFile& f) { return FieldRef{&f.solver.max_steps}; });
     e.info.integer = true;
     r.push_back(std::move(e));
   }
   {
-    Entry e = always("solver.guard_samples", kDimensionless,
+    Entry e = setting("solver.guard_samples", kDimensionless,
                      "interior dense-output samples per step scanned for events, 1",
-                     [](Case& c) { return FieldRef{&c.solver.guard_samples_per_step}; });
+                     [](CaseFile& f) { return FieldRef{&f.solver.guard_samples_per_step}; });
     e.info.integer = true;
     r.push_back(std::move(e));
   }
-  r.push_back(always("solver.divergence_bound", kLength, "a displacement beyond this ends the run as diverged, m",
-                     [](Case& c) { return FieldRef{&c.solver.divergence_bound_m}; }));
+  r.push_back(setting("solver.divergence_bound", kLength, "a displacement beyond this ends the run as diverged, m",
+                     [](CaseFile& f) { return FieldRef{&f.solver.divergence_bound_m}; }));
 
   // Output.
-  r.push_back(always("output.sample_rate", kFrequency, "timeseries.csv rows per second of machine time, Hz (0: every step)",
-                     [](Case& c) { return FieldRef{&c.output.sample_rate_hz}; }));
+  r.push_back(setting("output.sample_rate", kFrequency, "timeseries.csv rows per second of machine time, Hz (0: every step)",
+                     [](CaseFile& f) { return FieldRef{&f.output.sample_rate_hz}; }));
   return r;
 }
 
@@ -309,13 +318,47 @@ const Entry& entry_or_throw(std::string_view key) {
 }
 
 // Locates the field, throwing when the key does not apply to this case. The registry only
-// hands out pointers into the Case it is given; get_case_value() only reads through them.
+// hands out pointers into the CaseFile it is given; get_case_value() only reads through them.
+FieldRef locate_or_throw(const Entry& e, CaseFile& f) {
+  FieldRef ref = locate_in(e, f);
+  if (std::holds_alternative<std::monostate>(ref))
+    throw InvalidCase(e.info.key, fmt::format("does not apply to this case: it needs {}, the case has {}",
+                                              e.info.applies_to, describe_selector(f.machine, e.selector)));
+  return ref;
+}
+
+// A machine key's field in a Case; a run setting is not there (see the header).
 FieldRef locate_or_throw(const Entry& e, Case& c) {
+  if (!e.locate)
+    throw InvalidCase(e.info.key, "is a run setting, not a property of the machine: it is in the case file's "
+                                  "settings (CaseFile), not in the Case");
   FieldRef ref = e.locate(c);
   if (std::holds_alternative<std::monostate>(ref))
     throw InvalidCase(e.info.key, fmt::format("does not apply to this case: it needs {}, the case has {}",
                                               e.info.applies_to, describe_selector(c, e.selector)));
   return ref;
+}
+
+double read_field(const FieldRef& ref) {
+  if (auto* d = std::get_if<double*>(&ref)) return **d;
+  if (auto* l = std::get_if<long*>(&ref)) return static_cast<double>(**l);
+  return static_cast<double>(*std::get<int*>(ref));
+}
+
+void write_field(const Entry& e, const FieldRef& ref, double value) {
+  if (auto* d = std::get_if<double*>(&ref)) {
+    **d = value;
+    return;
+  }
+  if (!std::isfinite(value) || value != std::round(value))
+    throw InvalidCase(e.info.key, fmt::format("must be an integer, got {}", value));
+  if (auto* l = std::get_if<long*>(&ref)) {
+    if (std::abs(value) > 9e18) throw InvalidCase(e.info.key, fmt::format("{} is out of range", value));
+    **l = static_cast<long>(value);
+    return;
+  }
+  if (std::abs(value) > 2e9) throw InvalidCase(e.info.key, fmt::format("{} is out of range", value));
+  *std::get<int*>(ref) = static_cast<int>(value);
 }
 
 }  // namespace
@@ -335,42 +378,45 @@ const KeyInfo* find_case_key(std::string_view key) {
   return nullptr;
 }
 
+bool is_run_setting_key(std::string_view key) { return !entry_or_throw(key).locate; }
+
+bool case_key_applies(const CaseFile& f, std::string_view key) {
+  const Entry& e = entry_or_throw(key);
+  // const_cast: locate only hands out a pointer, which is dropped unread.
+  return !std::holds_alternative<std::monostate>(locate_in(e, const_cast<CaseFile&>(f)));
+}
+
 bool case_key_applies(const Case& c, std::string_view key) {
   const Entry& e = entry_or_throw(key);
   // const_cast: locate() only hands out a pointer, which is dropped unread.
-  return !std::holds_alternative<std::monostate>(e.locate(const_cast<Case&>(c)));
+  return e.locate && !std::holds_alternative<std::monostate>(e.locate(const_cast<Case&>(c)));
 }
+
+Dimension case_key_dimension(const CaseFile& f, std::string_view key) { return case_key_dimension(f.machine, key); }
 
 Dimension case_key_dimension(const Case& c, std::string_view key) {
   const Entry& e = entry_or_throw(key);
   return e.dimension ? e.dimension(c) : e.info.dimension;
 }
 
+double get_case_value(const CaseFile& f, std::string_view key) {
+  // const_cast: locating needs a mutable CaseFile to hand out pointers; we only read.
+  return read_field(locate_or_throw(entry_or_throw(key), const_cast<CaseFile&>(f)));
+}
+
 double get_case_value(const Case& c, std::string_view key) {
-  const Entry& e = entry_or_throw(key);
   // const_cast: locate() needs a mutable Case to hand out pointers; we only read.
-  const FieldRef ref = locate_or_throw(e, const_cast<Case&>(c));
-  if (auto* d = std::get_if<double*>(&ref)) return **d;
-  if (auto* l = std::get_if<long*>(&ref)) return static_cast<double>(**l);
-  return static_cast<double>(*std::get<int*>(ref));
+  return read_field(locate_or_throw(entry_or_throw(key), const_cast<Case&>(c)));
+}
+
+void set_case_value(CaseFile& f, std::string_view key, double value) {
+  const Entry& e = entry_or_throw(key);
+  write_field(e, locate_or_throw(e, f), value);
 }
 
 void set_case_value(Case& c, std::string_view key, double value) {
   const Entry& e = entry_or_throw(key);
-  const FieldRef ref = locate_or_throw(e, c);
-  if (auto* d = std::get_if<double*>(&ref)) {
-    **d = value;
-    return;
-  }
-  if (!std::isfinite(value) || value != std::round(value))
-    throw InvalidCase(e.info.key, fmt::format("must be an integer, got {}", value));
-  if (auto* l = std::get_if<long*>(&ref)) {
-    if (std::abs(value) > 9e18) throw InvalidCase(e.info.key, fmt::format("{} is out of range", value));
-    **l = static_cast<long>(value);
-    return;
-  }
-  if (std::abs(value) > 2e9) throw InvalidCase(e.info.key, fmt::format("{} is out of range", value));
-  *std::get<int*>(ref) = static_cast<int>(value);
+  write_field(e, locate_or_throw(e, c), value);
 }
 
 }  // namespace vibroimpact

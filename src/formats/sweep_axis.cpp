@@ -31,7 +31,7 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
 
 }  // namespace
 
-SweepAxis parse_sweep_axis(std::string_view spec, const Case& c) {
+SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c) {
   const std::string where = fmt::format("--vary '{}'", spec);
   auto fail = [&](const std::string& why) { return InputError(where + ": " + why); };
   const std::size_t eq = spec.find('=');
@@ -97,7 +97,7 @@ SweepAxis parse_sweep_axis(std::string_view spec, const Case& c) {
   }
   for (double v : axis.values) {
     if (!std::isfinite(v)) throw fail("values must be finite");
-    Case probe = c;
+    CaseFile probe = c;
     try {
       set_case_value(probe, axis.key, v);
     } catch (const InvalidCase& e) {

@@ -419,13 +419,16 @@ IdentificationResult identify(const IdentificationProblem& problem) {
   if (m <= n)
     throw InputError(fmt::format("identify: {} residual(s) for {} parameter(s): need more data", m, n));
 
-  // The case the fit simulates: the base case at the start values with tight solver settings.
+  // The case the fit simulates: the base case at the start values, with tight solver settings.
   Case fit_case = problem.base_case;
-  fit_case.solver.relative_tolerance = o.simulation_relative_tolerance;
-  fit_case.solver.absolute_tolerance_m = o.simulation_absolute_tolerance_m;
+  SamplingOptions sampling = o.sampling;
+  sampling.solver = o.solver;
+  sampling.solver.relative_tolerance = o.simulation_relative_tolerance;
+  sampling.solver.absolute_tolerance_m = o.simulation_absolute_tolerance_m;
   fit_case.duration_s = std::max(times.back(), 1e-9);
   for (const auto& q : params) set_case_value(fit_case, q.key, q.start);
   validate(fit_case);  // bad start values are user input: throw here, not inside the solver
+  validate(sampling.solver);
 
   std::vector<std::string> keys;
   std::vector<double> scales, lower, upper, first(n);
@@ -436,7 +439,7 @@ IdentificationResult identify(const IdentificationProblem& problem) {
     upper.push_back(params[j].upper / params[j].scale);
     first[j] = params[j].start / params[j].scale;
   }
-  ResidualModel model(fit_case, keys, scales, times, channels, o.sampling);
+  ResidualModel model(fit_case, keys, scales, times, channels, sampling);
 
   // Starts, scaled; drawn up front so they do not depend on the threads.
   std::vector<std::vector<double>> starts{first};
@@ -607,7 +610,8 @@ IdentificationResult identify(const IdentificationProblem& problem) {
     Case c = model.case_at(best.data());
     c.duration_s = times.back();
     SimulateOptions so;
-    so.record_timeseries = false;
+    so.solver = sampling.solver;
+    so.output.timeseries = false;
     const SimulationResult run = simulate(c, so);
     ++model.simulations;
     for (const auto& imp : run.impacts)

@@ -30,10 +30,11 @@ SampledSimulation empty_result(const Case& c, std::span<const double> times_s) {
   return out;
 }
 
-SampledSimulation sample_by_restart(const Case& c, std::span<const double> times_s) {
+SampledSimulation sample_by_restart(const Case& c, std::span<const double> times_s, const SolverOptions& solver) {
   SampledSimulation out = empty_result(c, times_s);
   SimulateOptions options;
-  options.record_timeseries = false;
+  options.solver = solver;
+  options.output.timeseries = false;
   options.record_impacts = false;
   MachineState state = initial_state(c);
   for (std::size_t i = 0; i < times_s.size(); ++i) {
@@ -75,7 +76,8 @@ double lagrange4(const double* x, const double* y, double t) {
   return sum;
 }
 
-SampledSimulation sample_by_dense_output(const Case& c, std::span<const double> times_s, double oversampling) {
+SampledSimulation sample_by_dense_output(const Case& c, std::span<const double> times_s, double oversampling,
+                                         const SolverOptions& solver) {
   SampledSimulation out = empty_result(c, times_s);
   const std::size_t n = times_s.size();
   if (n == 0) return out;
@@ -86,10 +88,11 @@ SampledSimulation sample_by_dense_output(const Case& c, std::span<const double> 
     rate = n > 1 && span > 0.0 ? oversampling * static_cast<double>(n - 1) / span : 1000.0;
   }
   Case run = c;
-  run.output.sample_rate_hz = rate;
-  run.output.write_timeseries = true;
   run.duration_s = times_s.back() + 3.0 / rate;
   SimulateOptions options;
+  options.solver = solver;
+  options.output.sample_rate_hz = rate;
+  options.output.timeseries = true;
   options.record_impacts = false;
   const SimulationResult r = simulate(run, options);
   out.steps = r.stats.steps;
@@ -160,8 +163,9 @@ SampledSimulation sample_simulation(const Case& c, std::span<const double> times
   if (!(options.oversampling >= 1.0) || !std::isfinite(options.oversampling))
     throw InputError(fmt::format("sampling oversampling must be finite and >= 1, got {}", options.oversampling));
   validate(c);
-  return options.method == SamplingMethod::Restart ? sample_by_restart(c, times_s)
-                                                   : sample_by_dense_output(c, times_s, options.oversampling);
+  return options.method == SamplingMethod::Restart
+             ? sample_by_restart(c, times_s, options.solver)
+             : sample_by_dense_output(c, times_s, options.oversampling, options.solver);
 }
 
 }  // namespace vibroimpact

@@ -8,22 +8,15 @@
 #include <fmt/format.h>
 
 #include "vibroimpact/errors.hpp"
+#include "value_checks.hpp"
 #include "vibroimpact/model/case.hpp"
 
 namespace vibroimpact {
 namespace {
 
-void finite(const char* key, double v) {
-  if (!std::isfinite(v)) throw InvalidCase(key, fmt::format("must be a finite number, got {}", v));
-}
-void positive(const char* key, double v) {
-  finite(key, v);
-  if (!(v > 0.0)) throw InvalidCase(key, fmt::format("must be positive, got {}", v));
-}
-void non_negative(const char* key, double v) {
-  finite(key, v);
-  if (v < 0.0) throw InvalidCase(key, fmt::format("must not be negative, got {}", v));
-}
+using detail::finite;
+using detail::non_negative;
+using detail::positive;
 
 /// Both masses positive and the final one (the cast alone) not above the initial one.
 void initial_and_final_mass(double initial_kg, double final_kg) {
@@ -154,22 +147,6 @@ void validate(const Case& c) {
     finite("initial.w2", c.initial.w2_m);
     finite("initial.v2", c.initial.v2_mps);
   }
-  const SolverOptions& s = c.solver;
-  positive("solver.rtol", s.relative_tolerance);
-  if (s.relative_tolerance >= 1.0)
-    throw InvalidCase("solver.rtol", fmt::format("must be below 1, got {}", s.relative_tolerance));
-  positive("solver.atol", s.absolute_tolerance_m);
-  non_negative("solver.max_step", s.max_step_s);
-  non_negative("solver.rk4_step", s.rk4_step_s);
-  positive("solver.min_step", s.min_step_s);
-  if (s.max_step_s > 0.0 && s.min_step_s > s.max_step_s)
-    throw InvalidCase("solver.min_step", fmt::format("min step {} s is above solver.max_step = {} s", s.min_step_s,
-                                                     s.max_step_s));
-  if (s.max_steps <= 0) throw InvalidCase("solver.max_steps", fmt::format("must be positive, got {}", s.max_steps));
-  if (s.guard_samples_per_step < 0)
-    throw InvalidCase("solver.guard_samples", fmt::format("must not be negative, got {}", s.guard_samples_per_step));
-  positive("solver.divergence_bound", s.divergence_bound_m);
-  non_negative("output.sample_rate", c.output.sample_rate_hz);
 }
 
 }  // namespace vibroimpact

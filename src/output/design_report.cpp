@@ -625,8 +625,9 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
   return s;
 }
 
-WrittenOutput write_design_result(const std::filesystem::path& dir, const Case& current, const DesignCheck& check,
+WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFile& current_file, const DesignCheck& check,
                                  const DesignRecommendation* rec, const DesignOutputOptions& options) {
+  const Case& current = current_file.machine;
   WrittenOutput out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -637,13 +638,13 @@ WrittenOutput write_design_result(const std::filesystem::path& dir, const Case& 
     const DesignCandidate& c = rec->candidates[*rec->recommended];
     write_file_atomically(dir / "recommended_case.toml",
                           fmt::format("# Recommended by `vibroimpact design`: {}\n{}", values_text(rec->variables, c.values),
-                                      case_to_toml(*rec->recommended_case)));
+                                      case_to_toml(CaseFile{*rec->recommended_case, current_file.solver, current_file.output})));
     out.files.push_back(dir / "recommended_case.toml");
   }
   if (!options.plots) return out;
   ReportContent report;
   report.title = "Design check — " + current.name;
-  report.case_toml_text = case_to_toml(current);
+  report.case_toml_text = case_to_toml(current_file);
   report.summary.emplace_back("verdict", check.verdict.summary);
   std::size_t shown = 0;
   for (const auto& f : check.verdict.findings) {

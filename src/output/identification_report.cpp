@@ -209,7 +209,7 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
 }
 
 WrittenOutput write_identification_result(const std::filesystem::path& dir, const IdentificationProblem& problem,
-                                                 const IdentificationResult& r,
+                                                 const IdentificationResult& r, const CaseFile& base_file,
                                                  const IdentificationOutputOptions& options) {
   WrittenOutput out;
   std::error_code ec;
@@ -219,7 +219,7 @@ WrittenOutput write_identification_result(const std::filesystem::path& dir, cons
   write_file_atomically(dir / "identify.json", identification_json(problem, r));
   out.files.push_back(dir / "identify.json");
 
-  const std::string toml = case_to_toml(r.fitted_case);
+  const std::string toml = case_to_toml(CaseFile{r.fitted_case, base_file.solver, base_file.output});
   write_file_atomically(dir / "fitted_case.toml",
                         fmt::format("# Fitted by `vibroimpact identify` ({}): {}\n{}", to_string(r.status),
                                     [&] {

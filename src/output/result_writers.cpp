@@ -78,10 +78,10 @@ void write_impacts_csv(const std::filesystem::path& file, const std::vector<Impa
   write_buffer(file, buf);
 }
 
-std::string simulation_summary_json(const Case& c, const SimulationResult& r) {
+std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r) {
   const std::string case_toml = case_to_toml(c);
   nlohmann::ordered_json j;
-  j["case_name"] = c.name;
+  j["case_name"] = c.machine.name;
   j["status"] = to_string(r.status);
   j["status_message"] = r.status_message;
   j["finished"] = r.status == RunStatus::Finished;
@@ -107,14 +107,14 @@ std::string simulation_summary_json(const Case& c, const SimulationResult& r) {
   return j.dump(2) + "\n";
 }
 
-void write_summary_json(const std::filesystem::path& file, const Case& c, const SimulationResult& result) {
+void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result) {
   write_file_atomically(file, simulation_summary_json(c, result));
 }
 
-std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const Case& c,
+std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const CaseFile& c,
                                                            const SimulationResult& result) {
   std::vector<std::filesystem::path> written;
-  if (c.output.write_timeseries) {
+  if (c.output.timeseries) {
     write_timeseries_csv(dir / "timeseries.csv", result.series);
     written.push_back(dir / "timeseries.csv");
   }

@@ -61,7 +61,8 @@ std::string header_keys(const SweepDefinition& def) {
 // ---------------------------------------------------------------------------------------------
 // Regime folder
 
-std::string regime_json(const Case& c, const AttractorSearch& search, const AttractorSearchOptions& options) {
+std::string regime_json(const CaseFile& file, const AttractorSearch& search, const AttractorSearchOptions& options) {
+  const Case& c = file.machine;
   ojson j;
   j["case_name"] = c.name;
   const RegimeOptions& r = options.regime;
@@ -115,15 +116,16 @@ std::string regime_json(const Case& c, const AttractorSearch& search, const Attr
                     {"stroboscope_w1_v1_w2_v2", strobe}});
   }
   j["attractors"] = list;
-  j["case_toml"] = case_to_toml(c);
+  j["case_toml"] = case_to_toml(file);
   return j.dump(2) + "\n";
 }
 
-WrittenOutput write_regime_outputs(const fs::path& dir, const Case& c, const AttractorSearch& search,
+WrittenOutput write_regime_outputs(const fs::path& dir, const CaseFile& file, const AttractorSearch& search,
                                   const AttractorSearchOptions& options, const StudyOutputOptions& out) {
   WrittenOutput w;
-  write_text(dir / "regime.json", regime_json(c, search, options), w);
-  write_text(dir / "case.toml", case_to_toml(c), w);
+  const Case& c = file.machine;
+  write_text(dir / "regime.json", regime_json(file, search, options), w);
+  write_text(dir / "case.toml", case_to_toml(file), w);
   for (std::size_t i = 0; i < search.attractors.size(); ++i) {
     const RegimeReport& r = search.attractors[i].report;
     fmt::memory_buffer b;
@@ -145,7 +147,7 @@ WrittenOutput write_regime_outputs(const fs::path& dir, const Case& c, const Att
   if (!out.plots) return w;
   ReportContent report;
   report.title = "Regimes — " + c.name;
-  report.case_toml_text = case_to_toml(c);
+  report.case_toml_text = case_to_toml(file);
   report.summary.push_back({"starts", std::to_string(search.starts)});
   report.summary.push_back({"attractors found", std::to_string(search.attractors.size())});
   if (!search.note.empty()) report.summary.push_back({"note", search.note});
@@ -235,7 +237,7 @@ std::string bifurcation_steps_csv(const SweepDefinition& def, const SweepResults
                     });
 }
 
-WrittenOutput write_sweep_outputs(const fs::path& dir, const Case& base, const SweepDefinition& def,
+WrittenOutput write_sweep_outputs(const fs::path& dir, const CaseFile& base, const SweepDefinition& def,
                                  const SweepResults& results, const StudyOutputOptions& out) {
   WrittenOutput w;
   write_text(dir / "sweep.csv", sweep_csv(def, results), w);
@@ -248,7 +250,7 @@ WrittenOutput write_sweep_outputs(const fs::path& dir, const Case& base, const S
   if (!out.plots) return w;
   const auto sigma = resolve_sigma(def, results);
   ReportContent report;
-  report.title = "Parameter study — " + base.name;
+  report.title = "Parameter study — " + base.machine.name;
   report.case_toml_text = case_to_toml(base);
   for (const auto& a : def.axes)
     report.summary.push_back({"--vary " + a.key, fmt::format("{} values ({})", a.values.size(), a.spec)});
@@ -274,7 +276,7 @@ WrittenOutput write_sweep_outputs(const fs::path& dir, const Case& base, const S
     report.summary.push_back({"dominant regime: " + name, fmt::format("{} points", count)});
   if (std::isfinite(sigma_max)) report.summary.push_back({"largest sigma", fmt::format("{:.4f} at {}", sigma_max, sigma_where)});
   report.warnings = w.warnings;
-  write_figures_and_report(dir, plot::sweep_figures(base, def, results, sigma), out.plot, std::move(report), w);
+  write_figures_and_report(dir, plot::sweep_figures(base.machine, def, results, sigma), out.plot, std::move(report), w);
   return w;
 }
 

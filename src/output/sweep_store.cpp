@@ -206,7 +206,7 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-Header header_for(const Case& base, const SweepDefinition& def) {
+Header header_for(const CaseFile& base, const SweepDefinition& def) {
   Header h;
   const std::string case_text = case_to_toml(base);
   const std::string study_text = sweep_definition_text(def);
@@ -434,7 +434,7 @@ SweepStore::~SweepStore() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-SweepStore SweepStore::create(const fs::path& file, const Case& base, const SweepDefinition& def, bool overwrite,
+SweepStore SweepStore::create(const fs::path& file, const CaseFile& base, const SweepDefinition& def, bool overwrite,
                               Durability durability) {
   std::error_code ec;
   if (fs::exists(file, ec)) {
@@ -471,7 +471,7 @@ SweepStore SweepStore::create(const fs::path& file, const Case& base, const Swee
   return store;
 }
 
-SweepStore SweepStore::resume(const fs::path& file, const Case& base, const SweepDefinition& def,
+SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const SweepDefinition& def,
                               Durability durability) {
   std::error_code ec;
   if (!fs::exists(file, ec)) throw InputError(fmt::format("--resume: there is no sweep store {} to resume", file.string()));

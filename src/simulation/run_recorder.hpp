@@ -63,7 +63,7 @@ class RunRecorder {
   RunRecorder(const System& system, const Case& c, const SimulateOptions& options,
               SimulationResult& result, double t_start, double t_end)
       : system_(system), case_(c), options_(options), result_(result), t_start_(t_start), t_end_(t_end) {
-    output_dt_ = c.output.sample_rate_hz > 0.0 ? 1.0 / c.output.sample_rate_hz : 0.0;
+    output_dt_ = options.output.sample_rate_hz > 0.0 ? 1.0 / options.output.sample_rate_hz : 0.0;
     next_output_index_ = 0;
     steady_start_ = t_end - options.steady_fraction * (t_end - t_start);
     if (options.stroboscope_period_s > 0.0) {
@@ -84,7 +84,7 @@ class RunRecorder {
       onset_mass_ = system_.load_mass(t_start_, x);
       note_contact_force(system_.contact_force(t_start_, x));
     }
-    if (options_.record_timeseries && case_.output.write_timeseries) push_row(t_start_, x);
+    if (options_.output.timeseries) push_row(t_start_, x);
     next_output_index_ = 1;
     if (options_.stroboscope_period_s > 0.0) sample_stroboscope_at_start(x);
   }
@@ -96,7 +96,7 @@ class RunRecorder {
     dense.evaluate(dense.t0, xa);
     dense.evaluate(t1, xb);
     // Time series at the output rate (times as index * dt, so they never drift).
-    if (options_.record_timeseries && case_.output.write_timeseries) {
+    if (options_.output.timeseries) {
       if (output_dt_ > 0.0) {
         for (;;) {
           const double t = t_start_ + static_cast<double>(next_output_index_) * output_dt_;

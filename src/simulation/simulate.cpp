@@ -44,9 +44,8 @@ struct InitialMode {
 };
 
 template <std::size_t N>
-HybridIntegratorOptions<N> integrator_options(const Case& c) {
+HybridIntegratorOptions<N> integrator_options(const Case& c, const SolverOptions& s) {
   HybridIntegratorOptions<N> o;
-  const SolverOptions& s = c.solver;
   const double period = c.excitation.period_s();
   const double omega = 2.0 * std::numbers::pi * c.excitation.frequency_hz;
   o.relative_tolerance = s.relative_tolerance;
@@ -76,13 +75,13 @@ RunStatus to_run_status(IntegrationStatus s) {
 template <class Law>
 void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end,
                  const SimulateOptions& options, SimulationResult& result) {
-  MachineSystem<Law> system(c, law, start);
+  MachineSystem<Law> system(c, law, start, options.solver.divergence_bound_m);
   detail::RunRecorder<Law> recorder(system, c, options, result, start.t_s, t_end);
   ContinuousState x = start.x;
   recorder.record_initial(x);
-  const auto io = integrator_options<kStateSize>(c);
+  const auto io = integrator_options<kStateSize>(c, options.solver);
   HybridIntegrationResult run;
-  if (c.solver.method == IntegrationMethod::RungeKutta4) {
+  if (options.solver.method == IntegrationMethod::RungeKutta4) {
     RungeKutta4<kStateSize> stepper;
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   } else {
@@ -155,8 +154,8 @@ SimulationResult simulate_from(const Case& c, const MachineState& start, double 
                                const SimulateOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  if (options.record_timeseries && c.output.write_timeseries && c.output.sample_rate_hz > 0.0) {
-    const double rows = (t_end_s - start.t_s) * c.output.sample_rate_hz + 2.0;
+  if (options.output.timeseries && options.output.sample_rate_hz > 0.0) {
+    const double rows = (t_end_s - start.t_s) * options.output.sample_rate_hz + 2.0;
     if (rows > 0.0 && rows < 5e7) {
       const auto n = static_cast<std::size_t>(rows);
       TimeSeries& s = result.series;
@@ -172,6 +171,8 @@ SimulationResult simulate_from(const Case& c, const MachineState& start, double 
 
 SimulationResult simulate(const Case& c, const SimulateOptions& options) {
   validate(c);
+  validate(options.solver);
+  validate(options.output);
   return simulate_from(c, initial_state(c), c.duration_s, options);
 }
 

@@ -18,11 +18,13 @@
 
 #include "vibroimpact/analysis/period_detection.hpp"
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/model/run_settings.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
 
 struct ShootingOptions {
+  SolverOptions solver{};               // the integrator's settings for every flow-map run
   int max_iterations = 6;
   double tolerance = 1e-5;              // scaled distance |P^k(x) - x| accepted as a fixed point
   double relative_perturbation = 1e-3;  // difference step, times the point scale
@@ -46,9 +48,11 @@ struct PeriodicOrbit {
 
 /// P^periods: the state `periods` excitation periods after `start` (which must be at a
 /// stroboscopic instant), and in `samples` the start and the intermediate stroboscopic
-/// points. nullopt when the run does not finish (solver failure or divergence).
+/// points. nullopt when the run does not finish (solver failure or divergence). `solver`:
+/// the integrator's settings.
 std::optional<MachineState> flow_map(const Case& c, const MachineState& start, int periods,
-                                     std::vector<StroboscopicPoint>* samples = nullptr);
+                                     std::vector<StroboscopicPoint>* samples = nullptr,
+                                     const SolverOptions& solver = {});
 
 /// Newton's method on P^k(x) = x from `guess` (at a stroboscopic instant). The mass is
 /// taken as it is in the case (freeze it first for a variable-mass law).

@@ -21,6 +21,7 @@
 
 #include "vibroimpact/analysis/period_detection.hpp"
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/model/run_settings.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
@@ -31,6 +32,7 @@ const char* to_string(RegimeClass c);
 enum class MassHandling { FrozenMass, DriftCompensated };
 
 struct RegimeOptions {
+  SolverOptions solver{};              // the integrator's settings for every run of the analysis
   int max_multiplicity = 12;           // largest k looked for
   int min_transient_periods = 20;      // never decide before this many periods
   int max_transient_periods = 200;     // give up settling after this many periods

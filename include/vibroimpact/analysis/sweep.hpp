@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "vibroimpact/analysis/regime.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/formats/sweep_axis.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
@@ -52,12 +53,13 @@ struct SweepDefinition {
   void validate() const;
 };
 
-/// The base case with point p's values set, validated. Throws InputError naming the axis
+/// The base case file with point p's values set (machine keys in the machine, solver.* and
+/// output.* in its settings), validated. Throws InputError naming the axis
 /// option when the resulting case is not valid (e.g. a negative mass).
-Case point_case(const Case& base, const SweepDefinition& def, std::size_t p);
+CaseFile point_case(const CaseFile& base, const SweepDefinition& def, std::size_t p);
 
 /// Checks every point's case before anything is computed (so a bad range fails at once).
-void validate_sweep_points(const Case& base, const SweepDefinition& def);
+void validate_sweep_points(const CaseFile& base, const SweepDefinition& def);
 
 /// A canonical text of the definition (axes with exact values, every option that affects
 /// results); the store hashes it to refuse a resume against a changed study.
@@ -92,7 +94,7 @@ struct SweepPointResult {
 };
 
 /// Runs find_attractors at point p (single-threaded) and reduces the result.
-SweepPointResult compute_sweep_point(const Case& base, const SweepDefinition& def, std::size_t p);
+SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p);
 
 enum class BranchDirection { Up, Down };
 const char* to_string(BranchDirection d);
@@ -122,7 +124,7 @@ std::vector<std::size_t> branch_order(const SweepAxis& axis, BranchDirection d);
 /// recorded. The start state is carried over to the step's case: time moved to the next
 /// stroboscopic instant of that case, the load mass set to the case's (frozen) mass, the
 /// contact mode made consistent.
-BifurcationStep compute_bifurcation_step(const Case& base, const SweepDefinition& def, BranchDirection d,
+BifurcationStep compute_bifurcation_step(const CaseFile& base, const SweepDefinition& def, BranchDirection d,
                                          std::size_t step, const std::optional<MachineState>& start);
 
 /// Everything a study has computed so far.
@@ -155,7 +157,7 @@ struct SweepRunOptions {
 
 /// Computes what `done` lacks (missing points, the rest of each branch) in parallel and
 /// returns the completed results. Deterministic for any thread count.
-SweepResults run_sweep(const Case& base, const SweepDefinition& def, SweepResults done,
+SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepResults done,
                        const SweepRunOptions& run = {});
 
 /// The sigma of one attractor once the whole study is known.

@@ -14,6 +14,9 @@
 namespace vibroimpact {
 
 struct DesignCheckOptions {
+  /// The integrator's settings for every run of the check (the case file's [solver]); they
+  /// replace the solver of envelope_check.search.regime, startup and loads.
+  SolverOptions solver{};
   OperatingEnvelope envelope;
   DesignLimits limits;
   EnvelopeCheckOptions envelope_check;
@@ -24,6 +27,8 @@ struct DesignCheckOptions {
 
   /// Throws InvalidCase naming the field; `c` is the design the options are used with.
   void validate(const Case& c) const;
+  /// A copy with `solver` in the options of every analysis the check runs.
+  DesignCheckOptions with_solver_everywhere() const;
 };
 
 struct DesignCheck {

@@ -22,6 +22,7 @@
 namespace vibroimpact {
 
 struct ShakeOutLoadOptions {
+  SolverOptions solver{};               // the integrator's settings for the cycle's run
   /// Length of one shake-out cycle, s. Unset: the mass law's duration (tau) for the linear and
   /// piecewise laws, the last table time for a table, else the case's duration.
   std::optional<double> cycle_duration_s;

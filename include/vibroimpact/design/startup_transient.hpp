@@ -32,6 +32,8 @@
 namespace vibroimpact {
 
 struct StartupOptions {
+  /// The integrator's settings; the runs bound the step by a fifth of the working period.
+  SolverOptions solver{};
   double start_hz = 0.0;             // run-up start frequency, Hz (>= 0, below the working one)
   double rate_hz_per_s = 1.0;        // |df/dt| of both ramps, Hz/s (> 0)
   double settle_s = 2.0;             // at the working frequency after the run-up / before the run-down, s

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/model/run_settings.hpp"
 
 namespace vibroimpact {
 

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/model/case.hpp"
 
 namespace vibroimpact {
@@ -18,13 +19,14 @@ struct SweepAxis {
   std::string spec;              // the option as written, "support.offset=20mm:45mm:64"
 };
 
-/// Parses one `--vary` option against the case (for the key's dimension):
+/// Parses one `--vary` option against the case file (for the key's dimension; a solver.* or
+/// output.* key varies the run settings):
 ///   KEY=FROM:TO:COUNT   COUNT >= 1 evenly spaced values from FROM to TO inclusive
 ///                       (FROM > TO runs downward; COUNT = 1 needs FROM = TO)
 ///   KEY=V1,V2,...       the listed values, in that order, distinct
 /// Values are quantities with units ("20mm", "6 kN/m") or bare SI numbers. Throws InputError
 /// "--vary 'SPEC': why" for a malformed option, an unknown or inapplicable key, a value of the
 /// wrong dimension, a bad count, repeated values, or a value the key rejects.
-SweepAxis parse_sweep_axis(std::string_view spec, const Case& c);
+SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c);
 
 }  // namespace vibroimpact

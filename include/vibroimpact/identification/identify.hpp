@@ -66,7 +66,10 @@ struct IdentificationOptions {
   double start_spread = 0.5;
   bool starts_within_bounds = false;     // further starts uniform (log-uniform for positive
                                          // bounds spanning > 10x) between finite bounds instead
-  /// Solver tolerances of the simulations inside the fit (they replace the case's): tight,
+  /// The integrator's settings of the simulations inside the fit (the case file's [solver]),
+  /// except the tolerances, which are the two below.
+  SolverOptions solver{};
+  /// Solver tolerances of the simulations inside the fit (they replace solver's): tight,
   /// so that finite differences of relative step `relative_step` stay accurate.
   double simulation_relative_tolerance = 1e-10;
   double simulation_absolute_tolerance_m = 1e-13;
@@ -186,8 +189,7 @@ struct IdentificationResult {
   double wall_time_s = 0.0;
   std::vector<StartOutcome> starts;
   int best_start = -1;
-  Case fitted_case;                 // the base case with the fitted values (its own solver
-                                    // settings, not the fit's tightened ones)
+  Case fitted_case;                 // the base case with the fitted values
   MeasuredData measured;            // the data compared: the used channels (incl. estimated)
   MeasuredData fitted;              // the fitted model at the same times and channels
 

@@ -23,6 +23,7 @@ enum class SamplingMethod {
 };
 
 struct SamplingOptions {
+  SolverOptions solver{};     // the integrator's settings of the model's runs
   SamplingMethod method = SamplingMethod::DenseOutput;
   double oversampling = 8.0;  // DenseOutput, non-uniform data: output rate / mean data rate
 };

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// A Case is the immutable description of one vibroimpact machine and of how to simulate it.
+// A Case is the immutable description of one vibroimpact machine: masses, supports, contact,
+// mass law, excitation, initial conditions, reactive term and the machine time to simulate.
+// How to run it (integrator settings, what is recorded) is not part of it: that is
+// model/run_settings.hpp, passed in the options of simulate() and of the analyses.
 // It is a plain value: copy it, change a field, simulate again (sweeps do exactly this).
 // All quantities are SI. The TOML reader (formats/case_file.hpp) fills it; validate() checks it.
 #include <array>
@@ -29,25 +32,6 @@ struct InitialConditions {
   double w1_m = 0.0, v1_mps = 0.0, w2_m = 0.0, v2_mps = 0.0;
 };
 
-enum class IntegrationMethod { DormandPrince54, RungeKutta4 };
-
-struct SolverOptions {
-  IntegrationMethod method = IntegrationMethod::DormandPrince54;
-  double relative_tolerance = 1e-8;
-  double absolute_tolerance_m = 1e-10;     // displacements; velocities use it times omega
-  double max_step_s = 0.0;                 // 0: period / 5
-  double rk4_step_s = 0.0;                 // fixed step for RK4; 0: period / 2000
-  double min_step_s = 1e-14;
-  long max_steps = 200'000'000;
-  int guard_samples_per_step = 4;          // dense-output samples per step scanned for events
-  double divergence_bound_m = 10.0;        // |w| beyond this is "diverged"
-};
-
-struct OutputOptions {
-  double sample_rate_hz = 2000.0;  // timeseries.csv rows per second of machine time; 0: every step
-  bool write_timeseries = true;
-};
-
 struct Case {
   std::string name = "vibroimpact case";
   double frame_mass_kg = 15960.0;          // m1
@@ -60,8 +44,6 @@ struct Case {
   ReactiveTerm reactive_term = ReactiveTerm::None;
   double fragment_velocity_mps = 0.0;      // u, for ReactiveTerm::Meshchersky
   double duration_s = 10.0;
-  SolverOptions solver{};
-  OutputOptions output{};
 };
 
 /// Throws vibroimpact::InvalidCase naming the offending field when the case is not physical.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "vibroimpact/design/design_check.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/design/design_recommendation.hpp"
 #include "vibroimpact/plot/figure.hpp"
 #include "vibroimpact/output/html_report.hpp"
@@ -45,8 +46,9 @@ std::string format_design_value(const std::string& key, double si_value);
 using DesignOutputOptions = FigureOutputOptions;
 
 /// Writes the files listed above into `dir` (created if missing). Throws OutputError when a
-/// data file cannot be written; figure trouble ends up in the warnings.
-WrittenOutput write_design_result(const std::filesystem::path& dir, const Case& current, const DesignCheck& check,
+/// data file cannot be written; figure trouble ends up in the warnings. `current`: the case
+/// file of the checked design; recommended_case.toml keeps its [solver] and [output].
+WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFile& current, const DesignCheck& check,
                                  const DesignRecommendation* recommendation, const DesignOutputOptions& options = {});
 
 }  // namespace vibroimpact

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/identification/identify.hpp"
 #include "vibroimpact/plot/figure.hpp"
 #include "vibroimpact/output/html_report.hpp"
@@ -33,9 +34,11 @@ using IdentificationOutputOptions = FigureOutputOptions;
 
 /// Writes the files listed above into `dir` (created if missing). Throws OutputError when a
 /// data file cannot be written; figure trouble (no gnuplot) ends up in the warnings.
+/// `base_file`: the case file of problem.base_case; fitted_case.toml keeps its [solver] and
+/// [output] settings.
 WrittenOutput write_identification_result(const std::filesystem::path& dir,
                                                  const IdentificationProblem& problem,
-                                                 const IdentificationResult& result,
+                                                 const IdentificationResult& result, const CaseFile& base_file,
                                                  const IdentificationOutputOptions& options = {});
 
 }  // namespace vibroimpact

@@ -4,18 +4,21 @@
 // (formats/atomic_file.hpp) with full double precision (shortest round-trip representation).
 //
 //   timeseries.csv  t_s,w1_m,w2_m,v1_mps,v2_mps,m2_kg,contact_force_n,support_force_n,
-//                   dissipated_energy_j  (one row per output sample; skipped when the case has
-//                   output.timeseries = false)
+//                   dissipated_energy_j  (one row per output sample; skipped when the case file
+//                   has output.timeseries = false)
 //   impacts.csv     onset_s,release_s,duration_s,impact_velocity_mps,peak_force_n,impulse_n_s,
 //                   dissipated_energy_j,mass_lost_kg  (one row per impact; NaN written "nan")
 //   summary.json    status, status_message, impact count, max contact/support force, frame
 //                   amplitude, final mass, dissipated energy, solver statistics, wall time,
 //                   final state, the case as TOML text ("case_toml") and as JSON ("case")
-//   case.toml       the complete case (case_to_toml), to re-run or edit
+//   case.toml       the complete case file (case_to_toml), to re-run or edit
+// `c` is the case file the run was made from: its machine and the [solver] / [output]
+// settings the run used.
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -25,12 +28,12 @@ void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& s
 void write_impacts_csv(const std::filesystem::path& file, const std::vector<ImpactRecord>& impacts);
 
 /// The summary document (JSON text, 2-space indent). NaN and infinities are written null.
-std::string simulation_summary_json(const Case& c, const SimulationResult& result);
-void write_summary_json(const std::filesystem::path& file, const Case& c, const SimulationResult& result);
+std::string simulation_summary_json(const CaseFile& c, const SimulationResult& result);
+void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result);
 
 /// Writes all the files above into `dir` (created if missing); returns the paths written.
 /// Throws OutputError (formats/atomic_file.hpp) when a file cannot be written.
-std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const Case& c,
+std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const CaseFile& c,
                                                            const SimulationResult& result);
 
 }  // namespace vibroimpact

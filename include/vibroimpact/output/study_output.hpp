@@ -26,6 +26,7 @@
 
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/output/html_report.hpp"
 
@@ -34,10 +35,10 @@ namespace vibroimpact {
 using StudyOutputOptions = FigureOutputOptions;
 
 /// regime.json text.
-std::string regime_json(const Case& c, const AttractorSearch& search, const AttractorSearchOptions& options);
+std::string regime_json(const CaseFile& file, const AttractorSearch& search, const AttractorSearchOptions& options);
 
 /// Writes the regime folder. Throws OutputError when a file cannot be written.
-WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const Case& c, const AttractorSearch& search,
+WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const CaseFile& file, const AttractorSearch& search,
                                   const AttractorSearchOptions& options, const StudyOutputOptions& out = {});
 
 /// sweep.csv text, points in index order, attractors in find_attractors() order. Columns:
@@ -52,7 +53,7 @@ std::string bifurcation_impacts_csv(const SweepDefinition& def, const SweepResul
 std::string bifurcation_steps_csv(const SweepDefinition& def, const SweepResults& results);
 
 /// Writes the sweep folder's result files (not the store). Throws OutputError.
-WrittenOutput write_sweep_outputs(const std::filesystem::path& dir, const Case& base, const SweepDefinition& def,
+WrittenOutput write_sweep_outputs(const std::filesystem::path& dir, const CaseFile& base, const SweepDefinition& def,
                                  const SweepResults& results, const StudyOutputOptions& out = {});
 
 }  // namespace vibroimpact

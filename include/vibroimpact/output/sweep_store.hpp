@@ -28,6 +28,7 @@
 #include <string_view>
 
 #include "vibroimpact/analysis/sweep.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/model/case.hpp"
 
 namespace vibroimpact {
@@ -57,14 +58,14 @@ class SweepStore {
   /// Starts a new store at `file`. An existing store is refused (InputError: "already holds
   /// a study; use --resume to continue it or --overwrite to start again") unless `overwrite`.
   /// Throws OutputError when the file cannot be written.
-  static SweepStore create(const std::filesystem::path& file, const Case& base, const SweepDefinition& def,
+  static SweepStore create(const std::filesystem::path& file, const CaseFile& base, const SweepDefinition& def,
                            bool overwrite = false, Durability durability = Durability::SyncEveryRecord);
 
   /// Opens an existing store to continue it. Throws InputError when the file is missing or
   /// has no valid header, or when it was made for a different case or study: the message
   /// names the store and the first lines that differ (e.g. "support.offset = 0.03" now
   /// "support.offset = 0.031"). Cuts off a torn last line.
-  static SweepStore resume(const std::filesystem::path& file, const Case& base, const SweepDefinition& def,
+  static SweepStore resume(const std::filesystem::path& file, const CaseFile& base, const SweepDefinition& def,
                            Durability durability = Durability::SyncEveryRecord);
 
   /// Reads the results a store holds, e.g. to write the final CSV from it. Throws InputError

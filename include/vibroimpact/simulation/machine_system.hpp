@@ -56,8 +56,10 @@ class MachineSystem {
   static constexpr bool kRigid = is_rigid_contact_v<Law>;
   static constexpr std::size_t kMaxGuards = 4 + MultiStageSpring::kMaxStages + 2;
 
-  MachineSystem(const Case& c, const Law& law, const MachineState& start)
-      : case_(c), law_(law), mode_(start.mode), mass_at_floor_(start.mass_at_floor) {
+  /// divergence_bound_m: |w1| or |w2| beyond it makes a state invalid (SolverOptions).
+  MachineSystem(const Case& c, const Law& law, const MachineState& start, double divergence_bound_m)
+      : case_(c), law_(law), divergence_bound_m_(divergence_bound_m), mode_(start.mode),
+        mass_at_floor_(start.mass_at_floor) {
     kinematic_ = c.excitation.kind == ExcitationKind::PrescribedMotion;
     mass_state_ = mass_is_state(c.load_mass);
     constant_mass_ = std::holds_alternative<ConstantMass>(c.load_mass);
@@ -203,7 +205,7 @@ class MachineSystem {
 
   bool state_is_valid(const ContinuousState& x) const {
     for (double v : x) if (!std::isfinite(v)) return false;
-    const double bound = case_.solver.divergence_bound_m;
+    const double bound = divergence_bound_m_;
     return std::abs(x[kW1]) < bound && std::abs(x[kW2]) < bound;
   }
 
@@ -321,6 +323,7 @@ class MachineSystem {
 
   const Case& case_;
   const Law& law_;
+  double divergence_bound_m_;
   ContactMode mode_;
   bool mass_at_floor_ = false;
   bool kinematic_ = false;

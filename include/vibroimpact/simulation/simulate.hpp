@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The pure simulation call: Case in, SimulationResult out. No files, no global state.
+// The pure simulation call: Case (the machine) and SimulateOptions (how to run it) in,
+// SimulationResult out. No files, no global state.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/model/run_settings.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
@@ -60,7 +62,9 @@ struct SimulationResult {
 };
 
 struct SimulateOptions {
-  bool record_timeseries = true;
+  SolverOptions solver{};  // the integrator's settings (case-file table [solver])
+  /// The time series: recorded at output.sample_rate_hz when output.timeseries is set.
+  OutputOptions output{};
   bool record_impacts = true;
   double steady_fraction = 0.2;  // tail of the run used for frame_amplitude_m
   /// Called now and then with the fraction of machine time done; return false to cancel.
@@ -80,7 +84,8 @@ MachineState initial_state(const Case& c);
 /// (rigid law) when the bodies touch and the contact would push; separated otherwise.
 ContactMode consistent_contact_mode(const Case& c, const ContinuousState& x);
 
-/// Simulates the case from its initial conditions over [0, c.duration_s].
+/// Simulates the case from its initial conditions over [0, c.duration_s]. Validates the case
+/// and options.solver / options.output first (InvalidCase).
 SimulationResult simulate(const Case& c, const SimulateOptions& options = {});
 
 /// Simulates from a given state to t_end (no time series unless asked). Used by the

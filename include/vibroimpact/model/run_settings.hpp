@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// How to run a machine, as opposed to what the machine is (model/case.hpp): the integrator's
+// settings and what a run records. A case file holds both (formats/case_file.hpp: CaseFile,
+// tables [solver] and [output]); simulate() takes them in SimulateOptions, and the analyses
+// in their own options. Plain values with the defaults of the case-file schema.
+
+namespace vibroimpact {
+
+enum class IntegrationMethod { DormandPrince54, RungeKutta4 };
+
+/// The integrator's settings (case-file table [solver]).
+struct SolverOptions {
+  IntegrationMethod method = IntegrationMethod::DormandPrince54;
+  double relative_tolerance = 1e-8;        // 1
+  double absolute_tolerance_m = 1e-10;     // m, displacements; velocities use it times omega
+  double max_step_s = 0.0;                 // s; 0: period / 5
+  double rk4_step_s = 0.0;                 // s, fixed step for RK4; 0: period / 2000
+  double min_step_s = 1e-14;               // s
+  long max_steps = 200'000'000;            // step budget of the run
+  int guard_samples_per_step = 4;          // dense-output samples per step scanned for events
+  double divergence_bound_m = 10.0;        // m, |w| beyond this is "diverged"
+};
+
+/// What a run records (case-file table [output]).
+struct OutputOptions {
+  double sample_rate_hz = 2000.0;  // Hz, time-series rows per second of machine time; 0: every step
+  bool timeseries = true;          // record the time series (and write timeseries.csv)
+};
+
+/// Throw vibroimpact::InvalidCase naming the case-file key ("solver.rtol", ...,
+/// "output.sample_rate") of the first setting out of range.
+void validate(const SolverOptions& s);
+void validate(const OutputOptions& o);
+
+}  // namespace vibroimpact

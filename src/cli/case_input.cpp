@@ -18,8 +18,8 @@ void add_case_input_options(CLI::App& command, CaseInput& input) {
       ->allow_extra_args(false);
 }
 
-Case load_case(const CaseInput& input) {
-  Case c = read_case_file(input.case_file);
+CaseFile load_case(const CaseInput& input) {
+  CaseFile c = read_case_file(input.case_file);
   if (!input.overrides.empty()) apply_overrides(c, input.overrides);
   return c;
 }

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "vibroimpact/model/case.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 namespace CLI {
 class App;
@@ -23,7 +23,7 @@ void add_case_input_options(CLI::App& command, CaseInput& input);
 
 /// Reads and validates the case, then applies and validates the overrides. Throws
 /// InputError (every message names the file, line and key, or the --set that is wrong).
-Case load_case(const CaseInput& input);
+CaseFile load_case(const CaseInput& input);
 
 /// Default output folder of a run: out/<case file stem>.
 std::filesystem::path default_output_dir(const std::filesystem::path& case_file);

@@ -41,8 +41,10 @@ void run_design(DesignCommandOptions o) {
                                    o.spec_file.string()));
     o.input.case_file = *named;
   }
-  const Case current = load_case(o.input);
+  const CaseFile file = load_case(o.input);
+  const Case& current = file.machine;
   DesignSpec spec = read_design_spec(o.spec_file, current);
+  spec.check.solver = file.solver;
   spec.check.envelope_check.threads = o.threads;
   if (o.no_startup) spec.check.check_startup = false;
   if (o.no_loads) spec.check.check_loads = false;
@@ -67,7 +69,7 @@ void run_design(DesignCommandOptions o) {
       o.output_dir.empty() ? default_output_dir(o.input.case_file) / "design" : o.output_dir;
   DesignOutputOptions out_options;
   out_options.plots = !o.no_plots;
-  const WrittenOutput written = write_design_result(dir, current, check, rec ? &*rec : nullptr, out_options);
+  const WrittenOutput written = write_design_result(dir, file, check, rec ? &*rec : nullptr, out_options);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   std::fputs(design_text_summary(current, check, rec ? &*rec : nullptr).c_str(), stdout);
   std::printf("  %-13s%s\n", "output", dir.string().c_str());

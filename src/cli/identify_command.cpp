@@ -86,9 +86,9 @@ FittedParameter& parameter(std::vector<FittedParameter>& ps, const std::string& 
   throw InputError(fmt::format("{}: key '{}' is not in --fit", option, key));
 }
 
-IdentificationProblem build_problem(const IdentifyCommandOptions& o) {
+IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseFile& file) {
   IdentificationProblem p;
-  p.base_case = load_case(o.input);
+  p.base_case = file.machine;
   const Case& c = p.base_case;
 
   // Unknowns: --fit a,b --fit c; then starts, bounds and scales by key.
@@ -156,6 +156,7 @@ IdentificationProblem build_problem(const IdentifyCommandOptions& o) {
   }
 
   IdentificationOptions& io = p.options;
+  io.solver = file.solver;
   if (!o.channels.empty()) {
     io.use_channel.fill(false);
     for (const auto& list : o.channels) {
@@ -212,7 +213,8 @@ void print_summary(const IdentificationProblem& p, const IdentificationResult& r
 }
 
 void run_identify(const IdentifyCommandOptions& o) {
-  IdentificationProblem problem = build_problem(o);
+  const CaseFile file = load_case(o.input);
+  IdentificationProblem problem = build_problem(o, file);
   if (!o.quiet)
     problem.options.progress = [](const std::string& line) { std::fprintf(stderr, "identify: %s\n", line.c_str()); };
   const std::filesystem::path dir =
@@ -220,7 +222,7 @@ void run_identify(const IdentifyCommandOptions& o) {
   const IdentificationResult result = identify(problem);
   IdentificationOutputOptions out_options;
   out_options.plots = !o.no_plots;
-  const WrittenOutput written = write_identification_result(dir, problem, result, out_options);
+  const WrittenOutput written = write_identification_result(dir, problem, result, file, out_options);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(problem, result, dir);
   if (result.status != IdentificationStatus::Converged) throw CLI::RuntimeError(1);

@@ -50,14 +50,16 @@ void print_table(const Case& c, const AttractorSearch& s, const std::filesystem:
 }
 
 void run_regime(const RegimeCommandOptions& o) {
-  const Case c = load_case(o.input);
-  const AttractorSearchOptions search_options = attractor_search_options(o.study);
+  const CaseFile file = load_case(o.input);
+  const Case& c = file.machine;
+  AttractorSearchOptions search_options = attractor_search_options(o.study);
+  search_options.regime.solver = file.solver;
   std::filesystem::path dir = o.output_dir;
   if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_regime";
   const AttractorSearch search = find_attractors(c, search_options);
   StudyOutputOptions out;
   out.plots = !o.study.no_plots;
-  const WrittenOutput written = write_regime_outputs(dir, c, search, search_options, out);
+  const WrittenOutput written = write_regime_outputs(dir, file, search, search_options, out);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_table(c, search, dir);
 }

@@ -73,11 +73,14 @@ void print_summary(const Case& c, const SimulationResult& r, const std::filesyst
 }
 
 void run_simulate(const SimulateCommandOptions& o) {
-  const Case c = load_case(o.input);
+  const CaseFile file = load_case(o.input);
+  const Case& c = file.machine;
   const std::filesystem::path dir = o.output_dir.empty() ? default_output_dir(o.input.case_file) : o.output_dir;
 
   SimulateOptions options;
-  options.record_timeseries = c.output.write_timeseries || !o.no_plots;
+  options.solver = file.solver;
+  options.output = file.output;
+  options.output.timeseries = file.output.timeseries || !o.no_plots;  // the figures need it
   ProgressLine progress("simulate", ProgressLine::Options{.enabled = !o.quiet});
   options.progress = [&progress, &c](double fraction) {
     progress.update(fraction, fmt::format("t = {:.4g} s", fraction * c.duration_s));
@@ -90,7 +93,7 @@ void run_simulate(const SimulateCommandOptions& o) {
   }
   progress.finish();
 
-  write_simulation_result(dir, c, result);
+  write_simulation_result(dir, file, result);
 
   // Figures (write_simulation_figures, include/vibroimpact/plot/). A missing gnuplot is a
   // warning, never a failure: the data files are already written.
@@ -102,7 +105,7 @@ void run_simulate(const SimulateCommandOptions& o) {
       // One self-contained page with the case, the key numbers, the figures and the warnings.
       ReportContent report;
       report.title = c.name;
-      report.case_toml_text = case_to_toml(c);
+      report.case_toml_text = case_to_toml(file);
       report.summary = {
           {"status", std::string(to_string(result.status)) + ": " + result.status_message},
           {"machine time", fmt::format("{:.6g} s of {:.6g} s", result.final_state.t_s, c.duration_s)},

@@ -99,7 +99,7 @@ void print_summary(const SweepDefinition& def, const SweepResults& results, cons
 }
 
 void run_sweep_command(const SweepCommandOptions& o) {
-  const Case base = load_case(o.input);
+  const CaseFile base = load_case(o.input);
   SweepDefinition def;
   for (const auto& spec : o.vary) def.axes.push_back(parse_sweep_axis(spec, base));
   def.search = attractor_search_options(o.study);

@@ -38,10 +38,10 @@ const MeasuredData& measurement() {
   static const MeasuredData data = [] {
     std::vector<double> t;
     for (int k = 0; k <= 4000; ++k) t.push_back(k / 2000.0);
-    Case c = truth_case();
-    c.solver.relative_tolerance = 1e-12;
-    c.solver.absolute_tolerance_m = 1e-14;
-    const SampledSimulation s = sample_simulation(c, t, {SamplingMethod::Restart, 8.0});
+    SolverOptions tight;
+    tight.relative_tolerance = 1e-12;
+    tight.absolute_tolerance_m = 1e-14;
+    const SampledSimulation s = sample_simulation(truth_case(), t, {SamplingMethod::Restart, 8.0, tight});
     MeasuredData d;
     d.source = "synthetic 2 s at 2 kHz";
     d.t_s = t;

@@ -13,15 +13,20 @@ namespace {
 
 using namespace vibroimpact;
 
-Case paper_energy_case(double rtol) {
+Case paper_energy_case() {
   Case c;  // defaults are the paper's machine (model/case.hpp)
   c.name = "paper machine, energy mass law";
   c.duration_s = 120.0;
   c.load_mass = EnergyDissipationMassLaw{5000.0, 2500.0, 4.9e-3};
-  c.solver.relative_tolerance = rtol;
-  c.solver.absolute_tolerance_m = rtol * 1e-2;
-  c.output.write_timeseries = false;
   return c;
+}
+
+SimulateOptions run_options(double rtol) {
+  SimulateOptions o;
+  o.solver.relative_tolerance = rtol;
+  o.solver.absolute_tolerance_m = rtol * 1e-2;
+  o.output.timeseries = false;
+  return o;
 }
 
 double max_peak_error(const SimulationResult& run, const SimulationResult& reference) {
@@ -35,11 +40,9 @@ double max_peak_error(const SimulationResult& run, const SimulationResult& refer
 
 void BM_PaperEnergyLaw120s(benchmark::State& state) {
   const double rtol = static_cast<double>(state.range(0)) * 1e-9;  // Arg: rtol in units of 1e-9
-  const Case c = paper_energy_case(rtol);
-  const Case ref = paper_energy_case(rtol * 1e-3);
-  SimulateOptions options;
-  options.record_timeseries = false;
-  const SimulationResult reference = simulate(ref, options);
+  const Case c = paper_energy_case();
+  const SimulateOptions options = run_options(rtol);
+  const SimulationResult reference = simulate(c, run_options(rtol * 1e-3));
   SimulationResult run;
   for (auto _ : state) {
     run = simulate(c, options);
@@ -58,11 +61,10 @@ void BM_PaperEnergyLaw120s(benchmark::State& state) {
 BENCHMARK(BM_PaperEnergyLaw120s)->Arg(1000)->Arg(100)->Arg(30)->Arg(10)->Unit(benchmark::kMillisecond);
 
 void BM_PaperRK4_10s(benchmark::State& state) {
-  Case c = paper_energy_case(1e-8);
+  Case c = paper_energy_case();
   c.duration_s = 10.0;
-  c.solver.method = IntegrationMethod::RungeKutta4;
-  SimulateOptions options;
-  options.record_timeseries = false;
+  SimulateOptions options = run_options(1e-8);
+  options.solver.method = IntegrationMethod::RungeKutta4;
   for (auto _ : state) benchmark::DoNotOptimize(simulate(c, options).max_contact_force_n);
 }
 BENCHMARK(BM_PaperRK4_10s)->Unit(benchmark::kMillisecond);

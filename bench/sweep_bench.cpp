@@ -34,13 +34,13 @@ constexpr int kStride = 8;  // subset: every 8th point in both directions
 
 /// rtol: the map runs at 1e-7 (its periodic classes on this subset match 1e-8 to one point of
 /// 64, see docs/regimes-and-sweeps.md); 1e-8 is the library default, for comparison.
-Case paper_dual_spring(double rtol = 1e-7) {
-  Case c;  // defaults: the paper's machine, Kelvin-Voigt contact, 293 kN at 16 Hz
-  c.name = "paper machine, dual springs";
-  c.support = dual_spring(kC1, 6.0 * kC1, 0.030, 127680.0);
+CaseFile paper_dual_spring(double rtol = 1e-7) {
+  CaseFile c;  // defaults: the paper's machine, Kelvin-Voigt contact, 293 kN at 16 Hz
+  c.machine.name = "paper machine, dual springs";
+  c.machine.support = dual_spring(kC1, 6.0 * kC1, 0.030, 127680.0);
   c.solver.relative_tolerance = rtol;
   c.solver.absolute_tolerance_m = 1e-2 * rtol;
-  c.output.write_timeseries = false;
+  c.output.timeseries = false;
   return c;
 }
 
@@ -102,7 +102,7 @@ void report(benchmark::State& state, const SweepDefinition& def, const SweepResu
 void BM_PaperDualSpringMap(benchmark::State& state) {
   const unsigned threads = static_cast<unsigned>(state.range(0));
   const bool early_stop = state.range(1) != 0;
-  const Case c = paper_dual_spring(static_cast<double>(state.range(4)) / 1e9);
+  const CaseFile c = paper_dual_spring(static_cast<double>(state.range(4)) / 1e9);
   const SweepDefinition def = paper_study(early_stop, static_cast<int>(state.range(2)), state.range(3) != 0);
   SweepRunOptions run;
   run.threads = threads;
@@ -135,7 +135,7 @@ BENCHMARK(BM_PaperDualSpringMap)
 
 /// The same with every point appended to the durable store (write + fdatasync per point).
 void BM_PaperDualSpringMapWithStore(benchmark::State& state) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   const SweepDefinition def = paper_study(true, 0, true);
   const auto file = std::filesystem::temp_directory_path() / ("vibroimpact_sweep_bench_" + std::to_string(getpid())) /
                     "sweep.store";

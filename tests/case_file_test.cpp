@@ -63,7 +63,7 @@ void expect_case_error(const std::string& text, const std::string& key, long lin
 }
 
 TEST(CaseFile, ReadsThePaperExample) {
-  const Case c = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_constant_mass.toml");
+  const Case c = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_constant_mass.toml").machine;
   EXPECT_EQ(c.name, "Paper machine, constant mass");
   EXPECT_DOUBLE_EQ(c.frame_mass_kg, 15960.0);
   EXPECT_DOUBLE_EQ(std::get<ConstantMass>(c.load_mass).mass_kg, 5000.0);
@@ -84,32 +84,32 @@ TEST(CaseFile, ReadsEveryExample) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(read_case_file(std::string(VIBROIMPACT_SOURCE_DIR "/examples/") + name + ".toml"));
   }
-  const Case dual = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_dual_spring.toml");
+  const Case dual = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_dual_spring.toml").machine;
   ASSERT_EQ(dual.support.extra_count, 1u);
   EXPECT_DOUBLE_EQ(dual.support.extra_stages[0].stiffness_n_per_m, 6 * 5.28e6);
   EXPECT_DOUBLE_EQ(dual.support.extra_stages[0].offset_m, 0.030);
-  const Case piecewise = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_piecewise_mass.toml");
+  const Case piecewise = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_piecewise_mass.toml").machine;
   const auto& law = std::get<PiecewiseLinearMassLoss>(piecewise.load_mass);
   EXPECT_DOUBLE_EQ(law.break_time_s, 20.0);
   EXPECT_DOUBLE_EQ(law.break_mass_kg, 3500.0);
 }
 
 TEST(CaseFile, AcceptsPlainSiNumbersAndUnits) {
-  const Case c = parse_case_toml(replace(kMinimal, "mass = \"15960 kg\"", "mass = 15.96e3"), "case.toml");
+  const Case c = parse_case_toml(replace(kMinimal, "mass = \"15960 kg\"", "mass = 15.96e3"), "case.toml").machine;
   EXPECT_DOUBLE_EQ(c.frame_mass_kg, 15960.0);
   const Case d = parse_case_toml(replace(kMinimal, "frequency = \"16 Hz\"", "frequency = \"960 rpm\"\nphase = \"90 deg\""),
-                                 "case.toml");
+                                 "case.toml").machine;
   EXPECT_DOUBLE_EQ(d.excitation.frequency_hz, 16.0);
   EXPECT_DOUBLE_EQ(d.excitation.phase_rad, std::numbers::pi / 2);
 }
 
-// A case exercising law-dependent keys; round-tripped by the tests below.
-std::vector<Case> round_trip_cases() {
-  std::vector<Case> cases;
+// Case files exercising law-dependent keys and run settings; round-tripped by the tests below.
+std::vector<CaseFile> round_trip_cases() {
+  std::vector<CaseFile> cases;
   Case base;
   base.name = "round \"trip\"\tcase";
   base.duration_s = 1.0 / 3.0;
-  cases.push_back(base);
+  cases.push_back(CaseFile{base});
 
   Case c = base;
   c.load_mass = LinearMassLoss{5000.1, 2500.3, 119.7};
@@ -124,11 +124,15 @@ std::vector<Case> round_trip_cases() {
   c.initial = {InitialConditionKind::Given, 1e-3, -0.2, std::numbers::pi, 4.0};
   c.reactive_term = ReactiveTerm::Meshchersky;
   c.fragment_velocity_mps = -0.25;
-  c.solver.method = IntegrationMethod::RungeKutta4;
-  c.solver.max_steps = 123456789012;
-  c.solver.guard_samples_per_step = 3;
-  c.output.write_timeseries = false;
-  cases.push_back(c);
+  CaseFile settings{c};
+  settings.solver.method = IntegrationMethod::RungeKutta4;
+  settings.solver.max_steps = 123456789012;
+  settings.solver.guard_samples_per_step = 3;
+  settings.solver.relative_tolerance = 1e-7 / 3.0;
+  settings.solver.rk4_step_s = 1.0 / 7000.0;
+  settings.output.sample_rate_hz = 1000.0 / 3.0;
+  settings.output.timeseries = false;
+  cases.push_back(settings);
 
   c = base;
   c.load_mass = PiecewiseLinearMassLoss{};
@@ -139,7 +143,7 @@ std::vector<Case> round_trip_cases() {
   c.support.extra_stages[2] = {3e6, -0.03};
   c.excitation.kind = ExcitationKind::UnbalancedMass;
   c.excitation.unbalance_kg_m = 10.0;
-  cases.push_back(c);
+  cases.push_back(CaseFile{c});
 
   c = base;
   c.load_mass = EnergyDissipationMassLaw{4000.0, 2000.0, 1.5e-6};
@@ -147,16 +151,18 @@ std::vector<Case> round_trip_cases() {
   c.excitation.kind = ExcitationKind::PrescribedMotion;
   c.excitation.motion_amplitude_m = 0.002;
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
-  cases.push_back(c);
+  cases.push_back(CaseFile{c});
 
   c = base;
   c.load_mass = TabulatedMass{{0.0, 1.5, 10.0}, {5000.0, 4000.0 + 1e-9, 2500.0}};
   c.contact = NewtonRestitutionContact{0.35, 2e-4};
-  cases.push_back(c);
+  cases.push_back(CaseFile{c});
   return cases;
 }
 
-void expect_same_case(const Case& a, const Case& b) {
+void expect_same_case(const CaseFile& fa, const CaseFile& fb) {
+  const Case& a = fa.machine;
+  const Case& b = fb.machine;
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.load_mass.index(), b.load_mass.index());
   EXPECT_EQ(a.contact.index(), b.contact.index());
@@ -164,14 +170,15 @@ void expect_same_case(const Case& a, const Case& b) {
   EXPECT_EQ(a.excitation.ramp.enabled, b.excitation.ramp.enabled);
   EXPECT_EQ(a.initial.kind, b.initial.kind);
   EXPECT_EQ(a.reactive_term, b.reactive_term);
-  EXPECT_EQ(a.solver.method, b.solver.method);
-  EXPECT_EQ(a.output.write_timeseries, b.output.write_timeseries);
+  EXPECT_EQ(fa.solver.method, fb.solver.method);
+  EXPECT_EQ(fa.output.timeseries, fb.output.timeseries);
   EXPECT_EQ(a.support.extra_count, b.support.extra_count);
   for (const KeyInfo& info : numeric_case_keys()) {
-    ASSERT_EQ(case_key_applies(a, info.key), case_key_applies(b, info.key)) << info.key;
-    if (!case_key_applies(a, info.key)) continue;
-    // Bit-for-bit: the writer prints the shortest representation that reads back exactly.
-    EXPECT_EQ(get_case_value(a, info.key), get_case_value(b, info.key)) << info.key;
+    ASSERT_EQ(case_key_applies(fa, info.key), case_key_applies(fb, info.key)) << info.key;
+    if (!case_key_applies(fa, info.key)) continue;
+    // Bit-for-bit: the writer prints the shortest representation that reads back exactly
+    // (the machine keys and the [solver] / [output] settings alike).
+    EXPECT_EQ(get_case_value(fa, info.key), get_case_value(fb, info.key)) << info.key;
   }
   if (const auto* ta = std::get_if<TabulatedMass>(&a.load_mass)) {
     const auto& tb = std::get<TabulatedMass>(b.load_mass);
@@ -181,10 +188,10 @@ void expect_same_case(const Case& a, const Case& b) {
 }
 
 TEST(CaseToToml, ReadsBackToTheSameCase) {
-  for (const Case& c : round_trip_cases()) {
-    SCOPED_TRACE(mass_law_name(c.load_mass));
+  for (const CaseFile& c : round_trip_cases()) {
+    SCOPED_TRACE(mass_law_name(c.machine.load_mass));
     const std::string text = case_to_toml(c);
-    Case back;
+    CaseFile back;
     ASSERT_NO_THROW(back = parse_case_toml(text, "echo.toml")) << text;
     expect_same_case(c, back);
     EXPECT_EQ(case_to_toml(back), text);
@@ -192,7 +199,7 @@ TEST(CaseToToml, ReadsBackToTheSameCase) {
 }
 
 TEST(CaseToToml, ExamplesRoundTrip) {
-  const Case c = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_dual_spring.toml");
+  const CaseFile c = read_case_file(VIBROIMPACT_SOURCE_DIR "/examples/paper_dual_spring.toml");
   expect_same_case(c, parse_case_toml(case_to_toml(c), "echo.toml"));
 }
 
@@ -303,7 +310,7 @@ TEST(CaseFile, ReadsSupportStages) {
   const Case c = parse_case_toml(std::string(kMinimal) +
                                      "[[support.stage]]\nstiffness = \"1 MN/m\"\noffset = \"10 mm\"\n"
                                      "[[support.stage]]\nstiffness = \"2 MN/m\"\noffset = \"20 mm\"\n",
-                                 "case.toml");
+                                 "case.toml").machine;
   ASSERT_EQ(c.support.extra_count, 2u);
   EXPECT_DOUBLE_EQ(get_case_value(c, "support.stage.3.offset"), 0.02);
   EXPECT_DOUBLE_EQ(get_case_value(c, "support.stage.2.stiffness"), 1e6);
@@ -317,7 +324,7 @@ TEST(CaseFile, ReadsTheMassTableRelativeToTheCaseFile) {
   dir.write("data/mass.csv", "# measured\nt,m2\n0,5000\n60, 3000\n120,2500\n");
   const auto path = dir.write("data/case.toml", replace(kMinimal, "law = \"constant\"\ninitial_mass = \"5000 kg\"",
                                                         "law = \"table\"\ntable = \"mass.csv\""));
-  const Case c = read_case_file(path);
+  const Case c = read_case_file(path).machine;
   const auto& t = std::get<TabulatedMass>(c.load_mass);
   EXPECT_EQ(t.time_s, (std::vector<double>{0, 60, 120}));
   EXPECT_EQ(t.mass_kg, (std::vector<double>{5000, 3000, 2500}));
@@ -348,17 +355,22 @@ TEST(MassTableCsv, CaseFileErrorNamesTheKeyAndTheCsvPlace) {
 }
 
 TEST(ApplyOverride, SetsNumericKeysWithUnits) {
-  Case c = parse_case_toml(kMinimal, "case.toml");
-  apply_override(c, "support.stiffness=6000 kN/m");
-  EXPECT_DOUBLE_EQ(c.support.base_stiffness_n_per_m, 6e6);
-  apply_override(c, " excitation.frequency = 12 ");
-  EXPECT_DOUBLE_EQ(c.excitation.frequency_hz, 12.0);
-  apply_override(c, "frame.mass=\"16 t\"");
-  EXPECT_DOUBLE_EQ(c.frame_mass_kg, 16000.0);
+  CaseFile f = parse_case_toml(kMinimal, "case.toml");
+  apply_override(f, "support.stiffness=6000 kN/m");
+  EXPECT_DOUBLE_EQ(f.machine.support.base_stiffness_n_per_m, 6e6);
+  apply_override(f, " excitation.frequency = 12 ");
+  EXPECT_DOUBLE_EQ(f.machine.excitation.frequency_hz, 12.0);
+  apply_override(f, "frame.mass=\"16 t\"");
+  EXPECT_DOUBLE_EQ(f.machine.frame_mass_kg, 16000.0);
+  // Run settings are set in the file's settings, not in the machine.
+  apply_override(f, "solver.rtol=1e-7");
+  EXPECT_DOUBLE_EQ(f.solver.relative_tolerance, 1e-7);
+  apply_override(f, "output.sample_rate=500 Hz");
+  EXPECT_DOUBLE_EQ(f.output.sample_rate_hz, 500.0);
 }
 
 TEST(ApplyOverride, ReportsBadOverrides) {
-  Case c = parse_case_toml(kMinimal, "case.toml");
+  CaseFile c = parse_case_toml(kMinimal, "case.toml");
   VIBROIMPACT_EXPECT_THROW_WITH(apply_override(c, "contact.stifness=1"), InputError,
                                 "--set 'contact.stifness=1': key 'contact.stifness': unknown numeric key",
                                 "did you mean 'contact.stiffness'?");
@@ -382,7 +394,18 @@ TEST(CaseKeys, RegistryGetSetAndErrors) {
                                 "the case has contact.law = kelvin_voigt");
   VIBROIMPACT_EXPECT_THROW_WITH(get_case_value(c, "suport.stiffness"), InvalidCase,
                                 "did you mean 'support.stiffness'?");
-  VIBROIMPACT_EXPECT_THROW_WITH(set_case_value(c, "solver.max_steps", 1.5), InvalidCase, "must be an integer");
+  CaseFile f;
+  VIBROIMPACT_EXPECT_THROW_WITH(set_case_value(f, "solver.max_steps", 1.5), InvalidCase, "must be an integer");
+  // A Case is the machine: the run settings are not among its keys.
+  EXPECT_TRUE(is_run_setting_key("solver.rtol"));
+  EXPECT_FALSE(is_run_setting_key("contact.stiffness"));
+  EXPECT_FALSE(case_key_applies(c, "solver.rtol"));
+  EXPECT_TRUE(case_key_applies(f, "solver.rtol"));
+  VIBROIMPACT_EXPECT_THROW_WITH(get_case_value(c, "solver.rtol"), InvalidCase, "solver.rtol: is a run setting");
+  set_case_value(f, "output.sample_rate", 250.0);
+  EXPECT_DOUBLE_EQ(f.output.sample_rate_hz, 250.0);
+  set_case_value(f, "contact.stiffness", 4e7);
+  EXPECT_DOUBLE_EQ(get_case_value(f.machine, "contact.stiffness"), 4e7);
   c.contact = HuntCrossleyContact{};
   std::get<HuntCrossleyContact>(c.contact).exponent = 2.0;
   EXPECT_TRUE(case_key_dimension(c, "contact.stiffness").same_as(Dimension{1, -1, -2}));

@@ -47,9 +47,8 @@ SimulationResult wall_impact(const ContactLaw& law, double v0, double duration =
   Case c = fixed_wall_case(0.0);
   c.contact = law;
   c.duration_s = duration;
-  c.output.sample_rate_hz = 0.0;  // one row per step: rows at every event
   c = with_given_state(c, 0.0, 0.0, -gap, v0);
-  return simulate(c);
+  return simulate(c, tight_run_options(0.0));  // one row per step: rows at every event
 }
 
 TaylorSeriesContact taylor(double a10, double a01, double a30 = 0.0) {
@@ -228,7 +227,7 @@ TEST(NewtonRestitutionContact, FreeFrameImpactConservesMomentumAndReversesRelati
   c.contact = NewtonRestitutionContact{e, 1e-4};
   c.duration_s = 0.3;
   c = with_given_state(c, 0.0, 0.0, -gap, v0);
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, tight_run_options());
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   ASSERT_EQ(r.impacts.size(), 1u);
   const double m1 = kFrameMass, m2 = kLoadMass, mu = m1 * m2 / (m1 + m2);

@@ -151,8 +151,9 @@ void expect_harmonic_by_simulation(const Case& design, double mass, double frequ
   c.load_mass = ConstantMass{mass};
   c.excitation.frequency_hz = frequency;
   c.duration_s = 300.0 / frequency;
-  c.output.write_timeseries = false;
-  const SimulationResult r = simulate(c);
+  SimulateOptions so;
+  so.output.timeseries = false;
+  const SimulationResult r = simulate(c, so);
   ASSERT_EQ(r.status, RunStatus::Finished);
   const double t_tail = c.duration_s - 40.0 / frequency;
   std::vector<double> peaks;

@@ -23,7 +23,7 @@ TEST(DesignSpec, PaperExampleReadsToTheDocumentedValues) {
   const auto case_file = design_spec_case_file(kExamples / "paper_design.toml");
   ASSERT_TRUE(case_file.has_value());
   EXPECT_EQ(case_file->filename(), "paper_design_machine.toml");
-  const Case c = read_case_file(*case_file);
+  const Case c = read_case_file(*case_file).machine;
   const DesignSpec s = read_design_spec(kExamples / "paper_design.toml", c);
   EXPECT_DOUBLE_EQ(*s.check.envelope.min_mass_kg, 2500.0);
   EXPECT_DOUBLE_EQ(*s.check.envelope.max_mass_kg, 5000.0);
@@ -151,7 +151,7 @@ points = 3
   EXPECT_TRUE(j["recommendation"]["verification"]["verdict"]["safe"].get<bool>());
   EXPECT_GT(j["recommendation"]["fmax_drop"]["relative"].get<double>(), 0.1);
   // The recommended case file, read back and checked on its own, passes.
-  const Case recommended = read_case_file(out / "recommended_case.toml");
+  const Case recommended = read_case_file(out / "recommended_case.toml").machine;
   EXPECT_DOUBLE_EQ(recommended.support.extra_stages[0].offset_m, 0.041);
   OperatingEnvelope e;
   e.mass_points = 4;

@@ -21,8 +21,9 @@ TEST(EngineRegression, ReleaseThatTouchesZeroAndRecontactsNeverLetsTheLoadFallTh
   c.load_mass = ConstantMass{4000.0};
   c.excitation.frequency_hz = 15.5;
   c.duration_s = 20.0;
-  c.output.sample_rate_hz = 1000.0;
-  const SimulationResult r = simulate(c);
+  SimulateOptions so;
+  so.output.sample_rate_hz = 1000.0;
+  const SimulationResult r = simulate(c, so);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   double deepest = 0.0;
   for (std::size_t i = 0; i < r.series.size(); ++i)

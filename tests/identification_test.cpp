@@ -85,10 +85,10 @@ std::vector<double> uniform_times(double t0, double t1, double rate_hz) {
 MeasuredData synthetic_measurement(const Case& truth, const std::vector<double>& times,
                                    const std::array<double, kMeasuredChannelCount>& noise_std,
                                    std::uint32_t seed) {
-  Case c = truth;
-  c.solver.relative_tolerance = 1e-12;
-  c.solver.absolute_tolerance_m = 1e-14;
-  const SampledSimulation s = sample_simulation(c, times, {SamplingMethod::Restart, 8.0});
+  SolverOptions tight;
+  tight.relative_tolerance = 1e-12;
+  tight.absolute_tolerance_m = 1e-14;
+  const SampledSimulation s = sample_simulation(truth, times, {SamplingMethod::Restart, 8.0, tight});
   EXPECT_EQ(s.status, RunStatus::Finished) << s.status_message;
   MeasuredData d;
   d.source = "synthetic";
@@ -167,9 +167,8 @@ TEST(Identification, RecoversTaylorCoefficientsWithinStandardErrors) {
   EXPECT_EQ(r.channels.size(), 4u);
   for (const auto& key : {"contact.alpha_10", "contact.alpha_01", "contact.alpha_20"})
     EXPECT_TRUE(r.identifiable(key)) << describe(r);
-  // The fitted case carries the values, with the base case's own solver settings.
+  // The fitted case carries the values.
   EXPECT_DOUBLE_EQ(get_case_value(r.fitted_case, "contact.alpha_10"), estimate(r, "contact.alpha_10").value);
-  EXPECT_DOUBLE_EQ(r.fitted_case.solver.relative_tolerance, truth.solver.relative_tolerance);
   // About one impact per excitation period (16 Hz) in 1.5 s.
   EXPECT_GE(r.impacts_in_window, 20u);
   EXPECT_LE(r.impacts_in_window, 26u);
@@ -395,16 +394,17 @@ TEST(Identification, RejectsBadProblems) {
 TEST(ModelSampling, DenseOutputMatchesRestartedIntegration) {
   // Restart integrates to every sample (no interpolation): the reference for both modes of
   // DenseOutput, on the output grid (exact dense output) and between it (interpolated).
-  Case c = paper_taylor_case(0.5);
-  c.solver.relative_tolerance = 1e-11;
-  c.solver.absolute_tolerance_m = 1e-13;
+  const Case c = paper_taylor_case(0.5);
+  SolverOptions tight;
+  tight.relative_tolerance = 1e-11;
+  tight.absolute_tolerance_m = 1e-13;
   const auto grid = uniform_times(0.0, 0.5, 2000.0);
   std::vector<double> irregular;
   for (std::size_t i = 0; i + 1 < grid.size(); ++i) irregular.push_back(grid[i] + 0.37 * (grid[i + 1] - grid[i]) * (i % 3));
   for (const bool on_grid : {true, false}) {
     const std::vector<double>& times = on_grid ? grid : irregular;
-    const auto ref = sample_simulation(c, times, {SamplingMethod::Restart, 8.0});
-    const auto dense = sample_simulation(c, times, {SamplingMethod::DenseOutput, 8.0});
+    const auto ref = sample_simulation(c, times, {SamplingMethod::Restart, 8.0, tight});
+    const auto dense = sample_simulation(c, times, {SamplingMethod::DenseOutput, 8.0, tight});
     ASSERT_EQ(ref.status, RunStatus::Finished);
     ASSERT_EQ(dense.status, RunStatus::Finished);
     EXPECT_EQ(dense.exact_grid, on_grid);
@@ -496,7 +496,9 @@ TEST(IdentificationReport, JsonCarriesValuesErrorsCorrelationsAndWarnings) {
 TEST(IdentifyCommand, FitsAndWritesJsonAndAFittedCaseThatReadsBack) {
   TempDir dir;
   const Case truth = paper_taylor_case(0.8);
-  dir.write("machine.toml", case_to_toml(truth));
+  CaseFile truth_file{truth};
+  truth_file.solver.max_steps = 123456789;  // a run setting the fit does not replace
+  dir.write("machine.toml", case_to_toml(truth_file));
   const auto sd = noise_levels(10e-6, 0.0);
   MeasuredData d = synthetic_measurement(truth, uniform_times(0.0, 0.8, 2000.0), sd, 21);
   // Millimetres in the file, as a bench logger might write them.
@@ -515,7 +517,9 @@ TEST(IdentifyCommand, FitsAndWritesJsonAndAFittedCaseThatReadsBack) {
   const double a10 = j["parameters"][0]["value"].get<double>(), se10 = j["parameters"][0]["standard_error"].get<double>();
   EXPECT_LT(std::abs(a10 - kAlpha10), 3.0 * se10) << a10 << " +- " << se10;
   EXPECT_DOUBLE_EQ(j["channels"][0]["noise_std"].get<double>(), 10e-6);
-  const Case fitted = read_case_file(dir.path() / "fit" / "fitted_case.toml");
+  const CaseFile fitted_file = read_case_file(dir.path() / "fit" / "fitted_case.toml");
+  EXPECT_EQ(fitted_file.solver.max_steps, 123456789);  // the base file's [solver] is kept
+  const Case& fitted = fitted_file.machine;
   EXPECT_DOUBLE_EQ(get_case_value(fitted, "contact.alpha_10"), a10);
   EXPECT_DOUBLE_EQ(get_case_value(fitted, "contact.alpha_01"), j["parameters"][1]["value"].get<double>());
   EXPECT_DOUBLE_EQ(get_case_value(fitted, "contact.alpha_20"), kAlpha20);  // not fitted: unchanged
@@ -531,7 +535,7 @@ TEST(IdentifyCommand, FitsAndWritesJsonAndAFittedCaseThatReadsBack) {
 
 TEST(IdentifyCommand, BadInputExitsWithTwoAndNamesTheFileLineAndColumn) {
   TempDir dir;
-  dir.write("machine.toml", case_to_toml(paper_taylor_case(0.5)));
+  dir.write("machine.toml", case_to_toml(CaseFile{paper_taylor_case(0.5)}));
   dir.write("bad.csv", "t,w1\n0,0.0389\n0.0005,0.0389x\n");
   CliRun r = run_cli(dir, "identify machine.toml --measured bad.csv --fit contact.alpha_10 --no-plots -q");
   EXPECT_EQ(r.exit_code, 2);

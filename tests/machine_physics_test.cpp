@@ -32,7 +32,6 @@ constexpr double kFrequency = 16.0;        // nu, Hz (paper)
 /// g t^2 / 2 plus the frame's travel.
 Case frame_alone_case(double gravity, double parking, double duration) {
   Case c = quiet_machine_case(gravity);
-  c.solver.divergence_bound_m = 1e3;
   c.duration_s = duration;
   c.initial.kind = InitialConditionKind::Given;
   c.initial.w2_m = -parking;
@@ -55,8 +54,14 @@ Case forced_frame_case(double gravity) {
   c.excitation.force_amplitude_n = kForce;
   c.excitation.frequency_hz = kFrequency;
   c.excitation.phase_rad = 0.3;
-  c.output.sample_rate_hz = 1000.0;
   return c;
+}
+
+/// The frame-alone runs: tight tolerances; the parked load is far away (divergence bound 1 km).
+SimulateOptions frame_alone_options(double sample_rate_hz = 1000.0) {
+  SimulateOptions o = tight_run_options(sample_rate_hz);
+  o.solver.divergence_bound_m = 1e3;
+  return o;
 }
 
 double max_abs_difference(const std::vector<double>& t, const std::vector<double>& y,
@@ -77,7 +82,7 @@ TEST(MachineWithoutContact, ForcedFrameMatchesExactSolution) {
   for (double gravity : {0.0, 9.81}) {
     SCOPED_TRACE(gravity == 0.0 ? "without gravity" : "with gravity");
     const Case c = forced_frame_case(gravity);
-    const SimulationResult r = simulate(c);
+    const SimulationResult r = simulate(c, frame_alone_options());
     ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
     EXPECT_TRUE(r.impacts.empty());
     const ForcedOscillatorSolution exact = frame_alone_exact(c);
@@ -103,13 +108,14 @@ TEST(MachineWithoutContact, ForcedFrameMatchesExactSolution) {
 TEST(MachineWithoutContact, RungeKutta4ConvergesAtFourthOrder) {
   Case c = forced_frame_case(0.0);
   c.duration_s = 1.0;
-  c.solver.method = IntegrationMethod::RungeKutta4;
-  c.output.write_timeseries = false;
+  SimulateOptions so = frame_alone_options();
+  so.solver.method = IntegrationMethod::RungeKutta4;
+  so.output.timeseries = false;
   const ForcedOscillatorSolution exact = frame_alone_exact(c);
   std::vector<double> errors;
   for (int per_period : {40, 80, 160}) {
-    c.solver.rk4_step_s = 1.0 / (kFrequency * per_period);
-    const SimulationResult r = simulate(c);
+    so.solver.rk4_step_s = 1.0 / (kFrequency * per_period);
+    const SimulationResult r = simulate(c, so);
     ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
     ASSERT_DOUBLE_EQ(r.final_state.t_s, c.duration_s);
     errors.push_back(std::abs(r.final_state.x[kW1] - exact.position(c.duration_s)));
@@ -129,14 +135,15 @@ TEST(MachineWithoutContact, RungeKutta4ConvergesAtFourthOrder) {
 TEST(MachineWithoutContact, DormandPrinceConvergesAtFifthOrder) {
   Case c = forced_frame_case(0.0);
   c.duration_s = 1.0;
-  c.output.write_timeseries = false;
-  c.solver.relative_tolerance = 0.5;
-  c.solver.absolute_tolerance_m = 1.0;
+  SimulateOptions so = frame_alone_options();
+  so.output.timeseries = false;
+  so.solver.relative_tolerance = 0.5;
+  so.solver.absolute_tolerance_m = 1.0;
   const ForcedOscillatorSolution exact = frame_alone_exact(c);
   std::vector<double> errors;
   for (int per_period : {10, 20, 40}) {
-    c.solver.max_step_s = 1.0 / (kFrequency * per_period);
-    const SimulationResult r = simulate(c);
+    so.solver.max_step_s = 1.0 / (kFrequency * per_period);
+    const SimulationResult r = simulate(c, so);
     ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
     EXPECT_EQ(r.stats.rejected_steps, 0);
     errors.push_back(std::abs(r.final_state.x[kW1] - exact.position(c.duration_s)));
@@ -161,7 +168,6 @@ Case elastic_bouncing_case(const ContactLaw& law) {
   Case c = quiet_machine_case(9.81);
   c.contact = law;
   c.duration_s = 4.0;
-  c.output.sample_rate_hz = 2000.0;
   const double w1 = kFrameMass * c.gravity_mps2 / kSupportStiffness;
   return with_given_state(c, w1, 0.0, w1 - 0.05, 0.0);
 }
@@ -183,7 +189,8 @@ double energy_drift(const Case& c, const Law& law, const SimulationResult& r) {
 template <class Law>
 void expect_energy_conserved(const Law& law, const char* name) {
   const Case c = elastic_bouncing_case(law);
-  const SimulationResult r = simulate(c);
+  const SimulateOptions so = tight_run_options(2000.0);
+  const SimulationResult r = simulate(c, so);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   const TimeSeries& s = r.series;
   const double e0 = machine_mechanical_energy(c, law, kLoadMass, s.w1_m[0], s.v1_mps[0], s.w2_m[0], s.v2_mps[0]);
@@ -202,16 +209,16 @@ void expect_energy_conserved(const Law& law, const char* name) {
   EXPECT_GE(r.impacts.size(), 10u);
   // Tied to the tolerance: rtol = 1e-10; allow 1e3 rtol over the whole run (the drift of a
   // non-symplectic method grows with the number of steps and impacts).
-  EXPECT_LT(drift, 1e3 * c.solver.relative_tolerance * scale);
-  EXPECT_LT(final_drift, 1e3 * c.solver.relative_tolerance * scale);
-  EXPECT_LT(std::abs(r.dissipated_energy_j), 1e3 * c.solver.relative_tolerance * scale);
+  EXPECT_LT(drift, 1e3 * so.solver.relative_tolerance * scale);
+  EXPECT_LT(final_drift, 1e3 * so.solver.relative_tolerance * scale);
+  EXPECT_LT(std::abs(r.dissipated_energy_j), 1e3 * so.solver.relative_tolerance * scale);
   // Tolerance proportionality: 100 times the tolerance, ~100 times the drift.
-  Case loose = c;
+  SimulateOptions loose = so;
   loose.solver.relative_tolerance *= 100.0;
   loose.solver.absolute_tolerance_m *= 100.0;
-  const SimulationResult r_loose = simulate(loose);
+  const SimulationResult r_loose = simulate(c, loose);
   ASSERT_EQ(r_loose.status, RunStatus::Finished) << r_loose.status_message;
-  const double ratio = energy_drift(loose, law, r_loose) / std::max(drift, final_drift);
+  const double ratio = energy_drift(c, law, r_loose) / std::max(drift, final_drift);
   std::printf("[ measured ] %s: drift ratio for 100x rtol: %.1f\n", name, ratio);
   EXPECT_GT(ratio, 20.0);
   EXPECT_LT(ratio, 500.0);
@@ -239,7 +246,9 @@ void expect_stays_at_rest(const Case& c, double w1_expected, double w2_expected)
   const MachineState start = initial_state(c);
   EXPECT_NEAR(start.x[kW1], w1_expected, 1e-12);
   EXPECT_NEAR(start.x[kW2], w2_expected, 1e-12);
-  const SimulationResult r = simulate(c);
+  SimulateOptions so;
+  so.output.sample_rate_hz = 200.0;
+  const SimulationResult r = simulate(c, so);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   double worst = 0.0;
   for (std::size_t i = 0; i < r.series.size(); ++i)
@@ -259,7 +268,6 @@ Case static_case(const MultiStageSpring& support, const ContactLaw& law) {
   c.excitation.force_amplitude_n = 0.0;
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
   c.duration_s = 2.0;
-  c.output.sample_rate_hz = 200.0;
   return c;
 }
 
@@ -329,7 +337,6 @@ void expect_bilinear_period(double gravity) {
   const double c1 = kSupportStiffness, c2 = 8.0e6, offset = 0.045;
   Case c = frame_alone_case(gravity, gravity > 0.0 ? 60.0 : 1.0, 2.5);
   c.support = dual_spring(c1, c2, offset, 0.0);
-  c.output.sample_rate_hz = 20000.0;
   // Start at the soft region's centre m1 g / C1 with a speed that carries the frame well
   // beyond the offset (amplitude in the soft law: 0.7 m/s / 18.2 rad/s = 38 mm).
   const double centre = kFrameMass * gravity / c1, speed = 0.7;
@@ -342,7 +349,7 @@ void expect_bilinear_period(double gravity) {
   const double u = std::sqrt(speed * speed - omega1 * omega1 * (delta - centre) * (delta - centre));
   const double expected = bilinear_oscillator_period(kFrameMass, gravity, c1, c2, delta, u);
 
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, frame_alone_options(20000.0));
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   // The maxima of w1 are the downward zero crossings of v1.
   const std::vector<double> maxima = downward_zero_crossings(r.series.t_s, r.series.v1_mps);
@@ -384,7 +391,7 @@ TEST(KelvinVoigtContact, OneImpactMatchesClosedForm) {
   c.contact = KelvinVoigtContact{k, cd};
   c.duration_s = 0.2;
   c = with_given_state(c, 0.0, 0.0, -gap, v0);
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, tight_run_options());
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   ASSERT_EQ(r.impacts.size(), 1u);
   const ImpactRecord& impact = r.impacts[0];
@@ -422,8 +429,13 @@ Case energy_law_case(double ke, double duration) {
   Case c;  // the paper's machine, Kelvin-Voigt contact, support damping H
   c.load_mass = EnergyDissipationMassLaw{kLoadMass, 2500.0, ke};
   c.duration_s = duration;
-  c.output.sample_rate_hz = 500.0;
   return c;
+}
+
+SimulateOptions energy_law_options() {
+  SimulateOptions o;
+  o.output.sample_rate_hz = 500.0;
+  return o;
 }
 
 }  // namespace
@@ -433,7 +445,7 @@ Case energy_law_case(double ke, double duration) {
 TEST(EnergyMassLaw, MassLostEqualsKeTimesDissipatedEnergy) {
   const double ke = 0.03;  // kg/J: ~15 kJ dissipated in 3 s, ~450 kg of mold lost
   const Case c = energy_law_case(ke, 3.0);
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, energy_law_options());
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   ASSERT_GE(r.impacts.size(), 20u);
   const double lost = kLoadMass - r.final_mass_kg;
@@ -465,7 +477,7 @@ TEST(EnergyMassLaw, MassLostEqualsKeTimesDissipatedEnergy) {
 TEST(EnergyMassLaw, MassStopsAtTheFinalMass) {
   const double ke = 1.0;  // kg/J: the floor is reached within the run
   const Case c = energy_law_case(ke, 3.0);
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, energy_law_options());
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   EXPECT_TRUE(r.final_state.mass_at_floor);
   EXPECT_DOUBLE_EQ(r.final_mass_kg, 2500.0);
@@ -496,9 +508,8 @@ TEST(RigidContact, BouncingBallOnStillTableComesToRestAtPredictedTime) {
   Case c = fixed_wall_case(g);
   c.contact = NewtonRestitutionContact{e, v_stick};
   c.duration_s = 2.0;
-  c.output.sample_rate_hz = 200.0;
   c = with_given_state(c, 0.0, 0.0, -h, 0.0);
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, tight_run_options(200.0));
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
 
   const double t1 = std::sqrt(2.0 * h / g), v0 = g * t1;
@@ -559,11 +570,12 @@ GrazeOutcome run_graze(double t_apex, double overlap, const ContactLaw& law, dou
   c.excitation.motion_amplitude_m = a;
   c.excitation.frequency_hz = frequency;
   c.excitation.phase_rad = 1.5 * std::numbers::pi - omega * t_apex;  // table top at t_apex
-  c.solver.max_step_s = max_step;
-  c.solver.relative_tolerance = 1e-8;
-  c.solver.absolute_tolerance_m = 1e-10;
+  SimulateOptions so;
+  so.solver.max_step_s = max_step;
+  so.solver.relative_tolerance = 1e-8;
+  so.solver.absolute_tolerance_m = 1e-10;
   c.duration_s = t_apex + 0.02;
-  c.output.sample_rate_hz = 0.0;  // every step
+  so.output.sample_rate_hz = 0.0;  // every step
   const double w2_apex = -a + overlap;
   c = with_given_state(c, 0.0, 0.0, w2_apex + 0.5 * g * t_apex * t_apex, -g * t_apex);
   // Precondition: before the apex the load is strictly above the table except near the graze.
@@ -575,7 +587,7 @@ GrazeOutcome run_graze(double t_apex, double overlap, const ContactLaw& law, dou
       EXPECT_LT(delta, 0.0) << "the load would touch the table earlier";
     }
   }
-  const SimulationResult r = simulate(c);
+  const SimulationResult r = simulate(c, so);
   EXPECT_EQ(r.status, RunStatus::Finished) << r.status_message;
   GrazeOutcome out;
   out.expected_onset = t_apex - half_width;
@@ -635,7 +647,6 @@ Case period_one_case(double gamma, double e, double upward_speed_factor, double 
   c.excitation.frequency_hz = frequency;
   c.excitation.phase_rad = theta;
   c.duration_s = (periods + 0.5) * period;
-  c.output.sample_rate_hz = 100.0;
   const double w1 = a * std::sin(theta), v1 = a * omega * std::cos(theta);
   return with_given_state(c, w1, v1, w1, -upward_speed_factor * 0.5 * g * period);
 }
@@ -657,7 +668,7 @@ TEST(RigidContact, PeriodOneBouncingOnVibratingTableAtClosedFormVelocity) {
   const double relative_speed = 0.5 * g * period + g * period * (1.0 - e) / (2.0 * (1.0 + e));
   {
     SCOPED_TRACE("started on the orbit");
-    const SimulationResult r = simulate(period_one_case(1.2, e, 1.0, 40.0));
+    const SimulationResult r = simulate(period_one_case(1.2, e, 1.0, 40.0), tight_run_options(100.0));
     ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
     ASSERT_EQ(r.impacts.size(), 40u);
     for (std::size_t n = 0; n < r.impacts.size(); ++n) {
@@ -667,7 +678,7 @@ TEST(RigidContact, PeriodOneBouncingOnVibratingTableAtClosedFormVelocity) {
   }
   {
     SCOPED_TRACE("started 3% off the orbit");
-    const SimulationResult r = simulate(period_one_case(1.2, e, 1.03, 60.0));
+    const SimulationResult r = simulate(period_one_case(1.2, e, 1.03, 60.0), tight_run_options(100.0));
     ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
     ASSERT_GE(r.impacts.size(), 10u);
     const std::size_t n = r.impacts.size();

@@ -78,17 +78,17 @@ using namespace vibroimpact::testing;
 
 namespace {
 
-/// Integrator options as simulate() derives them from the case's solver options.
-HybridIntegratorOptions<kStateSize> machine_options(const Case& c) {
+/// Integrator options as simulate() derives them from the solver options.
+HybridIntegratorOptions<kStateSize> machine_options(const Case& c, const SolverOptions& s) {
   HybridIntegratorOptions<kStateSize> o;
   const double omega = kTwoPi * c.excitation.frequency_hz;
-  const double aw = c.solver.absolute_tolerance_m;
-  o.relative_tolerance = c.solver.relative_tolerance;
-  o.absolute_tolerance = {aw, aw * omega, aw, aw * omega, c.solver.relative_tolerance * initial_mass(c.load_mass),
+  const double aw = s.absolute_tolerance_m;
+  o.relative_tolerance = s.relative_tolerance;
+  o.absolute_tolerance = {aw, aw * omega, aw, aw * omega, s.relative_tolerance * initial_mass(c.load_mass),
                           aw * 1e5};
   o.max_step = c.excitation.period_s() / 5.0;
   o.fixed_step = c.excitation.period_s() / 2000.0;
-  o.guard_samples = c.solver.guard_samples_per_step;
+  o.guard_samples = s.guard_samples_per_step;
   return o;
 }
 
@@ -119,13 +119,14 @@ struct ModeObserver {
 
 /// Builds everything first, then counts the allocations of integrate_hybrid() alone.
 template <class Stepper, class Law>
-RunCounts count_allocations_in_loop(const Case& c) {
+RunCounts count_allocations_in_loop(const Case& c, const SolverOptions& solver = {}) {
   validate(c);
+  validate(solver);
   const Law& law = std::get<Law>(c.contact);
   const MachineState start = initial_state(c);
-  MachineSystem<Law> system(c, law, start);
+  MachineSystem<Law> system(c, law, start, solver.divergence_bound_m);
   Stepper stepper;
-  const auto options = machine_options(c);
+  const auto options = machine_options(c, solver);
   ModeObserver<MachineSystem<Law>> observer{system, {}, 0};
   ContinuousState x = start.x;
   RunCounts counts;
@@ -181,8 +182,9 @@ TEST(NoAllocation, SteppingWithDualSpringsDoesNotAllocate) {
 TEST(NoAllocation, SteppingWithRungeKutta4DoesNotAllocate) {
   Case c;
   c.duration_s = 1.0;
-  c.solver.method = IntegrationMethod::RungeKutta4;
-  const RunCounts n = count_allocations_in_loop<RungeKutta4<kStateSize>, KelvinVoigtContact>(c);
+  SolverOptions rk4;
+  rk4.method = IntegrationMethod::RungeKutta4;
+  const RunCounts n = count_allocations_in_loop<RungeKutta4<kStateSize>, KelvinVoigtContact>(c, rk4);
   EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
   EXPECT_GT(n.events, 20);
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
@@ -209,7 +211,8 @@ TEST(NoAllocation, SteppingTheRigidLawWithStickingDoesNotAllocate) {
   c.excitation.motion_amplitude_m = 1.5 * 9.81 / (omega * omega);  // table acceleration 1.5 g
   c.contact = NewtonRestitutionContact{0.5, 1e-3};
   c.duration_s = 2.0;
-  const RunCounts n = count_allocations_in_loop<DormandPrince54<kStateSize>, NewtonRestitutionContact>(c);
+  const RunCounts n =
+      count_allocations_in_loop<DormandPrince54<kStateSize>, NewtonRestitutionContact>(c, tight_run_options().solver);
   EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
   EXPECT_GT(n.events, 30);
   EXPECT_GT(n.sticking_steps, 0) << "the load never stuck: the sticking branch was not exercised";

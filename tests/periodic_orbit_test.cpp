@@ -23,9 +23,15 @@ Case linear_two_body() {
   c.excitation.force_amplitude_n = 2e3;  // small: the static contact force m2 g = 49 kN never reaches 0
   c.support = linear_spring(5.28e6, 127680.0);
   c.contact = KelvinVoigtContact{2e7, 127680.0};
-  c.solver.relative_tolerance = 1e-11;  // the difference Jacobian is as good as the flow map
-  c.solver.absolute_tolerance_m = 1e-13;
   return c;
+}
+
+/// The difference Jacobian is as good as the flow map: tight tolerances.
+ShootingOptions tight_shooting() {
+  ShootingOptions o;
+  o.solver.relative_tolerance = 1e-11;
+  o.solver.absolute_tolerance_m = 1e-13;
+  return o;
 }
 
 Eigen::Matrix4d system_matrix(const Case& c) {
@@ -48,7 +54,7 @@ TEST(PeriodicOrbit, FloquetMultipliersOfALinearMachineAreTheEigenvaluesOfExpAT) 
   const MachineState guess = initial_state(c);  // the static state: off the orbit by the response
   ASSERT_EQ(guess.mode, ContactMode::Pressing);
   const PointScale scale{1e-3, 1e-3 * 2.0 * std::numbers::pi * 16.0};
-  const PeriodicOrbit orbit = find_periodic_orbit(c, guess, 1, scale);
+  const PeriodicOrbit orbit = find_periodic_orbit(c, guess, 1, scale, tight_shooting());
   ASSERT_TRUE(orbit.converged) << orbit.message;
   EXPECT_TRUE(orbit.stable);
   EXPECT_LE(orbit.iterations, 3);  // an affine map: Newton is exact up to the difference Jacobian
@@ -71,7 +77,7 @@ TEST(PeriodicOrbit, FloquetMultipliersOfALinearMachineAreTheEigenvaluesOfExpAT) 
 
   // On the orbit the period map returns the state: the residual is at the tolerance, and one
   // more period from the orbit's state lands on it again.
-  const std::optional<MachineState> again_or = flow_map(c, orbit.state, 1);
+  const std::optional<MachineState> again_or = flow_map(c, orbit.state, 1, nullptr, tight_shooting().solver);
   ASSERT_TRUE(again_or.has_value());
   const MachineState& again = *again_or;
   EXPECT_NEAR(again.x[kW1], orbit.state.x[kW1], 1e-5 * scale.length_m);
@@ -83,10 +89,11 @@ TEST(PeriodicOrbit, OrbitAmplitudeIsTheForcedResponse) {
   Case c = linear_two_body();
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
   const PointScale scale{1e-3, 1e-3 * 2.0 * std::numbers::pi * 16.0};
-  const PeriodicOrbit orbit = find_periodic_orbit(c, initial_state(c), 1, scale);
+  const PeriodicOrbit orbit = find_periodic_orbit(c, initial_state(c), 1, scale, tight_shooting());
   ASSERT_TRUE(orbit.converged) << orbit.message;
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = tight_shooting().solver;
+  so.output.timeseries = false;
   so.steady_fraction = 1.0;
   const SimulationResult one_period = simulate_from(c, orbit.state, orbit.state.t_s + c.excitation.period_s(), so);
 

@@ -95,7 +95,9 @@ TEST(ResultWriters, SummaryHasStatusFiguresAndTheCase) {
   c.name = "summary test";
   c.excitation.frequency_hz = 15.5;
   const SimulationResult r = sample_result();
-  const auto j = nlohmann::json::parse(simulation_summary_json(c, r));
+  CaseFile file{c};
+  file.solver.relative_tolerance = 1e-9;  // the run settings are in the summary's case echo
+  const auto j = nlohmann::json::parse(simulation_summary_json(file, r));
   EXPECT_EQ(j["status"], "diverged");
   EXPECT_EQ(j["status_message"], "|w1| above 10 m");
   EXPECT_EQ(j["finished"], false);
@@ -104,14 +106,16 @@ TEST(ResultWriters, SummaryHasStatusFiguresAndTheCase) {
   EXPECT_EQ(j["solver"]["steps"], 1234);
   EXPECT_EQ(j["case"]["excitation"]["frequency"].get<double>(), 15.5);
   EXPECT_EQ(j["case"]["name"], "summary test");
+  EXPECT_EQ(j["case"]["solver"]["rtol"].get<double>(), 1e-9);
   // The TOML echo reads back to the same case.
-  const Case back = parse_case_toml(j["case_toml"].get<std::string>(), "summary.json");
-  EXPECT_EQ(back.excitation.frequency_hz, 15.5);
+  const CaseFile back = parse_case_toml(j["case_toml"].get<std::string>(), "summary.json");
+  EXPECT_EQ(back.machine.excitation.frequency_hz, 15.5);
+  EXPECT_EQ(back.solver.relative_tolerance, 1e-9);
 }
 
 TEST(ResultWriters, WritesTheRunFolderWithoutTemporaryFiles) {
   TempDir dir;
-  Case c;
+  CaseFile c;
   const auto files = write_simulation_result(dir.path() / "a" / "b", c, sample_result());
   EXPECT_EQ(files.size(), 4u);
   std::size_t count = 0;
@@ -120,7 +124,7 @@ TEST(ResultWriters, WritesTheRunFolderWithoutTemporaryFiles) {
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   }
   EXPECT_EQ(count, 4u);
-  c.output.write_timeseries = false;
+  c.output.timeseries = false;
   TempDir other;
   EXPECT_EQ(write_simulation_result(other.path(), c, sample_result()).size(), 3u);
   EXPECT_FALSE(std::filesystem::exists(other.path() / "timeseries.csv"));

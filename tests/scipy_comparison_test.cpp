@@ -112,16 +112,22 @@ Reference run_reference(const fs::path& dir, const std::string& extra_args) {
   return ref;
 }
 
-/// The paper's machine (Case defaults) from rest, 3 s, tight tolerances.
+/// The paper's machine (Case defaults) from rest, 3 s.
 Case paper_case() {
   Case c;
   c.duration_s = kDuration;
   c.initial.kind = InitialConditionKind::Zero;
-  c.solver.relative_tolerance = 1e-10;
-  c.solver.absolute_tolerance_m = 1e-12;  // as the reference's atol
-  c.output.sample_rate_hz = kSampleRate;
-  c.output.write_timeseries = true;
   return c;
+}
+
+/// Tight tolerances, the time series at the reference's sample rate.
+SimulateOptions comparison_options() {
+  SimulateOptions o;
+  o.solver.relative_tolerance = 1e-10;
+  o.solver.absolute_tolerance_m = 1e-12;  // as the reference's atol
+  o.output.sample_rate_hz = kSampleRate;
+  o.output.timeseries = true;
+  return o;
 }
 
 class ScipyComparison : public ::testing::Test {
@@ -151,7 +157,7 @@ class ScipyComparison : public ::testing::Test {
     ASSERT_FALSE(ref.impacts.empty()) << "reference produced no impacts";
     ASSERT_FALSE(ref.samples.empty()) << "reference produced no samples";
 
-    const SimulationResult res = simulate(c);
+    const SimulationResult res = simulate(c, comparison_options());
     ASSERT_EQ(res.status, RunStatus::Finished) << res.status_message;
 
     // --- Impacts. At t = 0 the load rests on the grid with zero force; the reference

@@ -229,10 +229,10 @@ TEST(SweepResume, RefusedAgainstChangedCaseOrStudy) {
 
 TEST(SweepResume, SecondWriterOfOneStoreIsRefused) {
   TempDir dir;
-  Case c;
+  CaseFile c;
   SweepDefinition def;
   def.axes.push_back(SweepAxis{"support.offset", {0.02, 0.03}, "support.offset=0.02,0.03"});
-  c.support = dual_spring(5.28e6, 3.168e7, 0.03, 127680.0);
+  c.machine.support = dual_spring(5.28e6, 3.168e7, 0.03, 127680.0);
   const fs::path file = dir.path() / "sweep.store";
   SweepStore first = SweepStore::create(file, c, def);
   // While `first` holds the store, neither a resume nor an overwrite may touch it.

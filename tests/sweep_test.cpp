@@ -30,7 +30,7 @@ using testing::run_cli;
 using testing::near_relative;
 using testing::read_text_file;
 
-Case paper_dual_spring() { return read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml"); }
+CaseFile paper_dual_spring() { return read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml"); }
 
 /// Short transients and windows: enough to classify, fast enough for a unit test.
 AttractorSearchOptions quick_search() {
@@ -46,7 +46,7 @@ AttractorSearchOptions quick_search() {
 // ----- grid parsing -----
 
 TEST(SweepAxisParsing, RangeWithUnits) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   const SweepAxis a = parse_sweep_axis("support.offset=20mm:45mm:6", c);
   EXPECT_EQ(a.key, "support.offset");
   ASSERT_EQ(a.values.size(), 6u);
@@ -57,7 +57,7 @@ TEST(SweepAxisParsing, RangeWithUnits) {
 }
 
 TEST(SweepAxisParsing, StiffnessInKilonewtonPerMetreAndDescendingRange) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   const SweepAxis a = parse_sweep_axis("support.extra_stiffness = 158400 kN/m : 5280 kN/m : 3", c);
   ASSERT_EQ(a.values.size(), 3u);
   EXPECT_DOUBLE_EQ(a.values[0], 30 * 5.28e6);
@@ -66,7 +66,7 @@ TEST(SweepAxisParsing, StiffnessInKilonewtonPerMetreAndDescendingRange) {
 }
 
 TEST(SweepAxisParsing, ListWithUnitsAndBareSiNumbers) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   const SweepAxis a = parse_sweep_axis("excitation.frequency=12 Hz, 14Hz,16", c);
   ASSERT_EQ(a.values.size(), 3u);
   EXPECT_EQ(a.values[0], 12.0);
@@ -78,7 +78,7 @@ TEST(SweepAxisParsing, ListWithUnitsAndBareSiNumbers) {
 }
 
 TEST(SweepAxisParsing, BadInputNamesTheOption) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset", c), InputError, "--vary 'support.offset'",
                                 "KEY=FROM:TO:COUNT");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.ofset=1mm:2mm:3", c), InputError,
@@ -99,7 +99,7 @@ TEST(SweepAxisParsing, BadInputNamesTheOption) {
 }
 
 TEST(SweepDefinition, InvalidPointNamesOptionAndValue) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   SweepDefinition def;
   def.axes.push_back(parse_sweep_axis("frame.mass=-1000kg:1000kg:3", c));
   VIBROIMPACT_EXPECT_THROW_WITH(validate_sweep_points(c, def), InputError, "--vary 'frame.mass=-1000kg:1000kg:3'",
@@ -107,7 +107,7 @@ TEST(SweepDefinition, InvalidPointNamesOptionAndValue) {
 }
 
 TEST(SweepDefinition, ShapeRules) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   SweepDefinition def;
   VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "--vary");
   def.axes.push_back(parse_sweep_axis("support.offset=20mm:30mm:3", c));
@@ -185,7 +185,7 @@ TEST(SweepSigma, NearestHarmonicPointAlongFirstKeySameRow) {
 // ----- determinism -----
 
 TEST(SweepDeterminism, SameResultsForOneAndTwoThreads) {
-  const Case c = paper_dual_spring();
+  const CaseFile c = paper_dual_spring();
   SweepDefinition def;
   def.axes.push_back(parse_sweep_axis("support.offset=24mm:36mm:4", c));
   def.axes.push_back(parse_sweep_axis("support.extra_stiffness=15840kN/m,31680kN/m", c));
@@ -287,7 +287,7 @@ std::complex<double> exact_frame_response(const Case& c, double f_hz) {
 }
 
 TEST(SweepBifurcation, LinearOscillatorUpDownAgreeWithExactSteadyState) {
-  const Case c = linear_oscillator();
+  const CaseFile c{linear_oscillator()};
   SweepDefinition def;
   def.axes.push_back(parse_sweep_axis("excitation.frequency=1.5Hz:4Hz:6", c));
   def.search = quick_search();
@@ -299,13 +299,13 @@ TEST(SweepBifurcation, LinearOscillatorUpDownAgreeWithExactSteadyState) {
   run.threads = 2;
   const SweepResults r = run_sweep(c, def, SweepResults::empty_for(def), run);
   ASSERT_TRUE(r.complete(def));
-  const StaticEquilibrium eq = static_equilibrium(c);
+  const StaticEquilibrium eq = static_equilibrium(c.machine);
   const std::size_t n = def.axes[0].values.size();
   for (std::size_t j = 0; j < n; ++j) {
     const BifurcationStep& up = r.up[j];
     const BifurcationStep& down = r.down[n - 1 - j];
     ASSERT_EQ(up.value, down.value);
-    const std::complex<double> x1 = exact_frame_response(c, up.value);
+    const std::complex<double> x1 = exact_frame_response(c.machine, up.value);
     SCOPED_TRACE(::testing::Message() << "f = " << up.value << " Hz, |X1| = " << std::abs(x1));
     EXPECT_TRUE(up.impact_peaks_n.empty());  // the load never leaves the grid: linear
     EXPECT_TRUE(near_relative(up.frame_amplitude_m, std::abs(x1), 1e-4));

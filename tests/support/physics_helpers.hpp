@@ -14,6 +14,7 @@
 #include "vibroimpact/integration/event_location.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact::testing {
 
@@ -266,15 +267,24 @@ HybridIntegratorOptions<N> uniform_step_options(double h) {
 
 /// The paper's machine (m1 = 15960 kg, C = 5280 kN/m) stripped of every dissipation and
 /// drive: no support damping, no vibrator force, gravity as given. Tests add what they need.
+/// Run it with tight_run_options().
 inline Case quiet_machine_case(double gravity = 9.81) {
   Case c;
   c.gravity_mps2 = gravity;
   c.support = linear_spring(5.28e6, 0.0);
   c.excitation.kind = ExcitationKind::UnbalancedForce;
   c.excitation.force_amplitude_n = 0.0;
-  c.solver.relative_tolerance = 1e-10;
-  c.solver.absolute_tolerance_m = 1e-13;
   return c;
+}
+
+/// The run settings the closed-form comparisons use: tight tolerances (rtol 1e-10, atol
+/// 1e-13 m), the time series at `sample_rate_hz`.
+inline SimulateOptions tight_run_options(double sample_rate_hz = 2000.0) {
+  SimulateOptions o;
+  o.solver.relative_tolerance = 1e-10;
+  o.solver.absolute_tolerance_m = 1e-13;
+  o.output.sample_rate_hz = sample_rate_hz;
+  return o;
 }
 
 /// A still table: the frame is prescribed with zero amplitude (a fixed wall at w1 = 0).

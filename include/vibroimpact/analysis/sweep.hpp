@@ -40,7 +40,9 @@ struct BifurcationOptions {
 /// What a study computes. threads are not part of it (results do not depend on them).
 struct SweepDefinition {
   std::vector<SweepAxis> axes;   // one or two
-  AttractorSearchOptions search; // per point; search.threads is ignored (one thread per point)
+  /// Per point; search.threads is ignored (one thread per point) and search.regime.solver is
+  /// the point's case file's [solver] (point_case()), so that `solver.*` keys can be axes.
+  AttractorSearchOptions search;
   BifurcationOptions bifurcation;
 
   std::size_t point_count() const;

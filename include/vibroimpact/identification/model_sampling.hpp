@@ -23,9 +23,9 @@ enum class SamplingMethod {
 };
 
 struct SamplingOptions {
-  SolverOptions solver{};     // the integrator's settings of the model's runs
   SamplingMethod method = SamplingMethod::DenseOutput;
   double oversampling = 8.0;  // DenseOutput, non-uniform data: output rate / mean data rate
+  SolverOptions solver{};     // the integrator's settings of the model's runs
 };
 
 struct SampledSimulation {

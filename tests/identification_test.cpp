@@ -380,7 +380,8 @@ TEST(Identification, RejectsBadProblems) {
                                 "lower bound");
   VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_30", std::nullopt}})), InputError,
                                 "contact.alpha_30", "give a scale");
-  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"solver.max_steps", 1e6}})), InputError, "integer");
+  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"solver.max_steps", 1e6}})), InputError, "solver.max_steps",
+                                "a run setting");
   IdentificationProblem q = with({{"contact.alpha_10", 2e7}});
   q.options.use_channel = {false, false, true, true, true};
   VIBROIMPACT_EXPECT_THROW_WITH(identify(q), InputError, "no channel to fit", "w1, w2");

@@ -306,6 +306,8 @@ std::vector<PreparedParameter> prepare_parameters(const IdentificationProblem& p
   std::set<std::string> seen;
   for (const auto& fp : p.parameters) {
     if (!seen.insert(fp.key).second) throw InputError(fmt::format("identify: key {} is listed twice", fp.key));
+    if (find_case_key(fp.key) && is_run_setting_key(fp.key))
+      throw InputError(fmt::format("{}: a run setting, not a property of the machine: it cannot be fitted", fp.key));
     const double current = get_case_value(p.base_case, fp.key);  // throws InvalidCase naming the key
     const KeyInfo* info = find_case_key(fp.key);
     if (info != nullptr && info->integer)

@@ -36,7 +36,8 @@ void record_branch_window(const Case& c, const RegimeOptions& o, int sample_peri
     cw.load_mass = ConstantMass{o.frozen_mass_kg.value_or(initial_mass(c.load_mass))};
   const double period = c.excitation.period_s();
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = o.solver;
+  so.output.timeseries = false;
   so.record_impacts = true;
   so.steady_fraction = 1.0;
   so.stroboscope_period_s = period;
@@ -71,7 +72,7 @@ std::vector<std::size_t> branch_order(const SweepAxis& axis, BranchDirection d) 
   return order;
 }
 
-BifurcationStep compute_bifurcation_step(const Case& base, const SweepDefinition& def, BranchDirection d,
+BifurcationStep compute_bifurcation_step(const CaseFile& base, const SweepDefinition& def, BranchDirection d,
                                          std::size_t step, const std::optional<MachineState>& start) {
   const SweepAxis& axis = def.axes.at(0);
   BifurcationStep r;
@@ -79,8 +80,10 @@ BifurcationStep compute_bifurcation_step(const Case& base, const SweepDefinition
   r.step = step;
   r.value_index = branch_order(axis, d).at(step);
   r.value = axis.values[r.value_index];
-  const Case c = point_case(base, def, r.value_index);
+  const CaseFile point = point_case(base, def, r.value_index);
+  const Case& c = point.machine;
   RegimeOptions o = def.search.regime;
+  o.solver = point.solver;
   o.record_portrait = false;
   const RegimeReport rep = analyse_regime(c, step_start(c, o, start), o);
   r.regime = rep.regime;

@@ -15,7 +15,8 @@ PointScale RegimeSetup::tail_scale(const std::vector<StroboscopicPoint>& points)
 
 SimulateOptions RegimeSetup::stroboscope_only(double first_sample_s) const {
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = options.solver;
+  so.output.timeseries = false;
   so.record_impacts = false;
   so.stroboscope_period_s = period_s;
   so.stroboscope_offset_s = first_sample_s;
@@ -25,7 +26,6 @@ SimulateOptions RegimeSetup::stroboscope_only(double first_sample_s) const {
 RegimeSetup prepare_regime(const Case& case_in, const MachineState& start, const RegimeOptions& o) {
   RegimeSetup setup(case_in, start, o);
   Case& c = setup.c;
-  c.output.write_timeseries = false;
   if (!std::holds_alternative<ConstantMass>(c.load_mass)) {
     if (o.mass_handling == MassHandling::FrozenMass) {
       const double m = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));

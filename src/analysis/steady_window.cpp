@@ -8,15 +8,14 @@
 namespace vibroimpact {
 namespace {
 
-/// The window's run from a stroboscopic instant; the case records the portrait if asked.
+/// The window's run from a stroboscopic instant; it records the portrait if asked.
 SimulationResult run_window(const RegimeSetup& setup, const MachineState& state, double t_window0,
                             int window_periods) {
   const RegimeOptions& o = setup.options;
-  Case cw = setup.c;
-  cw.output.write_timeseries = o.record_portrait;
-  cw.output.sample_rate_hz = o.portrait_samples_per_period / setup.period_s;
   SimulateOptions wo;
-  wo.record_timeseries = o.record_portrait;
+  wo.solver = o.solver;
+  wo.output.timeseries = o.record_portrait;
+  wo.output.sample_rate_hz = o.portrait_samples_per_period / setup.period_s;
   wo.record_impacts = true;
   wo.steady_fraction = 1.0;
   wo.stroboscope_period_s = setup.period_s;
@@ -25,11 +24,12 @@ SimulationResult run_window(const RegimeSetup& setup, const MachineState& state,
   MachineState from = state;
   if (t_window0 > state.t_s) {
     SimulateOptions align;
-    align.record_timeseries = false;
+    align.solver = o.solver;
+    align.output.timeseries = false;
     align.record_impacts = false;
     from = simulate_from(setup.c, state, t_window0, align).final_state;
   }
-  return simulate_from(cw, from, t_window0 + window_periods * setup.period_s, wo);
+  return simulate_from(setup.c, from, t_window0 + window_periods * setup.period_s, wo);
 }
 
 /// The impacts, loads, amplitudes and stroboscopic points of the window (`cycle` periods each).

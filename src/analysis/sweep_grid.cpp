@@ -31,8 +31,8 @@ std::vector<double> SweepDefinition::point_values(std::size_t p) const {
   return v;
 }
 
-Case point_case(const Case& base, const SweepDefinition& def, std::size_t p) {
-  Case c = base;
+CaseFile point_case(const CaseFile& base, const SweepDefinition& def, std::size_t p) {
+  CaseFile c = base;
   const auto values = def.point_values(p);
   for (std::size_t i = 0; i < def.axes.size(); ++i) set_case_value(c, def.axes[i].key, values[i]);
   try {
@@ -46,7 +46,7 @@ Case point_case(const Case& base, const SweepDefinition& def, std::size_t p) {
   return c;
 }
 
-void validate_sweep_points(const Case& base, const SweepDefinition& def) {
+void validate_sweep_points(const CaseFile& base, const SweepDefinition& def) {
   def.validate();
   for (std::size_t p = 0; p < def.point_count(); ++p) (void)point_case(base, def, p);
 }

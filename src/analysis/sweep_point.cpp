@@ -34,13 +34,14 @@ SweepAttractor reduce(const Attractor& a) {
 
 }  // namespace
 
-SweepPointResult compute_sweep_point(const Case& base, const SweepDefinition& def, std::size_t p) {
-  const Case c = point_case(base, def, p);
+SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p) {
+  const CaseFile point = point_case(base, def, p);
   AttractorSearchOptions o = def.search;
+  o.regime.solver = point.solver;
   o.threads = 1;  // points run in parallel; the starts of one point one after another
   o.sequential_starts = true;
   o.regime.record_portrait = false;
-  const AttractorSearch search = find_attractors(c, o);
+  const AttractorSearch search = find_attractors(point.machine, o);
   SweepPointResult r;
   r.index = p;
   r.values = def.point_values(p);

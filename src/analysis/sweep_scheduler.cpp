@@ -23,7 +23,7 @@ struct SweepTask {
 /// The state of one run_sweep call, shared by its workers.
 class SweepScheduler {
  public:
-  SweepScheduler(const Case& base, const SweepDefinition& def, SweepResults& done, const SweepRunOptions& run)
+  SweepScheduler(const CaseFile& base, const SweepDefinition& def, SweepResults& done, const SweepRunOptions& run)
       : base_(base), def_(def), done_(done), run_(run),
         branch_length_(def.bifurcation.enabled ? def.axes.at(0).values.size() : 0) {}
 
@@ -104,7 +104,7 @@ class SweepScheduler {
     if (run_.on_progress) run_.on_progress(units_done_, total_units_);
   }
 
-  const Case& base_;
+  const CaseFile& base_;
   const SweepDefinition& def_;
   SweepResults& done_;
   const SweepRunOptions& run_;
@@ -134,7 +134,7 @@ bool SweepResults::complete(const SweepDefinition& def) const {
   return up.size() == n && down.size() == n;
 }
 
-SweepResults run_sweep(const Case& base, const SweepDefinition& def, SweepResults done, const SweepRunOptions& run) {
+SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepResults done, const SweepRunOptions& run) {
   def.validate();
   SweepScheduler scheduler(base, def, done, run);
   const std::vector<SweepTask> tasks = scheduler.plan();

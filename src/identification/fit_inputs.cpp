@@ -14,10 +14,9 @@ std::vector<PreparedParameter> prepare_parameters(const IdentificationProblem& p
   std::set<std::string> seen;
   for (const auto& fp : p.parameters) {
     if (!seen.insert(fp.key).second) throw InputError(fmt::format("identify: key {} is listed twice", fp.key));
+    if (find_case_key(fp.key) && is_run_setting_key(fp.key))
+      throw InputError(fmt::format("{}: a run setting, not a property of the machine: it cannot be fitted", fp.key));
     const double current = get_case_value(p.base_case, fp.key);  // throws InvalidCase naming the key
-    const KeyInfo* info = find_case_key(fp.key);
-    if (info != nullptr && info->integer)
-      throw InputError(fmt::format("{}: an integer setting cannot be fitted", fp.key));
     PreparedParameter q;
     q.key = fp.key;
     q.unit = si_unit(case_key_dimension(p.base_case, fp.key));
@@ -124,12 +123,19 @@ ScaledParameters scale_parameters(const std::vector<PreparedParameter>& params) 
 Case fit_case_at_start(const IdentificationProblem& problem, const std::vector<PreparedParameter>& params) {
   const IdentificationOptions& o = problem.options;
   Case fit_case = problem.base_case;
-  fit_case.solver.relative_tolerance = o.simulation_relative_tolerance;
-  fit_case.solver.absolute_tolerance_m = o.simulation_absolute_tolerance_m;
   fit_case.duration_s = std::max(problem.measured.t_s.back(), 1e-9);
   for (const auto& q : params) set_case_value(fit_case, q.key, q.start);
   validate(fit_case);
   return fit_case;
+}
+
+SamplingOptions fit_sampling_options(const IdentificationOptions& o) {
+  SamplingOptions sampling = o.sampling;
+  sampling.solver = o.solver;
+  sampling.solver.relative_tolerance = o.simulation_relative_tolerance;
+  sampling.solver.absolute_tolerance_m = o.simulation_absolute_tolerance_m;
+  validate(sampling.solver);
+  return sampling;
 }
 
 }  // namespace vibroimpact

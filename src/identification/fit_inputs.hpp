@@ -35,9 +35,14 @@ struct ScaledParameters {
 };
 ScaledParameters scale_parameters(const std::vector<PreparedParameter>& params);
 
-/// The case the fit simulates: the base case at the start values with the fit's tight solver
-/// settings, run to the last measured time. Throws when it is not valid (bad start values are
+/// The case the fit simulates: the base case at the start values, run to the last measured
+/// time. Throws when it is not valid (bad start values are
 /// user input: thrown here, not inside the solver).
 Case fit_case_at_start(const IdentificationProblem& problem, const std::vector<PreparedParameter>& params);
+
+/// The sampling of the simulations inside the fit: the options' solver with the fit's tight
+/// tolerances (simulation_relative_tolerance, simulation_absolute_tolerance_m). Throws
+/// InvalidCase naming the solver key when they are not valid.
+SamplingOptions fit_sampling_options(const IdentificationOptions& o);
 
 }  // namespace vibroimpact

@@ -37,6 +37,7 @@ class ResidualModel {
   const std::vector<UsedChannel>& channels() const { return channels_; }
   const std::vector<double>& times() const { return times_; }
   const std::vector<double>& scales() const { return scales_; }
+  const SamplingOptions& sampling() const { return sampling_; }
 
   /// The case at scaled parameters x (not validated).
   Case case_at(const double* x) const {

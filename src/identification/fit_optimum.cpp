@@ -81,7 +81,8 @@ void record_cost_and_impacts(const ResidualModel& model, const std::vector<doubl
   Case c = model.case_at(best.data());
   c.duration_s = times.back();
   SimulateOptions so;
-  so.record_timeseries = false;
+  so.solver = model.sampling().solver;
+  so.output.timeseries = false;
   const SimulationResult run = simulate(c, so);
   ++model.simulations;
   for (const auto& imp : run.impacts)

@@ -137,7 +137,7 @@ IdentificationResult identify(const IdentificationProblem& problem) {
   check_data_size(problem, channels.size(), params.size());
   const ScaledParameters scaled = scale_parameters(params);
   const ResidualModel model(fit_case_at_start(problem, params), scaled.keys, scaled.scales, problem.measured.t_s,
-                            channels, o.sampling);
+                            channels, fit_sampling_options(o));
 
   // Starts: drawn up front, then solved concurrently, the rest of the threads on each
   // start's Jacobian.

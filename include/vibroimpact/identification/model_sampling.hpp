@@ -25,6 +25,7 @@ enum class SamplingMethod {
 struct SamplingOptions {
   SamplingMethod method = SamplingMethod::DenseOutput;
   double oversampling = 8.0;  // DenseOutput, non-uniform data: output rate / mean data rate
+  SolverOptions solver{};     // the integrator's settings of the model's runs
 };
 
 struct SampledSimulation {

@@ -38,17 +38,17 @@ struct ExactComparison {
   const ForcedOscillatorSolution& exact;
   double max_error = 0.0;
   template <class Dense>
-  bool on_step(const Dense& dense) {
+  ObserverAction on_step(const Dense& dense) {
     Vector<2> x;
     for (double theta : {0.5, 1.0}) {
       const double t = dense.t0 + theta * dense.h;
       dense.evaluate(t, x);
       max_error = std::max(max_error, std::abs(x[0] - exact.position(t)));
     }
-    return true;
+    return ObserverAction::Continue;
   }
-  template <class State>
-  void on_event(std::size_t, double, const State&, const State&) {}
+  template <class State, class Record>
+  void on_event(std::size_t, double, const State&, const State&, const Record&) {}
 };
 
 /// Observer comparing the dense output at each step's midpoint with the exact solution.
@@ -56,22 +56,24 @@ struct MidStepComparison {
   const ForcedOscillatorSolution& exact;
   double max_error = 0.0;
   template <class Dense>
-  bool on_step(const Dense& dense) {
+  ObserverAction on_step(const Dense& dense) {
     Vector<2> y;
     const double t = dense.t0 + 0.5 * dense.h;
     dense.evaluate(t, y);
     max_error = std::max(max_error, std::abs(y[0] - exact.position(t)));
-    return true;
+    return ObserverAction::Continue;
   }
-  void on_event(std::size_t, double, const Vector<2>&, const Vector<2>&) {}
+  void on_event(std::size_t, double, const Vector<2>&, const Vector<2>&, const NoEventRecord&) {}
 };
 
 /// Observer recording event times.
 struct EventTimes {
   std::vector<double> times;
   template <class Dense>
-  bool on_step(const Dense&) { return true; }
-  void on_event(std::size_t, double t, const Vector<2>&, const Vector<2>&) { times.push_back(t); }
+  ObserverAction on_step(const Dense&) { return ObserverAction::Continue; }
+  void on_event(std::size_t, double t, const Vector<2>&, const Vector<2>&, const NoEventRecord&) {
+    times.push_back(t);
+  }
 };
 
 template <class Stepper>
@@ -82,7 +84,7 @@ double final_error_with_uniform_steps(double h, double t_end) {
   Vector<2> x{1.0, 0.0};
   NullObserver observer;
   const auto result = integrate_hybrid(system, stepper, 0.0, x, t_end, uniform_step_options<2>(h), observer);
-  EXPECT_EQ(result.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(result.status, RunStatus::Finished);
   EXPECT_DOUBLE_EQ(result.t, t_end);
   return std::hypot(x[0] - exact.position(t_end), x[1] - exact.velocity(t_end));
 }
@@ -101,7 +103,7 @@ TEST(DormandPrince54, ForcedDampedOscillatorMatchesExactSolution) {
   ExactComparison observer{exact};
   const double t_end = 30.0;  // ~10 forced periods, the transient decays to e^-3
   const auto result = integrate_hybrid(system, stepper, 0.0, x, t_end, options, observer);
-  ASSERT_EQ(result.status, IntegrationStatus::ReachedEnd);
+  ASSERT_EQ(result.status, RunStatus::Finished);
   EXPECT_NEAR(x[0], exact.position(t_end), 1e-9);
   EXPECT_NEAR(x[1], exact.velocity(t_end), 1e-9);
   // The dense output (4th-order interpolant) is as good as the steps themselves.
@@ -158,7 +160,7 @@ TEST(DormandPrince54, GlobalErrorIsProportionalToTolerance) {
     Vector<2> x{1.0, 0.0};
     NullObserver observer;
     const auto result = integrate_hybrid(system, stepper, 0.0, x, t_end, options, observer);
-    ASSERT_EQ(result.status, IntegrationStatus::ReachedEnd);
+    ASSERT_EQ(result.status, RunStatus::Finished);
     errors.push_back(std::hypot(x[0] - exact.position(t_end), x[1] - exact.velocity(t_end)));
     EXPECT_LT(errors.back(), 1000.0 * tol) << "tolerance " << tol;
   }
@@ -210,7 +212,7 @@ TEST(HybridIntegrator, BouncingBallImpactTimesMatchClosedForm) {
   Vector<2> x{h, 0.0};
   const double t_end = 3.0;  // before the accumulation point t1 + 2 v0 e / (g (1 - e)) = 4.06 s
   const auto result = integrate_hybrid(ball, stepper, 0.0, x, t_end, options, observer);
-  ASSERT_EQ(result.status, IntegrationStatus::ReachedEnd);
+  ASSERT_EQ(result.status, RunStatus::Finished);
   const double t1 = std::sqrt(2.0 * h / ball.g), v0 = ball.g * t1;
   std::vector<double> expected;
   for (double t = t1, speed = v0; t < t_end; speed *= ball.e, t += 2.0 * speed / ball.g) expected.push_back(t);
@@ -242,7 +244,7 @@ TEST(HybridIntegrator, GrazeShorterThanAStepIsFoundAnywhereInTheStep) {
     Vector<1> x{0.0};
     NullObserver observer;
     const auto result = integrate_hybrid(clock, stepper, 0.0, x, 3.0, uniform_step_options<1>(step), observer);
-    EXPECT_EQ(result.status, IntegrationStatus::ReachedEnd);
+    EXPECT_EQ(result.status, RunStatus::Finished);
     if (clock.hits != 1) {
       ++missed;
       ADD_FAILURE() << "graze centred at t = " << clock.centre << " (offset " << clock.centre - 1.0

@@ -97,7 +97,7 @@ struct RunCounts {
   long events = 0;
   long steps = 0;
   long sticking_steps = 0;
-  IntegrationStatus status = IntegrationStatus::Diverged;
+  RunStatus status = RunStatus::Diverged;
 };
 
 /// Do-nothing observer that also notes how many steps were taken in the sticking mode.
@@ -107,13 +107,13 @@ struct ModeObserver {
   CountingObserver counts;
   long sticking_steps = 0;
   template <class Dense>
-  bool on_step(const Dense& dense) {
+  ObserverAction on_step(const Dense& dense) {
     if (system.mode() == ContactMode::Sticking) ++sticking_steps;
     return counts.on_step(dense);
   }
-  template <class State>
-  void on_event(std::size_t i, double t, const State& before, const State& after) {
-    counts.on_event(i, t, before, after);
+  template <class State, class Record>
+  void on_event(std::size_t i, double t, const State& before, const State& after, const Record& record) {
+    counts.on_event(i, t, before, after, record);
   }
 };
 
@@ -161,7 +161,7 @@ TEST(NoAllocation, SteppingThePaperCaseDoesNotAllocate) {
   Case c;
   c.duration_s = 3.0;
   const RunCounts n = count_allocations_in_loop<DormandPrince54<kStateSize>, KelvinVoigtContact>(c);
-  EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_GT(n.events, 90);  // onset + peak + release per impact
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
 }
@@ -172,7 +172,7 @@ TEST(NoAllocation, SteppingWithDualSpringsDoesNotAllocate) {
   c.duration_s = 3.0;
   c.support = dual_spring(5.28e6, 3.0e6, 0.040, 127680.0);  // offset inside the frame's swing
   const RunCounts n = count_allocations_in_loop<DormandPrince54<kStateSize>, KelvinVoigtContact>(c);
-  EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_GT(n.events, 120);
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
 }
@@ -183,7 +183,7 @@ TEST(NoAllocation, SteppingWithRungeKutta4DoesNotAllocate) {
   c.duration_s = 1.0;
   c.solver.method = IntegrationMethod::RungeKutta4;
   const RunCounts n = count_allocations_in_loop<RungeKutta4<kStateSize>, KelvinVoigtContact>(c);
-  EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_GT(n.events, 20);
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
 }
@@ -194,11 +194,11 @@ TEST(NoAllocation, SteppingWithVariableMassDoesNotAllocate) {
   c.duration_s = 3.0;
   c.load_mass = EnergyDissipationMassLaw{5000.0, 2500.0, 1.0};
   RunCounts n = count_allocations_in_loop<DormandPrince54<kStateSize>, KelvinVoigtContact>(c);
-  EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_EQ(n.allocations, 0) << "energy law: heap allocations in the stepping loop";
   c.load_mass = PiecewiseLinearMassLoss{5000.0, 1.0, 4000.0, 2500.0, 2.0};
   n = count_allocations_in_loop<DormandPrince54<kStateSize>, KelvinVoigtContact>(c);
-  EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_EQ(n.allocations, 0) << "piecewise-linear law: heap allocations in the stepping loop";
 }
 
@@ -210,7 +210,7 @@ TEST(NoAllocation, SteppingTheRigidLawWithStickingDoesNotAllocate) {
   c.contact = NewtonRestitutionContact{0.5, 1e-3};
   c.duration_s = 2.0;
   const RunCounts n = count_allocations_in_loop<DormandPrince54<kStateSize>, NewtonRestitutionContact>(c);
-  EXPECT_EQ(n.status, IntegrationStatus::ReachedEnd);
+  EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_GT(n.events, 30);
   EXPECT_GT(n.sticking_steps, 0) << "the load never stuck: the sticking branch was not exercised";
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";

@@ -198,7 +198,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   SimulationResult transient;
   for (MachineState from = start;;) {
     transient = simulate_from(c, from, t_transient_end, so);
-    if (!jump_to || transient.status != RunStatus::Finished) break;
+    if (!jump_to || !ended_as_asked(transient.status)) break;
     // Go on from the extrapolated state, at the sample's instant (already in `points`).
     from = *jump_to;
     jump_to.reset();
@@ -213,7 +213,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
     report.end_state = transient.final_state;
     return report;
   }
-  if (transient.status != RunStatus::Finished) {
+  if (!ended_as_asked(transient.status)) {  // the stroboscope callback stops it on purpose
     report.regime = RegimeClass::Failed;
     report.method = "solver";
     report.detail = mass_note + std::string(to_string(transient.status)) + ": " + transient.status_message;

@@ -166,8 +166,9 @@ void validate(const Case& c) {
     throw InvalidCase("solver.min_step", fmt::format("min step {} s is above solver.max_step = {} s", s.min_step_s,
                                                      s.max_step_s));
   if (s.max_steps <= 0) throw InvalidCase("solver.max_steps", fmt::format("must be positive, got {}", s.max_steps));
-  if (s.guard_samples_per_step < 0)
-    throw InvalidCase("solver.guard_samples", fmt::format("must not be negative, got {}", s.guard_samples_per_step));
+  if (s.guard_samples_per_step < 1 || s.guard_samples_per_step > SolverOptions::kMaxGuardSamples)
+    throw InvalidCase("solver.guard_samples", fmt::format("must be in 1..{}, got {}", SolverOptions::kMaxGuardSamples,
+                                                          s.guard_samples_per_step));
   positive("solver.divergence_bound", s.divergence_bound_m);
   non_negative("output.sample_rate", c.output.sample_rate_hz);
 }

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "vibroimpact/integration/event_location.hpp"
+#include "vibroimpact/integration/hybrid_concepts.hpp"
 #include "vibroimpact/simulation/machine_system.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -89,8 +90,10 @@ class RunRecorder {
     if (options_.stroboscope_period_s > 0.0) sample_stroboscope_at_start(x);
   }
 
+  /// Records one accepted step. Stop when the stroboscope callback has what it needs,
+  /// Cancel when the progress callback asks to cancel (Cancel wins).
   template <class Dense>
-  bool on_step(const Dense& dense) {
+  ObserverAction on_step(const Dense& dense) {
     const double t1 = dense.t1();
     ContinuousState x, xa, xb;  // xa, xb: the step's end states, used by several records below
     dense.evaluate(dense.t0, xa);
@@ -160,13 +163,14 @@ class RunRecorder {
     // Progress, every 256 steps.
     if (options_.progress && (++steps_since_progress_ >= 256)) {
       steps_since_progress_ = 0;
-      if (!options_.progress((t1 - t_start_) / (t_end_ - t_start_))) { cancelled_ = true; return false; }
+      if (!options_.progress((t1 - t_start_) / (t_end_ - t_start_))) return ObserverAction::Cancel;
     }
-    return keep_going;
+    return keep_going ? ObserverAction::Continue : ObserverAction::Stop;
   }
 
-  void on_event(std::size_t, double t, const ContinuousState& before, const ContinuousState& after) {
-    const MachineEventInfo& info = system_.last_event();
+  /// Records one located event, described by the system's reset in `info`.
+  void on_event(std::size_t, double t, const ContinuousState& before, const ContinuousState& after,
+                const MachineEventInfo& info) {
     switch (info.kind) {
       case MachineEvent::ContactOnset:
         in_impact_ = true;
@@ -205,7 +209,6 @@ class RunRecorder {
     }
   }
 
-  bool cancelled() const { return cancelled_; }
   double frame_amplitude() const { return frame_range_.half_span(); }
   double load_amplitude() const { return load_range_.half_span(); }
 
@@ -268,7 +271,6 @@ class RunRecorder {
   double onset_energy_ = 0.0, onset_mass_ = 0.0;
   long impact_count_ = 0;
   int steps_since_progress_ = 0;
-  bool cancelled_ = false;
   bool previous_step_turning_ = false;
 };
 

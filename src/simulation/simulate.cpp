@@ -12,17 +12,6 @@
 
 namespace vibroimpact {
 
-const char* to_string(RunStatus s) {
-  switch (s) {
-    case RunStatus::Finished: return "finished";
-    case RunStatus::Diverged: return "diverged";
-    case RunStatus::StepSizeUnderflow: return "step_size_underflow";
-    case RunStatus::MaxStepsExceeded: return "max_steps_exceeded";
-    case RunStatus::Cancelled: return "cancelled";
-  }
-  return "unknown";
-}
-
 namespace {
 
 /// Contact mode consistent with a state: pressing/sticking when the bodies touch and the
@@ -61,17 +50,31 @@ HybridIntegratorOptions<N> integrator_options(const Case& c) {
   return o;
 }
 
-RunStatus to_run_status(IntegrationStatus s) {
-  switch (s) {
-    case IntegrationStatus::ReachedEnd:
-    case IntegrationStatus::StoppedByEvent: return RunStatus::Finished;
-    case IntegrationStatus::Cancelled: return RunStatus::Cancelled;
-    case IntegrationStatus::Diverged: return RunStatus::Diverged;
-    case IntegrationStatus::StepSizeUnderflow: return RunStatus::StepSizeUnderflow;
-    case IntegrationStatus::MaxStepsExceeded: return RunStatus::MaxStepsExceeded;
+/// Why the run ended, for a person (SimulationResult::status_message).
+std::string status_message(RunStatus status, double t) {
+  const std::string at = " at t = " + std::to_string(t) + " s";
+  switch (status) {
+    case RunStatus::Finished: return "reached the end time";
+    case RunStatus::StoppedByObserver: return "stopped early at the caller's request";
+    case RunStatus::StoppedByEvent: return "stopped by an event" + at;
+    case RunStatus::Cancelled: return "cancelled";
+    case RunStatus::Diverged: return "state not finite or beyond solver.divergence_bound" + at;
+    case RunStatus::StepSizeUnderflow: return "step size fell below solver.min_step" + at;
+    case RunStatus::EventPileUp: return "events piled up at one instant (Zeno)" + at;
+    case RunStatus::MaxStepsExceeded: return "solver.max_steps reached" + at;
   }
-  return RunStatus::Finished;
+  return "unknown";
 }
+
+static_assert(SolverOptions::kMaxGuardSamples == kMaxGuardSamples, "solver.guard_samples is validated against the integrator's limit");
+
+// The contracts of the integrator, met by the machine and its recorder.
+static_assert(HybridSystem<MachineSystem<KelvinVoigtContact>>);
+static_assert(HybridSystem<MachineSystem<NewtonRestitutionContact>>);
+static_assert(HybridObserver<detail::RunRecorder<KelvinVoigtContact>, MachineSystem<KelvinVoigtContact>,
+                             DormandPrince54<kStateSize>::Dense>);
+static_assert(HybridStepper<DormandPrince54<kStateSize>, kStateSize>);
+static_assert(HybridStepper<RungeKutta4<kStateSize>, kStateSize>);
 
 template <class Law>
 void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end,
@@ -89,8 +92,7 @@ void run_machine(const Case& c, const Law& law, const MachineState& start, doubl
     DormandPrince54<kStateSize> stepper;
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   }
-  result.status = to_run_status(run.status);
-  if (run.status == IntegrationStatus::Cancelled && !recorder.cancelled()) result.status = RunStatus::Finished;
+  result.status = run.status;
   result.stats = {run.counters.steps, run.counters.rejected_steps, run.counters.rhs_evaluations,
                   run.counters.events};
   result.final_state = {run.t, x, system.mode(), system.mass_at_floor()};
@@ -98,21 +100,7 @@ void run_machine(const Case& c, const Law& law, const MachineState& start, doubl
   result.dissipated_energy_j = x[kEnergy];
   result.frame_amplitude_m = recorder.frame_amplitude();
   result.load_amplitude_m = recorder.load_amplitude();
-  switch (result.status) {
-    case RunStatus::Finished:
-      result.status_message = run.t < t_end ? "stopped early at the caller's request" : "reached the end time";
-      break;
-    case RunStatus::Diverged:
-      result.status_message = "state not finite or beyond solver.divergence_bound at t = " + std::to_string(run.t) + " s";
-      break;
-    case RunStatus::StepSizeUnderflow:
-      result.status_message = "step size fell below solver.min_step_s (or events piled up) at t = " + std::to_string(run.t) + " s";
-      break;
-    case RunStatus::MaxStepsExceeded:
-      result.status_message = "solver.max_steps reached at t = " + std::to_string(run.t) + " s";
-      break;
-    case RunStatus::Cancelled: result.status_message = "cancelled"; break;
-  }
+  result.status_message = status_message(run.status, run.t);
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ struct KelvinVoigtImpact {
 };
 
 // ---------------------------------------------------------------------------------------
-// Toy systems for the generic integrator (System concept of hybrid_integrator.hpp).
+// Toy systems for the generic integrator (the HybridSystem concept of hybrid_concepts.hpp).
 
 /// x'' + 2 zeta omega0 x' + omega0^2 x = f sin(Omega t): state (x, x'); no guards.
 struct ForcedDampedOscillator {
@@ -177,11 +177,12 @@ struct ForcedDampedOscillator {
     dxdt[1] = -2.0 * zeta * omega0 * x[1] - omega0 * omega0 * x[0] + f * std::sin(forcing_omega * t);
   }
   static constexpr std::size_t kMaxGuards = 1;
+  using EventRecord = NoEventRecord;
   std::size_t guard_count() const { return 0; }
   bool guard_is_scanned(std::size_t) const { return true; }
   double guard(std::size_t, double, const Vector<2>&) const { return -1.0; }
   CrossingDirection guard_direction(std::size_t) const { return CrossingDirection::Rising; }
-  EventResponse on_guard(std::size_t, double, Vector<2>&) { return EventResponse::Continue; }
+  EventResponse on_guard(std::size_t, double, Vector<2>&, NoEventRecord&) { return EventResponse::Continue; }
   bool state_is_valid(const Vector<2>& x) const { return std::isfinite(x[0]) && std::isfinite(x[1]); }
 };
 
@@ -192,11 +193,12 @@ struct ToyBouncingBall {
   double g = 9.81, e = 0.8;
   void derivative(double, const Vector<2>& x, Vector<2>& dxdt) const { dxdt = {x[1], -g}; }
   static constexpr std::size_t kMaxGuards = 1;
+  using EventRecord = NoEventRecord;
   std::size_t guard_count() const { return 1; }
   bool guard_is_scanned(std::size_t) const { return true; }
   double guard(std::size_t, double, const Vector<2>& x) const { return x[0]; }
   CrossingDirection guard_direction(std::size_t) const { return CrossingDirection::Falling; }
-  EventResponse on_guard(std::size_t, double, Vector<2>& x) {
+  EventResponse on_guard(std::size_t, double, Vector<2>& x, NoEventRecord&) {
     x[0] = 0.0;
     x[1] = -e * x[1];
     return EventResponse::Continue;
@@ -213,11 +215,12 @@ struct GrazingClock {
   double hit_time = -1.0;
   void derivative(double, const Vector<1>&, Vector<1>& dxdt) const { dxdt[0] = 1.0; }
   static constexpr std::size_t kMaxGuards = 1;
+  using EventRecord = NoEventRecord;
   std::size_t guard_count() const { return hits == 0 ? 1 : 0; }
   bool guard_is_scanned(std::size_t) const { return true; }
   double guard(std::size_t, double, const Vector<1>& x) const { return depth - (x[0] - centre) * (x[0] - centre); }
   CrossingDirection guard_direction(std::size_t) const { return CrossingDirection::Rising; }
-  EventResponse on_guard(std::size_t, double t, Vector<1>&) {
+  EventResponse on_guard(std::size_t, double t, Vector<1>&, NoEventRecord&) {
     ++hits;
     hit_time = t;
     return EventResponse::Continue;
@@ -228,9 +231,9 @@ struct GrazingClock {
 /// Observer that does nothing and allocates nothing.
 struct NullObserver {
   template <class Dense>
-  bool on_step(const Dense&) { return true; }
-  template <class State>
-  void on_event(std::size_t, double, const State&, const State&) {}
+  ObserverAction on_step(const Dense&) { return ObserverAction::Continue; }
+  template <class State, class Record>
+  void on_event(std::size_t, double, const State&, const State&, const Record&) {}
 };
 
 /// Observer counting steps and events, remembering the last step length (no allocation).
@@ -238,14 +241,14 @@ struct CountingObserver {
   long steps = 0, events = 0;
   double last_step = 0.0, longest_step = 0.0;
   template <class Dense>
-  bool on_step(const Dense& dense) {
+  ObserverAction on_step(const Dense& dense) {
     ++steps;
     last_step = dense.h;
     longest_step = std::max(longest_step, dense.h);
-    return true;
+    return ObserverAction::Continue;
   }
-  template <class State>
-  void on_event(std::size_t, double, const State&, const State&) { ++events; }
+  template <class State, class Record>
+  void on_event(std::size_t, double, const State&, const State&, const Record&) { ++events; }
 };
 
 /// Options that accept every step and let max_step set a uniform step length (for

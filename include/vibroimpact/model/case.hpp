@@ -39,7 +39,8 @@ struct SolverOptions {
   double rk4_step_s = 0.0;                 // fixed step for RK4; 0: period / 2000
   double min_step_s = 1e-14;
   long max_steps = 200'000'000;
-  int guard_samples_per_step = 4;          // dense-output samples per step scanned for events
+  int guard_samples_per_step = 4;          // dense-output samples per step scanned for events, 1..kMaxGuardSamples
+  static constexpr int kMaxGuardSamples = 32;  // the integrator's limit (integration/earliest_crossing.hpp)
   double divergence_bound_m = 10.0;        // |w| beyond this is "diverged"
 };
 

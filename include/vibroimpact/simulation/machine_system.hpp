@@ -42,7 +42,8 @@ enum class MachineEvent {
   MassBreakpoint,  // prescribed mass law kink
 };
 
-/// What happened at the last located event (for recorders).
+/// What happened at a located event: filled by MachineSystem::on_guard and handed by the
+/// integrator to the observer's on_event (the recorder reads impacts from it).
 struct MachineEventInfo {
   MachineEvent kind = MachineEvent::None;
   double impulse_n_s = 0.0;          // rigid impact
@@ -55,6 +56,7 @@ class MachineSystem {
   static constexpr std::size_t kDimension = kStateSize;
   static constexpr bool kRigid = is_rigid_contact_v<Law>;
   static constexpr std::size_t kMaxGuards = 4 + MultiStageSpring::kMaxStages + 2;
+  using EventRecord = MachineEventInfo;
 
   MachineSystem(const Case& c, const Law& law, const MachineState& start)
       : case_(c), law_(law), mode_(start.mode), mass_at_floor_(start.mass_at_floor) {
@@ -71,7 +73,6 @@ class MachineSystem {
 
   ContactMode mode() const { return mode_; }
   bool mass_at_floor() const { return mass_at_floor_; }
-  const MachineEventInfo& last_event() const { return last_event_; }
   const Case& machine_case() const { return case_; }
 
   double load_mass(double t, const ContinuousState& x) const {
@@ -158,25 +159,27 @@ class MachineSystem {
     return 1.0;
   }
 
-  EventResponse on_guard(std::size_t i, double t, ContinuousState& x) {
+  /// The reset at guard i's crossing at t: switches the mode, applies velocity and energy
+  /// jumps to x, and describes the event in `event` (kind None: nothing to record).
+  EventResponse on_guard(std::size_t i, double t, ContinuousState& x, MachineEventInfo& event) {
     const Guard gd = guards_[i];
-    last_event_ = {};
+    event = {};
     switch (gd.kind) {
       case GuardKind::Penetration:
         if (mode_ == ContactMode::Separated) {
-          if constexpr (kRigid) rigid_impact(t, x);
-          else begin_pressing();
+          if constexpr (kRigid) rigid_impact(t, x, event);
+          else begin_pressing(event);
         } else {
-          release(x);
+          release(x, event);
         }
         break;
-      case GuardKind::RecoveringContact: begin_pressing(); break;
-      case GuardKind::RawForce: release(x); break;
+      case GuardKind::RecoveringContact: begin_pressing(event); break;
+      case GuardKind::RawForce: release(x, event); break;
       case GuardKind::ForceRate:
         // Alternate between looking for a maximum and a minimum of the force, so that a
         // state a hair before the located peak cannot fire the same peak again.
         if (force_rate_direction_ == CrossingDirection::Falling) {
-          last_event_.kind = MachineEvent::ForcePeak;
+          event.kind = MachineEvent::ForcePeak;
           force_rate_direction_ = CrossingDirection::Rising;
         } else {
           force_rate_direction_ = CrossingDirection::Falling;
@@ -184,16 +187,16 @@ class MachineSystem {
         break;
       case GuardKind::StickForce:
         mode_ = ContactMode::Separated;
-        last_event_.kind = MachineEvent::StickRelease;
+        event.kind = MachineEvent::StickRelease;
         break;
-      case GuardKind::SpringStage: last_event_.kind = MachineEvent::StageSwitch; break;
+      case GuardKind::SpringStage: event.kind = MachineEvent::StageSwitch; break;
       case GuardKind::MassFloor:
         mass_at_floor_ = true;
         x[kMass] = final_mass_;
-        last_event_.kind = MachineEvent::MassFloor;
+        event.kind = MachineEvent::MassFloor;
         break;
       case GuardKind::Breakpoint:
-        last_event_.kind = MachineEvent::MassBreakpoint;
+        event.kind = MachineEvent::MassBreakpoint;
         ++next_breakpoint_;
         break;
     }
@@ -268,20 +271,20 @@ class MachineSystem {
   }
 
   /// Start of a soft force pulse: the next force extremum sought is its peak.
-  void begin_pressing() {
+  void begin_pressing(MachineEventInfo& event) {
     mode_ = ContactMode::Pressing;
     force_rate_direction_ = CrossingDirection::Falling;
-    last_event_.kind = MachineEvent::ContactOnset;
+    event.kind = MachineEvent::ContactOnset;
   }
 
   /// End of a soft force pulse: elastic energy still stored in the contact is lost.
-  void release(ContinuousState& x) {
+  void release(ContinuousState& x, MachineEventInfo& event) {
     mode_ = ContactMode::Separated;
-    last_event_.kind = MachineEvent::ContactRelease;
+    event.kind = MachineEvent::ContactRelease;
     if constexpr (!kRigid) {
       const double stored = std::max(0.0, law_.elastic_energy(x[kW2] - x[kW1]));
       x[kEnergy] += stored;
-      last_event_.energy_jump_j = stored;
+      event.energy_jump_j = stored;
       lose_mass(x, stored);
     }
   }
@@ -294,7 +297,7 @@ class MachineSystem {
 
   /// Newton impact: relative velocity reverses with factor e; momentum is conserved (the
   /// frame's velocity is kept when its motion is prescribed). Slow impacts end in sticking.
-  void rigid_impact(double t, ContinuousState& x) {
+  void rigid_impact(double t, ContinuousState& x, MachineEventInfo& event) {
     if constexpr (kRigid) {
       const double m2 = load_mass(t, x), m1 = case_.frame_mass_kg;
       const double approach = x[kV2] - x[kV1];  // > 0
@@ -308,9 +311,9 @@ class MachineSystem {
       const double dissipated = 0.5 * mu * (1.0 - e * e) * approach * approach;
       x[kEnergy] += dissipated;
       lose_mass(x, dissipated);
-      last_event_.kind = stick ? MachineEvent::StickStart : MachineEvent::RigidImpact;
-      last_event_.impulse_n_s = impulse;
-      last_event_.energy_jump_j = dissipated;
+      event.kind = stick ? MachineEvent::StickStart : MachineEvent::RigidImpact;
+      event.impulse_n_s = impulse;
+      event.energy_jump_j = dissipated;
       if (stick) {
         mode_ = ContactMode::Sticking;
         // A stuck load whose constraint force is already negative lifts off at once.
@@ -332,7 +335,6 @@ class MachineSystem {
   std::size_t breakpoint_count_ = 0, next_breakpoint_ = 0;
   std::array<Guard, kMaxGuards> guards_{};
   std::size_t guard_count_ = 0;
-  MachineEventInfo last_event_{};
   CrossingDirection force_rate_direction_ = CrossingDirection::Falling;  // next extremum sought
 };
 

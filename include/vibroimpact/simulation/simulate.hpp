@@ -5,13 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "vibroimpact/integration/run_status.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
-
-enum class RunStatus { Finished, Diverged, StepSizeUnderflow, MaxStepsExceeded, Cancelled };
-const char* to_string(RunStatus s);
 
 /// Decimated time history at the output rate (columns of timeseries.csv).
 struct TimeSeries {
@@ -42,6 +40,9 @@ struct SolverStatistics {
 };
 
 struct SimulationResult {
+  /// Why the run ended, as the integrator reported it (RunStatus::StoppedByObserver when
+  /// on_stroboscope stopped it, Cancelled when progress did; ended_as_asked() for both ends
+  /// a caller asked for).
   RunStatus status = RunStatus::Finished;
   std::string status_message;  // why the run ended, human readable
   TimeSeries series;
@@ -63,11 +64,12 @@ struct SimulateOptions {
   bool record_timeseries = true;
   bool record_impacts = true;
   double steady_fraction = 0.2;  // tail of the run used for frame_amplitude_m
-  /// Called now and then with the fraction of machine time done; return false to cancel.
+  /// Called now and then with the fraction of machine time done; return false to cancel
+  /// (the run ends with RunStatus::Cancelled).
   std::function<bool(double fraction)> progress;
   /// Stroboscopic (Poincare) sampling: the state at t = offset + n * period (period 0 = off).
   /// Samples go to SimulationResult::stroboscope; the callback, if set, may stop the run
-  /// (return false) e.g. once the steady regime is recognised.
+  /// (return false) e.g. once the steady regime is recognised: RunStatus::StoppedByObserver.
   double stroboscope_period_s = 0.0;
   double stroboscope_offset_s = 0.0;
   std::function<bool(const MachineState&)> on_stroboscope;

@@ -43,7 +43,8 @@ namespace detail {
 template <std::size_t kMaxGuards>
 struct GuardSamples {
   int count = 0;
-  std::array<double, kMaxGuardSamples + 1> time{};
+  // Only the first count + 1 entries are written and read: not zeroed (once per step).
+  std::array<double, kMaxGuardSamples + 1> time;
   std::array<std::array<double, kMaxGuardSamples + 1>, kMaxGuards> value;
   std::array<double, kMaxGuards> start_slope_sign{}, end_slope_sign{};
 };

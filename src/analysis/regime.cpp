@@ -75,7 +75,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   SettledTransient transient = settle_transient(setup, known);
   report.extrapolations = transient.extrapolations;
   report.transient_periods = static_cast<int>(transient.points.size());
-  if (transient.run.status != RunStatus::Finished) return unfinished_transient(setup, transient, report);
+  if (!ended_as_asked(transient.run.status)) return unfinished_transient(setup, transient, report);
   if (transient.captured_by)
     return captured_report(setup, transient, known, *transient.captured_by);
 

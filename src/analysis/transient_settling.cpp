@@ -95,7 +95,7 @@ SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<Re
     decision = KeepSampling{};
     out.run = simulate_from(setup.c, from, t_end, so);
     const auto* jump = std::get_if<JumpToLimit>(&decision);
-    if (!jump || out.run.status != RunStatus::Finished) break;
+    if (!jump || !ended_as_asked(out.run.status)) break;
     // Go on from the extrapolated state, at the sample's instant (already in the samples).
     from = jump->state;
     so.stroboscope_offset_s = from.t_s + setup.period_s;

@@ -8,6 +8,7 @@
 
 #include "support/test_helpers.hpp"
 #include "vibroimpact/design/fatigue_damage.hpp"
+#include "vibroimpact/errors.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -79,10 +80,10 @@ TEST(MinerDamage, FromARainflowCountOfAHistory) {
 TEST(BasquinCurve, ValidateNamesTheField) {
   BasquinCurve c = test_curve();
   c.exponent = 0.0;
-  VIBROIMPACT_EXPECT_THROW_WITH(c.validate(), std::invalid_argument, "fatigue.springs.exponent");
+  VIBROIMPACT_EXPECT_THROW_WITH(c.validate(), InvalidCase, "fatigue.springs.exponent");
   c = test_curve();
   c.reference_range = -1.0;
-  VIBROIMPACT_EXPECT_THROW_WITH(miner_damage({}, c), std::invalid_argument, "reference_range");
+  VIBROIMPACT_EXPECT_THROW_WITH(miner_damage({}, c), InvalidCase, "reference_range");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/errors.hpp"
+#include "vibroimpact/analysis/study_option_fields.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -72,22 +73,17 @@ std::vector<double> SweepDefinition::point_values(std::size_t p) const {
 }
 
 void SweepDefinition::validate() const {
-  if (axes.empty()) throw InputError("--vary: give one or two keys to vary (e.g. --vary support.offset=20mm:45mm:26)");
-  if (axes.size() > 2) throw InputError(fmt::format("--vary: at most two keys can be varied, got {}", axes.size()));
+  if (axes.empty()) throw InvalidOption("sweep.axes", "give one or two keys to vary (e.g. support.offset=20mm:45mm:26)");
+  if (axes.size() > 2) throw InvalidOption("sweep.axes", fmt::format("at most two keys can be varied, got {}", axes.size()));
   for (const auto& a : axes)
-    if (a.values.empty()) throw InputError(fmt::format("--vary '{}': no values", a.spec));
+    if (a.values.empty()) throw InputError::about_text("sweep.axes", a.spec, "no values");
   if (axes.size() == 2 && axes[0].key == axes[1].key)
-    throw InputError(fmt::format("--vary: key '{}' is varied twice", axes[0].key));
+    throw InvalidOption("sweep.axes", fmt::format("key '{}' is varied twice", axes[0].key));
   if (bifurcation.enabled && axes.size() != 1)
-    throw InputError("--bifurcation: needs exactly one --vary key (a 1-D study)");
-  if (bifurcation.enabled && bifurcation.sample_periods < 1)
-    throw InputError("--bifurcation-periods: must be at least 1");
-  if (search.regime.analysis_periods < 1) throw InputError("--analysis-periods: must be at least 1");
-  if (search.regime.max_transient_periods < 1) throw InputError("--max-transient: must be at least 1");
-  if (search.regime.min_transient_periods < 0) throw InputError("--min-transient: must not be negative");
-  if (search.regime.max_multiplicity < 1) throw InputError("--max-k: must be at least 1");
-  const int starts = (search.starts.zero ? 1 : 0) + (search.starts.static_equilibrium ? 1 : 0) + search.starts.random_starts;
-  if (starts < 1) throw InputError("--starts: must be at least 1");
+    throw InvalidOption("bifurcation.enabled", "needs exactly one axis (a 1-D study)");
+  search.regime.validate();
+  search.starts.validate();
+  validate_fields(sweep_definition_fields(), *this);
 }
 
 Case point_case(const Case& base, const SweepDefinition& def, std::size_t p) {
@@ -100,7 +96,8 @@ Case point_case(const Case& base, const SweepDefinition& def, std::size_t p) {
     std::string at;
     for (std::size_t i = 0; i < def.axes.size(); ++i)
       at += fmt::format("{}{} = {}", i ? ", " : "", def.axes[i].key, value_text(values[i]));
-    throw InputError(fmt::format("--vary '{}': the case is not valid at {}: {}", def.axes.back().spec, at, e.what()));
+    throw InputError::about_text("sweep.axes", def.axes.back().spec,
+                                 fmt::format("the case is not valid at {}: {}", at, e.what()));
   }
   return c;
 }
@@ -120,36 +117,9 @@ std::string sweep_definition_text(const SweepDefinition& def) {
     for (double v : a.values) s += fmt::format(" {}", v);
     s += '\n';
   }
-  const RegimeOptions& r = def.search.regime;
-  const InitialConditionSet& st = def.search.starts;
-  auto line = [&s](std::string_view name, const auto& value) { s += fmt::format("{} = {}\n", name, value); };
-  line("max multiplicity", r.max_multiplicity);
-  line("min transient periods", r.min_transient_periods);
-  line("max transient periods", r.max_transient_periods);
-  line("settle window", r.settle_window);
-  line("tolerance", r.tolerance);
-  line("loose tolerance", r.loose_tolerance);
-  line("analysis periods", r.analysis_periods);
-  line("chaos test periods", r.chaos_test_periods);
-  line("chaos threshold", r.chaos_threshold);
-  line("capture tolerance", r.capture_tolerance);
-  line("extrapolation", r.extrapolate ? fmt::format("trigger {} max jump {} max multiplier {}", r.extrapolation_trigger,
-                                                    r.max_extrapolation_jump, r.max_extrapolated_multiplier)
-                                      : std::string("off"));
-  line("stroboscope phase", r.stroboscope_phase_rad);
-  line("mass handling", r.mass_handling == MassHandling::FrozenMass ? "frozen" : "drift-compensated");
-  line("frozen mass", r.frozen_mass_kg ? fmt::format("{} kg", *r.frozen_mass_kg) : std::string("initial mass"));
-  line("start zero", st.zero);
-  line("start static equilibrium", st.static_equilibrium);
-  line("random starts", st.random_starts);
-  line("seed", st.seed);
-  line("displacement box", st.displacement_box_m);
-  line("velocity box", st.velocity_box_mps);
-  line("identity tolerance", def.search.identity_tolerance);
-  line("reference force", def.search.reference_force_n ? fmt::format("{} N", *def.search.reference_force_n)
-                                                       : std::string("none"));
-  line("bifurcation", def.bifurcation.enabled);
-  line("bifurcation sample periods", def.bifurcation.sample_periods);
+  // Every field of the list, in its order (identity_text): the lines of a given study are
+  // those written before the list existed, so stores started then still resume.
+  s += identity_text(sweep_definition_fields(), def);
   return s;
 }
 

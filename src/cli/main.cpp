@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "field_flags.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/formats/atomic_file.hpp"
 
 #ifndef VIBROIMPACT_VERSION_STRING
 #define VIBROIMPACT_VERSION_STRING "0.1.0"
@@ -42,14 +42,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "vibroimpact: error: %s\nRun `vibroimpact --help` or `vibroimpact COMMAND --help`.\n",
                  e.what());
     return 2;
-  } catch (const vibroimpact::InputError& e) {
-    std::fprintf(stderr, "vibroimpact: error: %s\n", e.what());
-    return 2;
-  } catch (const vibroimpact::InvalidCase& e) {
-    std::fprintf(stderr, "vibroimpact: error: %s\n", e.what());
-    return 2;
-  } catch (const vibroimpact::OutputError& e) {
-    std::fprintf(stderr, "vibroimpact: error: %s\n", e.what());
+  } catch (const vibroimpact::UserError& e) {
+    // Bad input or unwritable output; a field the library names is reported by its flag.
+    std::fprintf(stderr, "vibroimpact: error: %s\n", vibroimpact::cli::user_message(e).c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vibroimpact: internal error: %s\n", e.what());

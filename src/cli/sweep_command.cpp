@@ -112,6 +112,10 @@ void run_sweep_command(const SweepCommandOptions& o) {
   if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_sweep";
   const std::filesystem::path store_file = dir / "sweep.store";
   const bool can_resume = o.resume && std::filesystem::exists(store_file);
+  if (!o.resume && !o.overwrite && std::filesystem::exists(store_file))
+    throw InputError(fmt::format(
+        "{} already holds a study: use --resume to continue it, or --overwrite to discard it and start again",
+        store_file.string()));
   if (o.resume && !can_resume && !o.study.quiet)
     std::fprintf(stderr, "vibroimpact: no store in %s to resume; starting the study\n", dir.string().c_str());
   SweepStore store = can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);

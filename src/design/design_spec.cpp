@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "vibroimpact/design/design_option_fields.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
@@ -95,6 +96,24 @@ class SpecParser {
     return r;
   }
 
+  /// A value of an options field (formats/option_fields.hpp) from its TOML node.
+  template <class S>
+  FieldValue field_value(const toml::node& n, const std::string& key, const OptionField<S>& f) const {
+    switch (f.kind) {
+      case FieldKind::Boolean: return boolean(n, key);
+      case FieldKind::Integer: return static_cast<long long>(integer(n, key));
+      case FieldKind::Real:
+      case FieldKind::OptionalReal: return number(n, key, f.dimension);
+      case FieldKind::Choice: {
+        const std::string c = text(n, key);
+        for (std::size_t i = 0; i < f.choices.size(); ++i)
+          if (f.choices[i] == c) return static_cast<long long>(i);
+        fail(line_of(n), key, fmt::format("unknown choice '{}'{}", c, did_you_mean(c, f.choices)));
+      }
+    }
+    fail(line_of(n), key, "unsupported field kind");
+  }
+
   const std::string& source() const { return source_; }
   const Case& design_case() const { return case_; }
 
@@ -105,35 +124,17 @@ class SpecParser {
 
 using Setter = std::function<void(DesignSpec&, const toml::node&, const SpecParser&, const std::string& key)>;
 
-/// The envelope keys, shared by [envelope] and [design.envelope].
-std::vector<std::pair<std::string, std::function<void(OperatingEnvelope&, const toml::node&, const SpecParser&, const std::string&)>>>
-envelope_fields() {
-  using E = OperatingEnvelope;
-  using F = std::function<void(E&, const toml::node&, const SpecParser&, const std::string&)>;
-  return {
-      {"min_mass", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) { e.min_mass_kg = p.number(n, k, dimensions::kMass); })},
-      {"max_mass", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) { e.max_mass_kg = p.number(n, k, dimensions::kMass); })},
-      {"mass_points", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) { e.mass_points = p.integer(n, k); })},
-      {"frequency_tolerance", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) {
-         e.frequency_tolerance_hz = p.number(n, k, kFrequency);
-       })},
-      {"frequency_points", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) { e.frequency_points = p.integer(n, k); })},
-      {"contact_stiffness_spread", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) {
-         e.contact_stiffness_spread = p.number(n, k, kDimensionless);
-       })},
-      {"contact_stiffness_points", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) {
-         e.contact_stiffness_points = p.integer(n, k);
-       })},
-      {"contact_damping_spread", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) {
-         e.contact_damping_spread = p.number(n, k, kDimensionless);
-       })},
-      {"contact_damping_points", F([](E& e, const toml::node& n, const SpecParser& p, const std::string& k) {
-         e.contact_damping_points = p.integer(n, k);
-       })},
-  };
+/// Sets an options field from its node; the field's bounds are checked here, at its line.
+template <class S>
+void set_from_node(const OptionField<S>& field, S& options, const toml::node& n, const SpecParser& p,
+                   const std::string& key) {
+  const FieldValue v = p.field_value(n, key, field);
+  if (const std::string why = field_bounds_violation(field.bounds, field.kind, v); !why.empty())
+    p.fail(line_of(n), key, why);
+  field.set(options, v);
 }
 
-/// Every key but the envelope's, design.envelope.* and design.variable.
+/// Every key but design.envelope.*, fatigue.* and design.variable.
 std::map<std::string, Setter> spec_fields() {
   std::map<std::string, Setter> f;
   auto add = [&](std::string key, Setter s) { f.emplace(std::move(key), std::move(s)); };
@@ -141,67 +142,9 @@ std::map<std::string, Setter> spec_fields() {
   using P = const SpecParser;
   using K = const std::string;
   add("case", [](DesignSpec&, N&, P&, K&) {});  // read by design_spec_case_file / parse_design_spec_toml
-  // Initial-condition set.
-  add("envelope.starts.zero", [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.starts.zero = p.boolean(n, k); });
-  add("envelope.starts.static_equilibrium",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.starts.static_equilibrium = p.boolean(n, k); });
-  add("envelope.starts.random", [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.starts.random_starts = p.integer(n, k); });
-  add("envelope.starts.seed", [](DesignSpec& s, N& n, P& p, K& k) {
-    s.check.envelope_check.search.starts.seed = static_cast<std::uint64_t>(p.integer(n, k));
-  });
-  add("envelope.starts.displacement_box",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.starts.displacement_box_m = p.number(n, k, kLength); });
-  add("envelope.starts.velocity_box",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.starts.velocity_box_mps = p.number(n, k, kVelocity); });
-  // Regime analysis.
-  add("regime.max_multiplicity", [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.regime.max_multiplicity = p.integer(n, k); });
-  add("regime.min_transient_periods",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.regime.min_transient_periods = p.integer(n, k); });
-  add("regime.max_transient_periods",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.regime.max_transient_periods = p.integer(n, k); });
-  add("regime.analysis_periods", [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.regime.analysis_periods = p.integer(n, k); });
-  add("regime.chaos_test_periods",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.regime.chaos_test_periods = p.integer(n, k); });
-  add("regime.tolerance", [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.search.regime.tolerance = p.number(n, k, kDimensionless); });
-  add("regime.single_spring_sigma_reference",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.envelope_check.single_spring_sigma_reference = p.boolean(n, k); });
-  // Limits.
-  add("limits.require_harmonic", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.require_harmonic = p.boolean(n, k); });
-  add("limits.allow_no_impacts", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.allow_no_impacts = p.boolean(n, k); });
-  add("limits.max_impact_force", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_impact_force_n = p.number(n, k, kForce); });
-  add("limits.max_support_force", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_support_force_n = p.number(n, k, kForce); });
-  add("limits.max_sigma", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_sigma = p.number(n, k, kDimensionless); });
-  add("limits.max_frame_amplitude", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_frame_amplitude_m = p.number(n, k, kLength); });
-  add("limits.max_startup_support_force",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_startup_support_force_n = p.number(n, k, kForce); });
-  add("limits.max_startup_displacement",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_startup_displacement_m = p.number(n, k, kLength); });
-  add("limits.max_damage_per_hour", [](DesignSpec& s, N& n, P& p, K& k) { s.check.limits.max_damage_per_hour = p.number(n, k, kDimensionless); });
-  // Start-up.
-  add("startup.enabled", [](DesignSpec& s, N& n, P& p, K& k) { s.check.check_startup = p.boolean(n, k); });
-  add("startup.start", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.start_hz = p.number(n, k, kFrequency); });
-  add("startup.rate", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.rate_hz_per_s = p.number(n, k, kFrequencyRate); });
-  add("startup.settle", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.settle_s = p.number(n, k, kTime); });
-  add("startup.run_down", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.run_down = p.boolean(n, k); });
-  add("startup.run_down_end", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.run_down_end_hz = p.number(n, k, kFrequency); });
-  add("startup.force_scales_with_frequency",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.force_scales_with_frequency = p.boolean(n, k); });
-  add("startup.run_up_mass", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.run_up_mass_kg = p.number(n, k, dimensions::kMass); });
-  add("startup.run_down_mass", [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.run_down_mass_kg = p.number(n, k, dimensions::kMass); });
-  add("startup.samples_per_period",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.samples_per_period = p.number(n, k, kDimensionless); });
-  add("startup.resonance_window",
-      [](DesignSpec& s, N& n, P& p, K& k) { s.check.startup.resonance_window_factor = p.number(n, k, kDimensionless); });
-  // Loads.
-  add("loads.enabled", [](DesignSpec& s, N& n, P& p, K& k) { s.check.check_loads = p.boolean(n, k); });
-  add("loads.cycle_duration", [](DesignSpec& s, N& n, P& p, K& k) { s.check.loads.cycle_duration_s = p.number(n, k, kTime); });
-  add("loads.samples_per_period", [](DesignSpec& s, N& n, P& p, K& k) { s.check.loads.samples_per_period = p.number(n, k, kDimensionless); });
-  add("loads.histogram_bins", [](DesignSpec& s, N& n, P& p, K& k) {
-    const int b = p.integer(n, k);
-    if (b < 1) p.fail(line_of(n), k, "must be at least 1");
-    s.check.loads.histogram_bins = static_cast<std::size_t>(b);
-  });
-  add("loads.hysteresis", [](DesignSpec& s, N& n, P& p, K& k) { s.check.loads.hysteresis_fraction = p.number(n, k, kDimensionless); });
+  // The check's options (envelope, starts, regime, limits, start-up, loads): their list.
+  for (const auto& field : design_check_option_fields())
+    add(field.name, [&field](DesignSpec& s, N& n, P& p, K& k) { set_from_node(field, s.check, n, p, k); });
   // Design search (design.envelope.* and design.variable are handled apart).
   add("design.choice", [](DesignSpec& s, N& n, P& p, K& k) {
     const std::string c = p.text(n, k);
@@ -228,10 +171,7 @@ const std::vector<std::string>& fatigue_fields() {
 std::vector<std::string> all_known_keys() {
   std::vector<std::string> keys;
   for (const auto& [k, s] : spec_fields()) keys.push_back(k);
-  for (const auto& [k, s] : envelope_fields()) {
-    keys.push_back("envelope." + k);
-    keys.push_back("design.envelope." + k);
-  }
+  for (const auto& field : operating_envelope_fields()) keys.push_back("design." + field.name);
   for (const char* comp : {"springs", "grid"})
     for (const auto& k : fatigue_fields()) keys.push_back(fmt::format("fatigue.{}.{}", comp, k));
   for (const char* k : {"key", "min", "max", "points"}) keys.push_back(std::string("design.variable.") + k);
@@ -280,10 +220,8 @@ BasquinCurve finish_fatigue(FatigueEntry& entry, const std::string& component, c
   }
   try {
     entry.curve.validate();
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    const auto colon = msg.find(": ");
-    p.fail(entry.line, msg.substr(0, colon), msg.substr(colon + 2));
+  } catch (const InvalidCase& e) {
+    p.fail(entry.line, e.key(), e.why());
   }
   return entry.curve;
 }
@@ -317,7 +255,7 @@ DesignVariable parse_variable(const toml::table& t, const SpecParser& p, long li
   try {
     v.validate(p.design_case());
   } catch (const InvalidCase& e) {
-    p.fail(line, e.key(), std::string(e.what()).substr(e.key().size() + 2));
+    p.fail(line, e.key(), e.why());
   }
   return v;
 }
@@ -348,8 +286,8 @@ std::optional<std::filesystem::path> case_entry(const toml::table& doc, const st
   return p;
 }
 
-/// Rethrows an InvalidCase of a validate() as a CaseFileError at the key's line, if found.
-[[noreturn]] void rethrow_at_line(const InvalidCase& e, const std::map<std::string, long>& lines, const SpecParser& p) {
+/// Rethrows a field's error of a validate() as a CaseFileError at the key's line, if found.
+[[noreturn]] void rethrow_at_line(const UserError& e, const std::map<std::string, long>& lines, const SpecParser& p) {
   std::string key = e.key();
   long line = 1;
   // "envelope.mass_points" etc. map directly; "startup.rate" too; fall back to the table.
@@ -359,8 +297,7 @@ std::optional<std::filesystem::path> case_entry(const toml::table& doc, const st
     if (dot == std::string::npos) break;
     k = k.substr(0, dot);
   }
-  const std::string what = e.what();
-  p.fail(line, key, what.size() > key.size() + 2 ? what.substr(key.size() + 2) : what);
+  p.fail(line, key, e.why());
 }
 
 }  // namespace
@@ -385,7 +322,6 @@ DesignSpec parse_design_spec_toml(std::string_view text, std::string source_name
   const toml::node* variables = doc.at_path("design.variable").node();
   if (variables) spec.search.emplace();
   const auto fields = spec_fields();
-  const auto env_fields = envelope_fields();
   const std::vector<std::string> known = all_known_keys();
   std::vector<std::pair<std::string, const toml::node*>> search_envelope;
   std::map<std::string, FatigueEntry> fatigue;
@@ -400,11 +336,6 @@ DesignSpec parse_design_spec_toml(std::string_view text, std::string source_name
     if (key.starts_with("design.envelope.")) {
       search_envelope.emplace_back(key, &n);
       return;
-    }
-    if (key.starts_with("envelope.") && key.find('.', 9) == std::string::npos) {
-      const std::string field = key.substr(9);
-      for (const auto& [name, set] : env_fields)
-        if (name == field) { set(spec.check.envelope, n, p, key); return; }
     }
     if (key.starts_with("fatigue.")) {
       const std::string rest = key.substr(8);
@@ -430,11 +361,9 @@ DesignSpec parse_design_spec_toml(std::string_view text, std::string source_name
   if (spec.search) {
     spec.search->envelope = spec.check.envelope;
     for (const auto& [key, node] : search_envelope) {
-      const std::string field = key.substr(16);
-      bool found = false;
-      for (const auto& [name, set] : env_fields)
-        if (name == field) { set(spec.search->envelope, *node, p, key); found = true; }
-      if (!found) p.fail(line_of(*node), key, "unknown key" + did_you_mean(key, known));
+      const auto* field = find_field(operating_envelope_fields(), key.substr(7));  // without "design."
+      if (!field) p.fail(line_of(*node), key, "unknown key" + did_you_mean(key, known));
+      set_from_node(*field, spec.search->envelope, *node, p, key);
     }
     const auto* array = variables->as_array();
     if (!array || !array->is_array_of_tables())
@@ -447,7 +376,9 @@ DesignSpec parse_design_spec_toml(std::string_view text, std::string source_name
   try {
     spec.check.validate(c);
     if (spec.search) spec.search->validate(c);
-  } catch (const InvalidCase& e) {
+  } catch (const CaseFileError&) {
+    throw;
+  } catch (const UserError& e) {
     rethrow_at_line(e, lines, p);
   }
   return spec;

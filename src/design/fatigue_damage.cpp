@@ -3,13 +3,14 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+
+#include "vibroimpact/errors.hpp"
 
 namespace vibroimpact {
 
 void BasquinCurve::validate() const {
   auto fail = [&](const char* field, const char* why) {
-    throw std::invalid_argument("fatigue." + component + "." + field + ": " + why);
+    throw InvalidCase("fatigue." + component + "." + field, why);
   };
   if (!(stress_per_load > 0.0) || !std::isfinite(stress_per_load)) fail("stress_per_load", "must be positive");
   if (!(reference_range > 0.0) || !std::isfinite(reference_range)) fail("reference_range", "must be positive");

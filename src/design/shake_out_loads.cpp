@@ -54,19 +54,13 @@ void ShakeOutLoadOptions::validate() const {
   if (histogram_bins < 1) throw InvalidCase("loads.histogram_bins", "must be at least 1");
   if (!(hysteresis_fraction >= 0.0 && hysteresis_fraction < 1.0))
     throw InvalidCase("loads.hysteresis", "must be in [0, 1)");
-  try {
-    // Named by their place in the options, whatever their own `component` says.
-    for (const auto& [name, curve] : {std::pair{"springs", &springs}, std::pair{"grid", &grid}})
-      if (*curve) {
-        BasquinCurve named = **curve;
-        named.component = name;
-        named.validate();
-      }
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    const auto colon = msg.find(": ");
-    throw InvalidCase(msg.substr(0, colon), colon == std::string::npos ? msg : msg.substr(colon + 2));
-  }
+  // Named by their place in the options, whatever their own `component` says.
+  for (const auto& [name, curve] : {std::pair{"springs", &springs}, std::pair{"grid", &grid}})
+    if (*curve) {
+      BasquinCurve named = **curve;
+      named.component = name;
+      named.validate();
+    }
 }
 
 double shake_out_cycle_duration(const Case& c, const ShakeOutLoadOptions& o) {

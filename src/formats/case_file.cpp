@@ -250,7 +250,7 @@ class CaseReader {
       try {
         set_case_value(c, key, v);
       } catch (const InvalidCase& e) {
-        fail_at(*n, key, why_of(e));
+        fail_at(*n, key, e.why());
       }
     }
   }
@@ -333,18 +333,11 @@ class CaseReader {
       std::string key = e.key();
       if (shorthand_ && key == "support.stage.2.stiffness") key = "support.extra_stiffness";
       if (shorthand_ && key == "support.stage.2.offset") key = "support.offset";
-      fail(line_for(key), key, why_of(e));
+      fail(line_for(key), key, e.why());
     }
   }
 
  public:
-  // InvalidCase's what() is "KEY: WHY"; return WHY.
-  static std::string why_of(const InvalidCase& e) {
-    const std::string what = e.what();
-    const std::string prefix = e.key() + ": ";
-    return what.starts_with(prefix) ? what.substr(prefix.size()) : what;
-  }
-
  private:
   toml::table doc_;
   std::string source_;
@@ -429,13 +422,6 @@ std::string trim(std::string_view s) {
 
 }  // namespace
 
-CaseFileError::CaseFileError(std::string file, long line, std::string key, std::string why)
-    : InputError(key.empty() ? fmt::format("{}:{}: {}", file, line, why)
-                             : fmt::format("{}:{}: key '{}': {}", file, line, key, why)),
-      file_(std::move(file)),
-      line_(line),
-      key_(std::move(key)),
-      why_(std::move(why)) {}
 
 Case parse_case_toml(std::string_view text, std::string source_name) {
   toml::table doc;
@@ -459,8 +445,8 @@ Case read_case_file(const std::filesystem::path& path) {
 void apply_override(Case& c, std::string_view assignment) {
   const auto eq = assignment.find('=');
   const auto fail = [&assignment](const std::string& key, const std::string& why) {
-    throw InputError(key.empty() ? fmt::format("--set '{}': {}", assignment, why)
-                                 : fmt::format("--set '{}': key '{}': {}", assignment, key, why));
+    throw InputError::about_text("case.overrides", std::string(assignment),
+                                 key.empty() ? why : fmt::format("key '{}': {}", key, why));
   };
   if (eq == std::string_view::npos) fail("", "expected key=value, e.g. support.offset=30 mm");
   const std::string key = trim(assignment.substr(0, eq));
@@ -478,9 +464,9 @@ void apply_override(Case& c, std::string_view assignment) {
     const double v = parse_value_as(value, case_key_dimension(c, key));
     set_case_value(c, key, v);
   } catch (const InvalidCase& e) {
-    fail(key, CaseReader::why_of(e));
+    fail(key, e.why());
   } catch (const InputError& e) {
-    fail(key, e.what());
+    fail(key, e.why());
   }
 }
 
@@ -492,9 +478,9 @@ void apply_overrides(Case& c, std::span<const std::string> assignments) {
     for (const auto& a : assignments) {
       const auto eq = a.find('=');
       if (trim(std::string_view(a).substr(0, eq)) == e.key())
-        throw InputError(fmt::format("--set '{}': key '{}': {}", a, e.key(), CaseReader::why_of(e)));
+        throw InputError::about_text("case.overrides", a, fmt::format("key '{}': {}", e.key(), e.why()));
     }
-    throw InputError(fmt::format("after --set: key '{}': {}", e.key(), CaseReader::why_of(e)));
+    throw InputError("case.overrides", fmt::format("the case after the overrides is not valid: key '{}': {}", e.key(), e.why()));
   }
 }
 

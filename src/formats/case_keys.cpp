@@ -260,7 +260,7 @@ std::vector<Entry> build_registry() {
                      [](Case& c) { return FieldRef{&c.solver.relative_tolerance}; }));
   r.push_back(always("solver.atol", kLength, "absolute tolerance on displacements (velocities: times omega), m",
                      [](Case& c) { return FieldRef{&c.solver.absolute_tolerance_m}; }));
-  r.push_back(always("solver.max_step", kTime, "largest step, s (0: period / 20)",
+  r.push_back(always("solver.max_step", kTime, "largest step, s (0: period / 5)",
                      [](Case& c) { return FieldRef{&c.solver.max_step_s}; }));
   r.push_back(always("solver.rk4_step", kTime, "fixed RK4 step, s (0: period / 2000)",
                      [](Case& c) { return FieldRef{&c.solver.rk4_step_s}; }));
@@ -322,11 +322,32 @@ FieldRef locate_or_throw(const Entry& e, Case& c) {
 
 const std::vector<KeyInfo>& numeric_case_keys() {
   static const std::vector<KeyInfo> infos = [] {
+    const Case defaults{};
     std::vector<KeyInfo> v;
-    for (const auto& e : registry()) v.push_back(e.info);
+    for (const auto& e : registry()) {
+      KeyInfo info = e.info;
+      if (case_key_applies(defaults, info.key)) info.default_value = get_case_value(defaults, info.key);
+      v.push_back(std::move(info));
+    }
     return v;
   }();
   return infos;
+}
+
+std::string numeric_case_keys_markdown() {
+  std::string out = "| key | SI unit | required | applies | default | meaning |\n|---|---|---|---|---|---|\n";
+  auto escaped = [](const std::string& s) {
+    std::string r;
+    for (char ch : s) r += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return r;
+  };
+  for (const KeyInfo& k : numeric_case_keys()) {
+    if (k.key.starts_with("support.stage.") && !k.key.starts_with("support.stage.2.")) continue;
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.key, k.unit, k.required ? "yes" : "",
+                       k.applies_to.empty() ? "always" : escaped(k.applies_to),
+                       k.default_value ? fmt::format("{}", *k.default_value) : std::string("—"), k.doc);
+  }
+  return out;
 }
 
 const KeyInfo* find_case_key(std::string_view key) {

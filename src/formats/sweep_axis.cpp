@@ -32,8 +32,8 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
 }  // namespace
 
 SweepAxis parse_sweep_axis(std::string_view spec, const Case& c) {
-  const std::string where = fmt::format("--vary '{}'", spec);
-  auto fail = [&](const std::string& why) { return InputError(where + ": " + why); };
+  // The library names the field ("sweep.axes") and quotes the text; the CLI names its flag.
+  auto fail = [&](const std::string& why) { return InputError::about_text("sweep.axes", std::string(spec), why); };
   const std::size_t eq = spec.find('=');
   if (eq == std::string_view::npos)
     throw fail("expected KEY=FROM:TO:COUNT or KEY=V1,V2,... (e.g. support.offset=20mm:45mm:64)");
@@ -57,7 +57,7 @@ SweepAxis parse_sweep_axis(std::string_view spec, const Case& c) {
     try {
       return parse_value_as(text, dim);
     } catch (const InputError& e) {
-      throw fail(fmt::format("{} '{}': {}", what, text, e.what()));
+      throw fail(fmt::format("{} '{}': {}", what, text, e.why()));
     }
   };
   if (rhs.find(':') != std::string_view::npos) {

@@ -251,7 +251,7 @@ WrittenOutput write_sweep_outputs(const fs::path& dir, const Case& base, const S
   report.title = "Parameter study — " + base.name;
   report.case_toml_text = case_to_toml(base);
   for (const auto& a : def.axes)
-    report.summary.push_back({"--vary " + a.key, fmt::format("{} values ({})", a.values.size(), a.spec)});
+    report.summary.push_back({"varied: " + a.key, fmt::format("{} values ({})", a.values.size(), a.spec)});
   report.summary.push_back({"points", fmt::format("{} of {}", results.points_done(), def.point_count())});
   // Counts of the dominant regime class, and the largest sigma found.
   std::map<std::string, std::size_t> classes;

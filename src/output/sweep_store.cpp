@@ -439,9 +439,10 @@ SweepStore SweepStore::create(const fs::path& file, const Case& base, const Swee
   std::error_code ec;
   if (fs::exists(file, ec)) {
     if (!overwrite)
-      throw InputError(fmt::format(
-          "{} already holds a study: use --resume to continue it, or --overwrite to discard it and start again",
-          file.string()));
+      throw InputError("sweep_store.overwrite",
+                       fmt::format("{} already holds a study: resume it to continue it, or create the store with "
+                                   "overwrite to discard it and start again",
+                                   file.string()));
     ::close(open_for_append(file));  // throws while another study is writing it
   }
   if (file.has_parent_path()) {
@@ -474,22 +475,23 @@ SweepStore SweepStore::create(const fs::path& file, const Case& base, const Swee
 SweepStore SweepStore::resume(const fs::path& file, const Case& base, const SweepDefinition& def,
                               Durability durability) {
   std::error_code ec;
-  if (!fs::exists(file, ec)) throw InputError(fmt::format("--resume: there is no sweep store {} to resume", file.string()));
+  if (!fs::exists(file, ec)) throw InputError("sweep_store.resume", fmt::format("there is no sweep store {} to resume", file.string()));
   // Lock first: another study still writing this store must not be read, cut or continued.
   SweepStore store(file, open_for_append(file), durability);
   const FileContent fc = read_file_content(file);
   if (!fc.header)
-    throw InputError(fmt::format("--resume: {} has no valid sweep-store header; start again with --overwrite",
+    throw InputError("sweep_store.resume",
+                     fmt::format("{} has no valid sweep-store header; start the study again, overwriting it",
                                  file.string()));
   const Header now = header_for(base, def);
   if (fc.header->case_hash != now.case_hash)
-    throw InputError(fmt::format(
-        "--resume refused: {} was started with a different case (the case file or a --set changed): {}. Resume "
-        "with the case it was started with, or start a new study (another -o folder, or --overwrite)",
+    throw InputError("sweep_store.resume", fmt::format(
+        "refused: {} was started with a different case (the case file or an override changed): {}. Resume "
+        "with the case it was started with, or start a new study (another folder, or overwrite this one)",
         file.string(), describe_differences(fc.header->case_lines, now.case_lines)));
   if (fc.header->study_hash != now.study_hash)
-    throw InputError(fmt::format(
-        "--resume refused: {} was started with a different study definition (--vary or analysis options "
+    throw InputError("sweep_store.resume", fmt::format(
+        "refused: {} was started with a different study definition (the axes or analysis options "
         "changed): {}. Resume with the options it was started with, or start a new study",
         file.string(), describe_differences(fc.header->study_lines, now.study_lines)));
   SweepStoreReadReport report;

@@ -53,7 +53,7 @@ std::vector<std::size_t> ascending(const std::vector<double>& values) {
 
 std::string study_caption(const SweepDefinition& def) {
   std::string s;
-  for (const auto& a : def.axes) s += (s.empty() ? "--vary " : ", --vary ") + a.spec;
+  for (const auto& a : def.axes) s += (s.empty() ? "varied: " : ", ") + a.spec;
   return s;
 }
 

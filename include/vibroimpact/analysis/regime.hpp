@@ -63,6 +63,10 @@ struct RegimeOptions {
   double extrapolation_trigger = 0.1;
   double max_extrapolation_jump = 0.3;
   double max_extrapolated_multiplier = 0.95;  // fitted |multiplier| at or above: no jump
+
+  /// Throws InvalidOption naming the field ("regime.<field>"): the bounds of
+  /// regime_option_fields() (analysis/study_option_fields.hpp), and min <= max transient.
+  void validate() const;
 };
 
 /// One steady regime reached from one start.
@@ -116,6 +120,9 @@ struct InitialConditionSet {
   std::uint64_t seed = 1;
   double displacement_box_m = 5e-3;    // half-width for w1 and w2 (w2 kept at or above the grid)
   double velocity_box_mps = 0.1;       // half-width for v1 and v2
+
+  /// Throws InvalidOption naming the field ("starts.<field>"), also when the set is empty.
+  void validate() const;
 };
 std::vector<MachineState> initial_states(const Case& c, const InitialConditionSet& set);
 
@@ -148,6 +155,9 @@ struct AttractorSearchOptions {
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).
   bool sequential_starts = false;
+
+  /// Throws InvalidOption naming the field ("regime.*", "starts.*", "search.<field>").
+  void validate() const;
 };
 
 /// Runs analyse_regime from every start (in parallel, deterministic), merges equal attractors,

@@ -34,6 +34,9 @@ namespace vibroimpact {
 struct BifurcationOptions {
   bool enabled = false;
   int sample_periods = 24;       // periods recorded per step after the regime settled
+
+  /// Throws InvalidOption naming the field ("bifurcation.<field>").
+  void validate() const;
 };
 
 /// What a study computes. threads are not part of it (results do not depend on them).
@@ -47,20 +50,24 @@ struct SweepDefinition {
   std::vector<std::size_t> axis_indices(std::size_t p) const;
   /// The axis values of point p (SI).
   std::vector<double> point_values(std::size_t p) const;
-  /// Throws InputError naming the field: 1 or 2 axes, distinct keys, bifurcation 1-D only,
-  /// positive period counts.
+  /// Throws InvalidOption naming the field: "sweep.axes" (1 or 2 axes, distinct keys, values),
+  /// "bifurcation.enabled" (1-D only), and every field of sweep_definition_fields()
+  /// (analysis/study_option_fields.hpp) within its bounds.
   void validate() const;
 };
 
-/// The base case with point p's values set, validated. Throws InputError naming the axis
-/// option when the resulting case is not valid (e.g. a negative mass).
+/// The base case with point p's values set, validated. Throws InputError with key
+/// "sweep.axes" and the axis text as value when the resulting case is not valid (e.g. a
+/// negative mass).
 Case point_case(const Case& base, const SweepDefinition& def, std::size_t p);
 
 /// Checks every point's case before anything is computed (so a bad range fails at once).
 void validate_sweep_points(const Case& base, const SweepDefinition& def);
 
-/// A canonical text of the definition (axes with exact values, every option that affects
-/// results); the store hashes it to refuse a resume against a changed study.
+/// A canonical text of the definition: the axes with exact values, then the identity line of
+/// every field of sweep_definition_fields() (each field is in it, covered by another field's
+/// line, or excluded with the reason). The store hashes it to refuse a resume against a
+/// changed study; the text of a given study never changes (old stores stay resumable).
 std::string sweep_definition_text(const SweepDefinition& def);
 
 /// One attractor of one point, reduced to what the study keeps.

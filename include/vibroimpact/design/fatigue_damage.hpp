@@ -27,7 +27,7 @@ struct BasquinCurve {
   double endurance_range = 0.0;    // S_e (>= 0): ranges below do no damage (0: no cut-off)
   double ultimate_mean = 0.0;      // S_u (>= 0) of the Goodman correction (0: no correction)
 
-  /// Throws std::invalid_argument naming the field ("fatigue.<component>.<field>: ...").
+  /// Throws InvalidCase naming the field ("fatigue.<component>.<field>").
   void validate() const;
   /// Cycles to failure at range S (infinite below the endurance range or for S <= 0).
   double cycles_to_failure(double range, double mean = 0.0) const;

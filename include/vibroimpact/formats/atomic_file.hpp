@@ -6,17 +6,12 @@
 #include <filesystem>
 #include <functional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
-namespace vibroimpact {
+#include "vibroimpact/errors.hpp"
 
-/// An output file or folder could not be written (permissions, disk full, ...).
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace vibroimpact {
 
 /// Streams the content through `write`, then renames the temporary file to `path`. Creates
 /// missing parent folders. Throws OutputError naming the path when anything fails; the

@@ -17,17 +17,8 @@ namespace vibroimpact {
 /// "FILE:LINE: WHY" when no key is concerned (a TOML syntax error).
 class CaseFileError : public InputError {
  public:
-  CaseFileError(std::string file, long line, std::string key, std::string why);
-  const std::string& file() const { return file_; }
-  long line() const { return line_; }       // 1-based
-  const std::string& key() const { return key_; }  // dotted key, may be empty
-  const std::string& why() const { return why_; }
-
- private:
-  std::string file_;
-  long line_;
-  std::string key_;
-  std::string why_;
+  CaseFileError(std::string file, long line, std::string key, std::string why)
+      : InputError(std::move(key), std::move(why), std::move(file), line) {}
 };
 
 /// Reads, checks and validates a case file. A table mass law's CSV (`load.table = "m.csv"`)
@@ -40,15 +31,15 @@ Case read_case_file(const std::filesystem::path& path);
 /// base for a relative `load.table` path.
 Case parse_case_toml(std::string_view text, std::string source_name);
 
-/// Applies one `--set` override "key=value" to a numeric key (value: an SI number or a
+/// Applies one override "key=value" (the CLI's `--set`) to a numeric key (value: an SI number or a
 /// quantity with unit, e.g. "contact.stiffness=2e7" or "support.offset=30 mm"). Does not
-/// validate (several overrides may only be consistent together). Throws InputError
-/// "--set 'ASSIGNMENT': key 'KEY': why" for a malformed assignment, an unknown key (with the
+/// validate (several overrides may only be consistent together). Throws InputError with key
+/// "case.overrides", given() = ASSIGNMENT and why() = "key 'KEY': why" for a malformed assignment, an unknown key (with the
 /// nearest key name), a key that does not apply to the case, or a bad value.
 void apply_override(Case& c, std::string_view assignment);
 
 /// Applies every override, then validates; an InvalidCase from validation is rethrown as
-/// InputError naming the override that set that key, if any.
+/// InputError naming the override that set that key, if any (key "case.overrides").
 void apply_overrides(Case& c, std::span<const std::string> assignments);
 
 /// Writes the complete case (every value after defaults, SI numbers, a unit comment on each

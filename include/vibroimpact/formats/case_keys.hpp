@@ -8,6 +8,7 @@
 // and `support.stage.K.offset`, K = 2..9, is the (K-1)-th extra stage (C_K in
 // model/support.hpp); stage 1 is `support.stiffness`. The dual-spring shorthand
 // `support.extra_stiffness` / `support.offset` is the same field as stage 2.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,7 +28,15 @@ struct KeyInfo {
   std::string applies_to;  // "" (always) or the condition, e.g. "contact.law = kelvin_voigt"
   bool integer = false;    // stored as an integer (solver.max_steps, solver.guard_samples)
   bool required = false;   // a case file must give it whenever it applies
+  /// The SI value in a default-constructed Case (read from it, never written here); unset
+  /// when the key does not apply to the default case (e.g. contact.lambda: the default
+  /// contact law is Kelvin-Voigt).
+  std::optional<double> default_value;
 };
+
+/// The keys as a markdown table (key, SI unit, required, applies, default, meaning), one row
+/// per key with support.stage.K.* for K = 2 only: docs/case-file-schema.md holds it verbatim.
+std::string numeric_case_keys_markdown();
 
 /// Every numeric key, in the order the case file lists them (a key another key's dimension
 /// depends on comes first: contact.exponent before contact.stiffness).

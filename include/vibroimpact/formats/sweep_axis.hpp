@@ -15,15 +15,15 @@ namespace vibroimpact {
 struct SweepAxis {
   std::string key;               // dotted case key, e.g. "support.offset"
   std::vector<double> values;    // SI values, distinct
-  std::string spec;              // the option as written, "support.offset=20mm:45mm:64"
+  std::string spec;              // the axis as written, "support.offset=20mm:45mm:64"
 };
 
-/// Parses one `--vary` option against the case (for the key's dimension):
+/// Parses one axis text against the case (for the key's dimension):
 ///   KEY=FROM:TO:COUNT   COUNT >= 1 evenly spaced values from FROM to TO inclusive
 ///                       (FROM > TO runs downward; COUNT = 1 needs FROM = TO)
 ///   KEY=V1,V2,...       the listed values, in that order, distinct
 /// Values are quantities with units ("20mm", "6 kN/m") or bare SI numbers. Throws InputError
-/// "--vary 'SPEC': why" for a malformed option, an unknown or inapplicable key, a value of the
+/// with key "sweep.axes" and given() = SPEC (what(): "sweep.axes 'SPEC': why") for a malformed option, an unknown or inapplicable key, a value of the
 /// wrong dimension, a bad count, repeated values, or a value the key rejects.
 SweepAxis parse_sweep_axis(std::string_view spec, const Case& c);
 

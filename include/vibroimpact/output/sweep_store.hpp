@@ -54,13 +54,14 @@ class SweepStore {
  public:
   enum class Durability { SyncEveryRecord, NoSync };
 
-  /// Starts a new store at `file`. An existing store is refused (InputError: "already holds
-  /// a study; use --resume to continue it or --overwrite to start again") unless `overwrite`.
+  /// Starts a new store at `file`. An existing store is refused (InputError, key
+  /// "sweep_store.overwrite": "already holds a study ...") unless `overwrite`.
   /// Throws OutputError when the file cannot be written.
   static SweepStore create(const std::filesystem::path& file, const Case& base, const SweepDefinition& def,
                            bool overwrite = false, Durability durability = Durability::SyncEveryRecord);
 
-  /// Opens an existing store to continue it. Throws InputError when the file is missing or
+  /// Opens an existing store to continue it. Throws InputError (key "sweep_store.resume")
+  /// when the file is missing or
   /// has no valid header, or when it was made for a different case or study: the message
   /// names the store and the first lines that differ (e.g. "support.offset = 0.03" now
   /// "support.offset = 0.031"). Cuts off a torn last line.

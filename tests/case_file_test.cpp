@@ -360,7 +360,7 @@ TEST(ApplyOverride, SetsNumericKeysWithUnits) {
 TEST(ApplyOverride, ReportsBadOverrides) {
   Case c = parse_case_toml(kMinimal, "case.toml");
   VIBROIMPACT_EXPECT_THROW_WITH(apply_override(c, "contact.stifness=1"), InputError,
-                                "--set 'contact.stifness=1': key 'contact.stifness': unknown numeric key",
+                                "case.overrides 'contact.stifness=1': key 'contact.stifness': unknown numeric key",
                                 "did you mean 'contact.stiffness'?");
   VIBROIMPACT_EXPECT_THROW_WITH(apply_override(c, "contact.restitution=0.5"), InputError,
                                 "key 'contact.restitution': does not apply");
@@ -370,7 +370,7 @@ TEST(ApplyOverride, ReportsBadOverrides) {
   VIBROIMPACT_EXPECT_THROW_WITH(apply_override(c, "frame.mass"), InputError, "expected key=value");
   const std::vector<std::string> overrides = {"frame.mass=-1 kg"};
   VIBROIMPACT_EXPECT_THROW_WITH(apply_overrides(c, overrides), InputError,
-                                "--set 'frame.mass=-1 kg': key 'frame.mass': must be positive");
+                                "case.overrides 'frame.mass=-1 kg': key 'frame.mass': must be positive");
 }
 
 TEST(CaseKeys, RegistryGetSetAndErrors) {

@@ -197,7 +197,7 @@ TEST(SweepResume, RefusedAgainstChangedCaseOrStudy) {
   // A --set that changes the case.
   r = run_cli(with(study, {"--resume", "--set", "support.damping=100000"}), err);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--resume refused"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--resume: refused"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("different case"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("damping = 127680"), std::string::npos) << r.err;  // names what changed
   EXPECT_NE(r.err.find("damping = 100000"), std::string::npos) << r.err;

@@ -77,14 +77,15 @@ TEST(SweepAxisParsing, ListWithUnitsAndBareSiNumbers) {
   EXPECT_EQ(m.values[1], 5000.0);
 }
 
-TEST(SweepAxisParsing, BadInputNamesTheOption) {
+// The library names the field ("sweep.axes") and quotes the text; the CLI says "--vary".
+TEST(SweepAxisParsing, BadInputNamesTheField) {
   const Case c = paper_dual_spring();
-  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset", c), InputError, "--vary 'support.offset'",
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset", c), InputError, "sweep.axes 'support.offset'",
                                 "KEY=FROM:TO:COUNT");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.ofset=1mm:2mm:3", c), InputError,
-                                "--vary 'support.ofset=1mm:2mm:3'", "support.offset");
+                                "sweep.axes 'support.ofset=1mm:2mm:3'", "support.offset");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20Hz:30Hz:3", c), InputError,
-                                "--vary 'support.offset=20Hz:30Hz:3'", "FROM '20Hz'", "length");
+                                "sweep.axes 'support.offset=20Hz:30Hz:3'", "FROM '20Hz'", "length");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:many", c), InputError,
                                 "COUNT 'many' is not a whole number");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:0", c), InputError,
@@ -94,28 +95,28 @@ TEST(SweepAxisParsing, BadInputNamesTheOption) {
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm,30mm,20mm", c), InputError, "repeats a value");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm,,30mm", c), InputError, "empty value");
   // A key that does not apply: the case's mass law is constant.
-  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("load.ke=1e-5:2e-5:2", c), InputError, "--vary 'load.ke=1e-5:2e-5:2'",
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("load.ke=1e-5:2e-5:2", c), InputError, "sweep.axes 'load.ke=1e-5:2e-5:2'",
                                 "load.law");
 }
 
-TEST(SweepDefinition, InvalidPointNamesOptionAndValue) {
+TEST(SweepDefinition, InvalidPointNamesFieldAndValue) {
   const Case c = paper_dual_spring();
   SweepDefinition def;
   def.axes.push_back(parse_sweep_axis("frame.mass=-1000kg:1000kg:3", c));
-  VIBROIMPACT_EXPECT_THROW_WITH(validate_sweep_points(c, def), InputError, "--vary 'frame.mass=-1000kg:1000kg:3'",
+  VIBROIMPACT_EXPECT_THROW_WITH(validate_sweep_points(c, def), InputError, "sweep.axes 'frame.mass=-1000kg:1000kg:3'",
                                 "frame.mass = -1000");
 }
 
 TEST(SweepDefinition, ShapeRules) {
   const Case c = paper_dual_spring();
   SweepDefinition def;
-  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "--vary");
+  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "sweep.axes: give one or two keys");
   def.axes.push_back(parse_sweep_axis("support.offset=20mm:30mm:3", c));
   def.axes.push_back(parse_sweep_axis("support.offset=20mm:30mm:2", c));
   VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "varied twice");
   def.axes[1] = parse_sweep_axis("support.extra_stiffness=1e7,2e7", c);
   def.bifurcation.enabled = true;
-  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "--bifurcation", "exactly one");
+  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "bifurcation.enabled", "exactly one");
   def.bifurcation.enabled = false;
   def.validate();
   // Axis 0 varies fastest.

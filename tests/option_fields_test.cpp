@@ -13,6 +13,7 @@
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/formats/sweep_axis.hpp"
+#include "vibroimpact/identification/identification_option_fields.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -326,6 +327,45 @@ TEST(UserErrors, CliNamesFlags) {
   r = run_cli(dir, "regime " + quoted(example) + " --frozen-mass '2 m' -q --no-plots -o r");
   EXPECT_NE(r.err.find("--frozen-mass: "), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("regime.frozen_mass"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace vibroimpact
+
+namespace vibroimpact {
+namespace {
+
+// IdentificationOptions::validate() is written by hand (identify.cpp): its bounds and the
+// list's must agree. Every numeric field just outside its list bounds is rejected, naming
+// the field; just inside, accepted.
+TEST(IdentificationOptionFields, ListBoundsAreThoseValidateEnforces) {
+  EXPECT_NO_THROW(IdentificationOptions{}.validate());
+  EXPECT_NO_THROW(validate_fields(identification_option_fields(), IdentificationOptions{}));
+  for (const auto& f : identification_option_fields()) {
+    if (f.kind != FieldKind::Integer && f.kind != FieldKind::Real) continue;
+    const FieldBounds& b = f.bounds;
+    const bool integer = f.kind == FieldKind::Integer;
+    auto value = [&](double x) { return integer ? FieldValue{static_cast<long long>(x)} : FieldValue{x}; };
+    const double eps = integer ? 1.0 : 1e-9;
+    if (b.min) {
+      IdentificationOptions o;
+      f.set(o, value(b.exclusive_min ? *b.min : *b.min - eps));
+      VIBROIMPACT_EXPECT_THROW_WITH(o.validate(), InputError, f.name.substr(std::string("identification.").size()));
+      EXPECT_THROW(validate_fields(identification_option_fields(), o), InvalidOption) << f.name;
+    }
+    if (b.max) {
+      IdentificationOptions o;
+      f.set(o, value(b.exclusive_max ? *b.max : *b.max + eps));
+      VIBROIMPACT_EXPECT_THROW_WITH(o.validate(), InputError, f.name.substr(std::string("identification.").size()));
+      EXPECT_THROW(validate_fields(identification_option_fields(), o), InvalidOption) << f.name;
+    }
+  }
+}
+
+TEST(OptionFieldsDoc, IdentificationTableEqualsTheCode) {
+  const std::string doc = testing::read_text_file(VIBROIMPACT_SOURCE_DIR "/docs/identification.md");
+  const std::string table = markdown_table(identification_option_fields());
+  EXPECT_NE(doc.find(table), std::string::npos) << "docs/identification.md lacks this table:\n" << table;
 }
 
 }  // namespace

@@ -8,12 +8,6 @@ namespace {
 
 using namespace dimensions;
 
-FieldBounds unit_interval_open_below() {  // (0, 1]
-  FieldBounds b = in_range(0.0, 1.0);
-  b.exclusive_min = true;
-  return b;
-}
-
 template <class S>
 FieldIdentity<S> line(std::string label, std::function<std::string(const S&)> text = {}) {
   return FieldIdentity<S>{std::move(label), std::move(text), "", ""};
@@ -72,7 +66,7 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
   f.push_back(field("regime.max_extrapolation_jump", &R::max_extrapolation_jump, kDimensionless,
                     "longest extrapolation jump (scaled), 1", positive(), covered_by<R>("regime.extrapolate")));
   f.push_back(field("regime.max_extrapolated_multiplier", &R::max_extrapolated_multiplier, kDimensionless,
-                    "fitted |multiplier| at or above which no jump is made, 1", unit_interval_open_below(),
+                    "fitted |multiplier| at or above which no jump is made, 1", in_half_open_range(0.0, 1.0),
                     covered_by<R>("regime.extrapolate")));
   f.push_back(field("regime.stroboscope_phase", &R::stroboscope_phase_rad, kDimensionless,
                     "stroboscopic samples at omega t = 2 pi n + phase, rad", {}, line<R>("stroboscope phase")));

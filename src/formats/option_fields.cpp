@@ -31,7 +31,9 @@ std::string field_value_text(FieldKind kind, const std::vector<std::string>& cho
 
 std::string field_bounds_text(const FieldBounds& b) {
   std::string t;
-  if (b.min && b.max && b.exclusive_min) t = fmt::format("({}, {}]", number_text(*b.min), number_text(*b.max));
+  if (b.min && b.max && (b.exclusive_min || b.exclusive_max))
+    t = fmt::format("{}{}, {}{}", b.exclusive_min ? "(" : "[", number_text(*b.min), number_text(*b.max),
+                    b.exclusive_max ? ")" : "]");
   else if (b.min && b.max) t = fmt::format("{}..{}", number_text(*b.min), number_text(*b.max));
   else if (b.min) t = fmt::format("{} {}", b.exclusive_min ? ">" : ">=", number_text(*b.min));
   else if (b.max) t = fmt::format("<= {}", number_text(*b.max));
@@ -46,10 +48,14 @@ std::string field_bounds_violation(const FieldBounds& b, FieldKind kind, const F
   if (!std::isfinite(x)) return fmt::format("must be a finite number, got {}", got);
   if (b.zero_allowed && x == 0.0) return "";
   const bool below = b.min && (b.exclusive_min ? !(x > *b.min) : !(x >= *b.min));
-  const bool above = b.max && !(x <= *b.max);
+  const bool above = b.max && (b.exclusive_max ? !(x < *b.max) : !(x <= *b.max));
   if (!below && !above) return "";
   std::string rule;
-  if (b.min && b.max) rule = "must be in " + field_bounds_text(FieldBounds{b.min, b.max, b.exclusive_min, false, ""});
+  if (b.min && b.max) {
+    FieldBounds range = b;
+    range.zero_allowed = false;
+    rule = "must be in " + field_bounds_text(range);
+  }
   else if (b.min && b.exclusive_min && *b.min == 0.0) rule = "must be positive";
   else if (b.min && b.exclusive_min) rule = fmt::format("must be more than {}", number_text(*b.min));
   else if (b.min && *b.min == 0.0) rule = "must not be negative";

@@ -36,6 +36,7 @@ struct FieldBounds {
   std::optional<double> min;
   std::optional<double> max;
   bool exclusive_min = false;  // min itself not allowed (e.g. "must be positive")
+  bool exclusive_max = false;  // max itself not allowed
   bool zero_allowed = false;   // 0 allowed besides [min, max] (0 as "off")
   std::string zero_means;      // what 0 means, for the message, e.g. "no extra periods"
 };
@@ -55,6 +56,18 @@ inline FieldBounds in_range(double lo, double hi) {
   FieldBounds b;
   b.min = lo;
   b.max = hi;
+  return b;
+}
+/// (lo, hi): both ends excluded.
+inline FieldBounds in_open_range(double lo, double hi) {
+  FieldBounds b = in_range(lo, hi);
+  b.exclusive_min = b.exclusive_max = true;
+  return b;
+}
+/// (lo, hi]: lo excluded.
+inline FieldBounds in_half_open_range(double lo, double hi) {
+  FieldBounds b = in_range(lo, hi);
+  b.exclusive_min = true;
   return b;
 }
 

@@ -12,6 +12,8 @@
 #include <limits>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "support/cli_runner.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
@@ -317,6 +319,40 @@ TEST(SweepBifurcation, LinearOscillatorUpDownAgreeWithExactSteadyState) {
     EXPECT_NEAR(up.stroboscope_w1_m.back(), eq.w1_m + x1.imag(), 1e-4 * std::abs(x1));
     EXPECT_NEAR(down.stroboscope_w1_m.back(), eq.w1_m + x1.imag(), 1e-4 * std::abs(x1));
   }
+}
+
+}  // namespace
+}  // namespace vibroimpact
+
+namespace vibroimpact {
+namespace {
+
+// A store keeps the case text (with its doc comments) in its header and hashes it. A store
+// written before a doc line was corrected (solver.max_step said "period / 20") has the same
+// values under other comments: it still resumes. Other values are still refused.
+TEST(SweepStoreResume, StoreFromBeforeADocCommentFixStillResumes) {
+  testing::TempDir dir;
+  const Case base = paper_dual_spring();
+  SweepDefinition def;
+  def.axes.push_back(parse_sweep_axis("support.offset=26mm:34mm:3", base));
+  const std::filesystem::path file = dir.path() / "sweep.store";
+  { SweepStore store = SweepStore::create(file, base, def); }
+  const std::string now_text = case_to_toml(base);
+  std::string old_text = now_text;
+  const std::string fixed = "(0: period / 5)";
+  ASSERT_NE(old_text.find(fixed), std::string::npos);
+  old_text.replace(old_text.find(fixed), fixed.size(), "(0: period / 20)");
+  std::string store = testing::read_text_file(file);
+  store.replace(store.find(fixed), fixed.size(), "(0: period / 20)");
+  const std::string now_hash = fmt::format("# case_hash {:016x}", fnv1a64(now_text));
+  ASSERT_NE(store.find(now_hash), std::string::npos);
+  store.replace(store.find(now_hash), now_hash.size(), fmt::format("# case_hash {:016x}", fnv1a64(old_text)));
+  dir.write("sweep.store", store);
+  EXPECT_NO_THROW({ SweepStore resumed = SweepStore::resume(file, base, def); });
+  Case other = base;
+  other.support.damping_n_s_per_m *= 2.0;
+  VIBROIMPACT_EXPECT_THROW_WITH({ SweepStore refused = SweepStore::resume(file, other, def); }, InputError,
+                                "different case");
 }
 
 }  // namespace

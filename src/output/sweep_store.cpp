@@ -289,6 +289,24 @@ FileContent read_file_content(const fs::path& file) {
   return fc;
 }
 
+/// The case text without its comments (case_to_toml writes them as "  # ..."): the values.
+std::vector<std::string> without_comments(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  for (const auto& l : lines) {
+    if (l.starts_with("#")) continue;
+    const auto at = l.rfind("  # ");
+    out.push_back(at == std::string::npos ? l : l.substr(0, at));
+  }
+  return out;
+}
+
+/// Whether the stored case is the current one: the same text, or the same values with other
+/// comments (a corrected doc line, e.g. solver.max_step's default, must not make a store
+/// written before unresumable).
+bool same_case(const Header& stored, const Header& now) {
+  return stored.case_hash == now.case_hash || without_comments(stored.case_lines) == without_comments(now.case_lines);
+}
+
 /// The first few lines that differ between the stored and the current text.
 std::string describe_differences(const std::vector<std::string>& was, const std::vector<std::string>& now) {
   std::vector<std::string> out;
@@ -378,7 +396,7 @@ int open_for_append(const fs::path& file) {
   if (fd < 0) throw OutputError(fmt::format("cannot open the sweep store {}: {}", file.string(), std::strerror(errno)));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd);
-    throw InputError(fmt::format("{} is being written by another running study; wait for it or use another -o folder",
+    throw InputError(fmt::format("{} is being written by another running study; wait for it or use another output folder",
                                  file.string()));
   }
   return fd;
@@ -484,7 +502,7 @@ SweepStore SweepStore::resume(const fs::path& file, const Case& base, const Swee
                      fmt::format("{} has no valid sweep-store header; start the study again, overwriting it",
                                  file.string()));
   const Header now = header_for(base, def);
-  if (fc.header->case_hash != now.case_hash)
+  if (!same_case(*fc.header, now))
     throw InputError("sweep_store.resume", fmt::format(
         "refused: {} was started with a different case (the case file or an override changed): {}. Resume "
         "with the case it was started with, or start a new study (another folder, or overwrite this one)",

@@ -324,9 +324,26 @@ TEST(UserErrors, CliNamesFlags) {
   EXPECT_NE(r.err.find("--bifurcation-periods: must be at least 1, got 0"), std::string::npos) << r.err;
   r = run_cli(dir, "sweep " + quoted(example) + " --vary support.offset=26mm:34mm:3 --vary support.offset=1mm:2mm:2 -q");
   EXPECT_NE(r.err.find("--vary: key 'support.offset' is varied twice"), std::string::npos) << r.err;
+  r = run_cli(dir, sweep + "--box '-1 mm'");
+  EXPECT_NE(r.err.find("--box: must not be negative, got -0.001"), std::string::npos) << r.err;
+  r = run_cli(dir, sweep + "--seed x");
+  EXPECT_NE(r.err.find("--seed: expected a whole number, got 'x'"), std::string::npos) << r.err;
   r = run_cli(dir, "regime " + quoted(example) + " --frozen-mass '2 m' -q --no-plots -o r");
   EXPECT_NE(r.err.find("--frozen-mass: "), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("regime.frozen_mass"), std::string::npos) << r.err;
+}
+
+// Every flag the study commands had before the field lists still exists.
+TEST(UserErrors, TodaysStudyFlagsAllExist) {
+  TempDir dir;
+  for (const char* command : {"regime", "sweep"}) {
+    const CliRun r = run_cli(dir, std::string(command) + " --help");
+    for (const char* flag : {"--starts", "--seed", "--max-k", "--threads", "--min-transient", "--max-transient",
+                             "--analysis-periods", "--chaos-periods", "--tolerance", "--loose-tolerance", "--mass",
+                             "--frozen-mass", "--box", "--velocity-box", "--reference-force", "--quiet", "--no-plots",
+                             "--no-extrapolation"})
+      EXPECT_NE(r.out.find(std::string(flag) + " "), std::string::npos) << command << " lacks " << flag;
+  }
 }
 
 }  // namespace

@@ -11,19 +11,19 @@
 namespace vibroimpact::cli {
 namespace {
 
-// Fields set by a flag of their own: not the start flags (--starts sets three fields at
-// once), not --threads (a run setting), not booleans (switched by --no-extrapolation, or not
-// a command-line matter).
+// Fields set by a flag of their own: not starts.random (--starts N sets it with the two start
+// booleans), not --threads (a run setting, written by hand), not booleans (switched by
+// --no-extrapolation, or not a command-line matter).
 bool has_generated_flag(const OptionField<AttractorSearchOptions>& f) {
-  return f.kind != FieldKind::Boolean && !f.name.starts_with("starts.") && f.name != "search.threads";
+  return f.kind != FieldKind::Boolean && f.name != "starts.random" && f.name != "search.threads";
 }
 
 std::string help_of(const OptionField<AttractorSearchOptions>& f, const AttractorSearchOptions& defaults) {
   const std::string def = field_text(f, defaults);
-  return fmt::format("{} (default {}{})", f.doc, def == "unset" ? "none" : def,
-                     f.kind == FieldKind::Real || f.kind == FieldKind::OptionalReal
-                         ? (si_unit(f.dimension).empty() || si_unit(f.dimension) == "1" ? "" : " " + si_unit(f.dimension))
-                         : "");
+  if (def == "unset") return f.doc;  // the doc says what unset means
+  const bool has_unit = f.kind == FieldKind::Real || f.kind == FieldKind::OptionalReal;
+  const std::string unit = has_unit ? si_unit(f.dimension) : "";
+  return fmt::format("{} (default {}{})", f.doc, def, unit.empty() || unit == "1" ? "" : " " + unit);
 }
 
 }  // namespace

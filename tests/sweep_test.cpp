@@ -12,6 +12,8 @@
 #include <limits>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "support/cli_runner.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
@@ -77,14 +79,15 @@ TEST(SweepAxisParsing, ListWithUnitsAndBareSiNumbers) {
   EXPECT_EQ(m.values[1], 5000.0);
 }
 
-TEST(SweepAxisParsing, BadInputNamesTheOption) {
+// The library names the field ("sweep.axes") and quotes the text; the CLI says "--vary".
+TEST(SweepAxisParsing, BadInputNamesTheField) {
   const CaseFile c = paper_dual_spring();
-  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset", c), InputError, "--vary 'support.offset'",
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset", c), InputError, "sweep.axes 'support.offset'",
                                 "KEY=FROM:TO:COUNT");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.ofset=1mm:2mm:3", c), InputError,
-                                "--vary 'support.ofset=1mm:2mm:3'", "support.offset");
+                                "sweep.axes 'support.ofset=1mm:2mm:3'", "support.offset");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20Hz:30Hz:3", c), InputError,
-                                "--vary 'support.offset=20Hz:30Hz:3'", "FROM '20Hz'", "length");
+                                "sweep.axes 'support.offset=20Hz:30Hz:3'", "FROM '20Hz'", "length");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:many", c), InputError,
                                 "COUNT 'many' is not a whole number");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:0", c), InputError,
@@ -94,28 +97,28 @@ TEST(SweepAxisParsing, BadInputNamesTheOption) {
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm,30mm,20mm", c), InputError, "repeats a value");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm,,30mm", c), InputError, "empty value");
   // A key that does not apply: the case's mass law is constant.
-  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("load.ke=1e-5:2e-5:2", c), InputError, "--vary 'load.ke=1e-5:2e-5:2'",
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("load.ke=1e-5:2e-5:2", c), InputError, "sweep.axes 'load.ke=1e-5:2e-5:2'",
                                 "load.law");
 }
 
-TEST(SweepDefinition, InvalidPointNamesOptionAndValue) {
+TEST(SweepDefinition, InvalidPointNamesFieldAndValue) {
   const CaseFile c = paper_dual_spring();
   SweepDefinition def;
   def.axes.push_back(parse_sweep_axis("frame.mass=-1000kg:1000kg:3", c));
-  VIBROIMPACT_EXPECT_THROW_WITH(validate_sweep_points(c, def), InputError, "--vary 'frame.mass=-1000kg:1000kg:3'",
+  VIBROIMPACT_EXPECT_THROW_WITH(validate_sweep_points(c, def), InputError, "sweep.axes 'frame.mass=-1000kg:1000kg:3'",
                                 "frame.mass = -1000");
 }
 
 TEST(SweepDefinition, ShapeRules) {
   const CaseFile c = paper_dual_spring();
   SweepDefinition def;
-  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "--vary");
+  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "sweep.axes: give one or two keys");
   def.axes.push_back(parse_sweep_axis("support.offset=20mm:30mm:3", c));
   def.axes.push_back(parse_sweep_axis("support.offset=20mm:30mm:2", c));
   VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "varied twice");
   def.axes[1] = parse_sweep_axis("support.extra_stiffness=1e7,2e7", c);
   def.bifurcation.enabled = true;
-  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "--bifurcation", "exactly one");
+  VIBROIMPACT_EXPECT_THROW_WITH(def.validate(), InputError, "bifurcation.enabled", "exactly one");
   def.bifurcation.enabled = false;
   def.validate();
   // Axis 0 varies fastest.
@@ -316,6 +319,40 @@ TEST(SweepBifurcation, LinearOscillatorUpDownAgreeWithExactSteadyState) {
     EXPECT_NEAR(up.stroboscope_w1_m.back(), eq.w1_m + x1.imag(), 1e-4 * std::abs(x1));
     EXPECT_NEAR(down.stroboscope_w1_m.back(), eq.w1_m + x1.imag(), 1e-4 * std::abs(x1));
   }
+}
+
+}  // namespace
+}  // namespace vibroimpact
+
+namespace vibroimpact {
+namespace {
+
+// A store keeps the case text (with its doc comments) in its header and hashes it. A store
+// written before a doc line was corrected (solver.max_step said "period / 20") has the same
+// values under other comments: it still resumes. Other values are still refused.
+TEST(SweepStoreResume, StoreFromBeforeADocCommentFixStillResumes) {
+  testing::TempDir dir;
+  const CaseFile base = paper_dual_spring();
+  SweepDefinition def;
+  def.axes.push_back(parse_sweep_axis("support.offset=26mm:34mm:3", base));
+  const std::filesystem::path file = dir.path() / "sweep.store";
+  { SweepStore store = SweepStore::create(file, base, def); }
+  const std::string now_text = case_to_toml(base);
+  std::string old_text = now_text;
+  const std::string fixed = "(0: period / 5)";
+  ASSERT_NE(old_text.find(fixed), std::string::npos);
+  old_text.replace(old_text.find(fixed), fixed.size(), "(0: period / 20)");
+  std::string store = testing::read_text_file(file);
+  store.replace(store.find(fixed), fixed.size(), "(0: period / 20)");
+  const std::string now_hash = fmt::format("# case_hash {:016x}", fnv1a64(now_text));
+  ASSERT_NE(store.find(now_hash), std::string::npos);
+  store.replace(store.find(now_hash), now_hash.size(), fmt::format("# case_hash {:016x}", fnv1a64(old_text)));
+  dir.write("sweep.store", store);
+  EXPECT_NO_THROW({ SweepStore resumed = SweepStore::resume(file, base, def); });
+  CaseFile other = base;
+  other.machine.support.damping_n_s_per_m *= 2.0;
+  VIBROIMPACT_EXPECT_THROW_WITH({ SweepStore refused = SweepStore::resume(file, other, def); }, InputError,
+                                "different case");
 }
 
 }  // namespace

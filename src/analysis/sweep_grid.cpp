@@ -41,7 +41,8 @@ CaseFile point_case(const CaseFile& base, const SweepDefinition& def, std::size_
     std::string at;
     for (std::size_t i = 0; i < def.axes.size(); ++i)
       at += fmt::format("{}{} = {}", i ? ", " : "", def.axes[i].key, axis_value_text(values[i]));
-    throw InputError(fmt::format("--vary '{}': the case is not valid at {}: {}", def.axes.back().spec, at, e.what()));
+    throw InputError::about_text("sweep.axes", def.axes.back().spec,
+                                 fmt::format("the case is not valid at {}: {}", at, e.what()));
   }
   return c;
 }

@@ -269,7 +269,7 @@ std::vector<Entry> build_registry() {
                      [](CaseFile& f) { return FieldRef{&f.solver.relative_tolerance}; }));
   r.push_back(setting("solver.atol", kLength, "absolute tolerance on displacements (velocities: times omega), m",
                      [](CaseFile& f) { return FieldRef{&f.solver.absolute_tolerance_m}; }));
-  r.push_back(setting("solver.max_step", kTime, "largest step, s (0: period / 20)",
+  r.push_back(setting("solver.max_step", kTime, "largest step, s (0: period / 5)",
                      [](CaseFile& f) { return FieldRef{&f.solver.max_step_s}; }));
   r.push_back(setting("solver.rk4_step", kTime, "fixed RK4 step, s (0: period / 2000)",
                      [](CaseFile& f) { return FieldRef{&f.solver.rk4_step_s}; }));
@@ -365,11 +365,32 @@ void write_field(const Entry& e, const FieldRef& ref, double value) {
 
 const std::vector<KeyInfo>& numeric_case_keys() {
   static const std::vector<KeyInfo> infos = [] {
+    const CaseFile defaults{};
     std::vector<KeyInfo> v;
-    for (const auto& e : registry()) v.push_back(e.info);
+    for (const auto& e : registry()) {
+      KeyInfo info = e.info;
+      if (case_key_applies(defaults, info.key)) info.default_value = get_case_value(defaults, info.key);
+      v.push_back(std::move(info));
+    }
     return v;
   }();
   return infos;
+}
+
+std::string numeric_case_keys_markdown() {
+  std::string out = "| key | SI unit | required | applies | default | meaning |\n|---|---|---|---|---|---|\n";
+  auto escaped = [](const std::string& s) {
+    std::string r;
+    for (char ch : s) r += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return r;
+  };
+  for (const KeyInfo& k : numeric_case_keys()) {
+    if (k.key.starts_with("support.stage.") && !k.key.starts_with("support.stage.2.")) continue;
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.key, k.unit, k.required ? "yes" : "",
+                       k.applies_to.empty() ? "always" : escaped(k.applies_to),
+                       k.default_value ? fmt::format("{}", *k.default_value) : std::string("—"), k.doc);
+  }
+  return out;
 }
 
 const KeyInfo* find_case_key(std::string_view key) {

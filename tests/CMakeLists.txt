@@ -9,6 +9,7 @@ foreach(test_source ${VIBROIMPACT_TEST_SOURCES})
   target_link_libraries(${test_name} PRIVATE vibroimpact_lib GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json fmt::fmt)
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  vibroimpact_enable_warnings(${test_name})
   target_compile_definitions(${test_name} PRIVATE
     VIBROIMPACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VIBROIMPACT_CLI="$<TARGET_FILE:vibroimpact>")
@@ -37,3 +38,18 @@ add_test(NAME example.regime_paper_dual_spring
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME architecture.layer_order
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})
+
+# The installed package works for an outside project: install into a fresh prefix, then build
+# and run tests/consumer with find_package(vibroimpact) against it.
+add_test(NAME package.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer_test -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(package.consumer PROPERTIES TIMEOUT 300)
+
+# `vibroimpact --version` prints the version of project().
+add_test(NAME cli.version COMMAND vibroimpact --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^${PROJECT_VERSION}\n$")

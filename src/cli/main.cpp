@@ -11,17 +11,14 @@
 #include "commands.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/atomic_file.hpp"
-
-#ifndef VIBROIMPACT_VERSION_STRING
-#define VIBROIMPACT_VERSION_STRING "0.1.0"
-#endif
+#include "vibroimpact/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vibroimpact: dynamics of vibroimpact shake-out machines with variable load mass\n"
                "and nonlinear supports. Every command reads a case file (TOML, see\n"
                "docs/case-file-schema.md); `--set key=value` overrides any numeric key.",
                "vibroimpact"};
-  app.set_version_flag("--version", VIBROIMPACT_VERSION_STRING);
+  app.set_version_flag("--version", vibroimpact::kVersion);
   app.require_subcommand(1);
   app.footer("Run `vibroimpact COMMAND --help` for the options of a command.");
 

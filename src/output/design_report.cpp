@@ -612,10 +612,10 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
         line("", fmt::format("start-up peak support force {} (run-up)",
                              kn(rec->verification->startup->run_up.peak_support_force.value)));
       if (rec->verification && rec->verification->loads)
-        for (const ComponentLoads* c : {&rec->verification->loads->springs, &rec->verification->loads->grid})
-          if (c->damage_per_hour)
-            line("", fmt::format("{}: Miner damage {:.3g}/h (life {:.3g} h)", c->component, *c->damage_per_hour,
-                                 1.0 / *c->damage_per_hour));
+        for (const ComponentLoads* loads : {&rec->verification->loads->springs, &rec->verification->loads->grid})
+          if (loads->damage_per_hour)
+            line("", fmt::format("{}: Miner damage {:.3g}/h (life {:.3g} h)", loads->component,
+                                 *loads->damage_per_hour, 1.0 / *loads->damage_per_hour));
     } else {
       line("recommended", "none: " + rec->message);
     }

@@ -24,7 +24,7 @@ foreach(example ${VIBROIMPACT_EXAMPLES})
   get_filename_component(example_name ${example} NAME_WE)
   add_test(NAME example.${example_name}
            COMMAND vibroimpact simulate ${example} -o ${CMAKE_BINARY_DIR}/example_out/${example_name} --quiet)
-  set_tests_properties(example.${example_name} PROPERTIES TIMEOUT 300)
+  set_tests_properties(example.${example_name} PROPERTIES TIMEOUT 300 LABELS example)
 endforeach()
 add_test(NAME example.identify_paper_taylor_contact
          COMMAND vibroimpact identify ${PROJECT_SOURCE_DIR}/examples/paper_taylor_contact.toml
@@ -33,6 +33,9 @@ add_test(NAME example.identify_paper_taylor_contact
 add_test(NAME example.regime_paper_dual_spring
          COMMAND vibroimpact regime ${PROJECT_SOURCE_DIR}/examples/paper_dual_spring.toml
                  -o ${CMAKE_BINARY_DIR}/example_out/regime_dual_spring --quiet)
+# Label "example": the shipped runs (figures and reports included) that the sanitizer run of
+# CI leaves out for time; the release run has them.
+set_tests_properties(example.identify_paper_taylor_contact example.regime_paper_dual_spring PROPERTIES LABELS example)
 
 # The layer order of docs/architecture.md, checked on every #include of the library.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -26,7 +26,25 @@ int main() {
   paper.name = "paper case (Case value)";
   paper.duration_s = 2.0;
   // The case-file reader pulls in the private dependencies (tomlplusplus, fmt) at link time.
-  const vibroimpact::Case from_text = vibroimpact::parse_case_toml(
-      "name = \"paper case (case text)\"\nduration = \"2 s\"\n[excitation]\nfrequency = \"16 Hz\"\n", "inline.toml");
+  const vibroimpact::Case from_text = vibroimpact::parse_case_toml(R"toml(name = "paper case (case text)"
+duration = "2 s"
+[frame]
+mass = "15960 kg"
+[load]
+law = "constant"
+initial_mass = "5000 kg"
+[support]
+stiffness = "5280 kN/m"
+damping = "127680 N*s/m"
+[contact]
+law = "kelvin_voigt"
+stiffness = "2e7 N/m"
+damping = "127680 N*s/m"
+[excitation]
+kind = "force"
+amplitude = "293 kN"
+frequency = "16 Hz"
+)toml",
+                                                                   "inline.toml");
   return runs_with_impacts(paper) && runs_with_impacts(from_text) ? 0 : 1;
 }

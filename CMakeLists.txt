@@ -28,7 +28,9 @@ find_package(nlohmann_json REQUIRED)
 # targets), so their warnings do not count.
 set(VIBROIMPACT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(VIBROIMPACT_WERROR)
-  list(APPEND VIBROIMPACT_WARNINGS -Werror)
+  # GCC 12 at -O3 reports std::string internals inlined into our code as maybe-uninitialized
+  # or overlapping (false positives, GCC bugs 105329 and 105651): warnings, not errors.
+  list(APPEND VIBROIMPACT_WARNINGS -Werror -Wno-error=maybe-uninitialized -Wno-error=restrict)
 endif()
 function(vibroimpact_enable_warnings target)
   target_compile_options(${target} PRIVATE ${VIBROIMPACT_WARNINGS})

@@ -349,7 +349,9 @@ TEST(Identification, MultiStartIsDeterministicAndKeepsTheBest) {
   EXPECT_EQ(a.starts[0].start[0], 3e7);  // the first start is the given one
   ASSERT_GE(a.best_start, 0);
   for (const auto& s : a.starts)
-    if (s.usable) EXPECT_LE(a.starts[static_cast<std::size_t>(a.best_start)].cost, s.cost);
+    if (s.usable) {
+      EXPECT_LE(a.starts[static_cast<std::size_t>(a.best_start)].cost, s.cost);
+    }
   EXPECT_EQ(estimate(a, "contact.alpha_10").value, estimate(b, "contact.alpha_10").value);
   // Another seed gives other further starts.
   p.options.seed = 2;
@@ -400,7 +402,7 @@ TEST(ModelSampling, DenseOutputMatchesRestartedIntegration) {
   c.solver.absolute_tolerance_m = 1e-13;
   const auto grid = uniform_times(0.0, 0.5, 2000.0);
   std::vector<double> irregular;
-  for (std::size_t i = 0; i + 1 < grid.size(); ++i) irregular.push_back(grid[i] + 0.37 * (grid[i + 1] - grid[i]) * (i % 3));
+  for (std::size_t i = 0; i + 1 < grid.size(); ++i) irregular.push_back(grid[i] + 0.37 * (grid[i + 1] - grid[i]) * static_cast<double>(i % 3));
   for (const bool on_grid : {true, false}) {
     const std::vector<double>& times = on_grid ? grid : irregular;
     const auto ref = sample_simulation(c, times, {SamplingMethod::Restart, 8.0});

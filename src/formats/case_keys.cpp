@@ -56,19 +56,19 @@ std::string describe_selector(const Case& c, const std::string& selector) {
 
 Entry always(std::string key, Dimension d, std::string doc, std::function<FieldRef(Case&)> locate,
              bool required = false) {
-  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), "", false, required}, "",
+  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), "", false, required, std::nullopt}, "",
                std::move(locate), {}, {}};
 }
 
 // A run setting: always applies, lives in CaseFile::solver or CaseFile::output.
 Entry setting(std::string key, Dimension d, std::string doc, std::function<FieldRef(CaseFile&)> locate) {
-  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), "", false, false}, "", {},
+  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), "", false, false, std::nullopt}, "", {},
                std::move(locate), {}};
 }
 
 Entry when(std::string key, Dimension d, std::string doc, std::string selector, std::string applies_to,
            std::function<FieldRef(Case&)> locate, bool required) {
-  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), std::move(applies_to), false, required},
+  return Entry{KeyInfo{std::move(key), d, si_unit(d), std::move(doc), std::move(applies_to), false, required, std::nullopt},
                std::move(selector), std::move(locate), {}, {}};
 }
 

@@ -121,7 +121,6 @@ ScaledParameters scale_parameters(const std::vector<PreparedParameter>& params) 
 }
 
 Case fit_case_at_start(const IdentificationProblem& problem, const std::vector<PreparedParameter>& params) {
-  const IdentificationOptions& o = problem.options;
   Case fit_case = problem.base_case;
   fit_case.duration_s = std::max(problem.measured.t_s.back(), 1e-9);
   for (const auto& q : params) set_case_value(fit_case, q.key, q.start);

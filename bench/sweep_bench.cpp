@@ -94,7 +94,8 @@ void report(benchmark::State& state, const SweepDefinition& def, const SweepResu
   double irregular_starts = 0.0;
   for (const auto& p : r.points)
     for (const auto& a : p->attractors)
-      if (a.regime == RegimeClass::Chaotic || a.regime == RegimeClass::QuasiPeriodic) irregular_starts += a.starts_reached;
+      if (a.regime == RegimeClass::Chaotic || a.regime == RegimeClass::QuasiPeriodic)
+        irregular_starts += a.starts_reached;
   state.counters["irregular_start_share"] = irregular_starts / (points * 4.0);
   for (const auto& [name, n] : classes) state.counters["attr_" + name] = n;
 }
@@ -137,8 +138,8 @@ BENCHMARK(BM_PaperDualSpringMap)
 void BM_PaperDualSpringMapWithStore(benchmark::State& state) {
   const CaseFile c = paper_dual_spring();
   const SweepDefinition def = paper_study(true, 0, true);
-  const auto file = std::filesystem::temp_directory_path() / ("vibroimpact_sweep_bench_" + std::to_string(getpid())) /
-                    "sweep.store";
+  const auto file =
+      std::filesystem::temp_directory_path() / ("vibroimpact_sweep_bench_" + std::to_string(getpid())) / "sweep.store";
   SweepResults r;
   double wall = 0.0, cpu = 0.0;
   for (auto _ : state) {

@@ -79,8 +79,8 @@ TEST(CaseFile, ReadsThePaperExample) {
 }
 
 TEST(CaseFile, ReadsEveryExample) {
-  for (const char* name : {"paper_constant_mass", "paper_linear_mass", "paper_piecewise_mass", "paper_energy_mass",
-                           "paper_dual_spring"}) {
+  for (const char* name :
+       {"paper_constant_mass", "paper_linear_mass", "paper_piecewise_mass", "paper_energy_mass", "paper_dual_spring"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(read_case_file(std::string(VIBROIMPACT_SOURCE_DIR "/examples/") + name + ".toml"));
   }
@@ -97,8 +97,10 @@ TEST(CaseFile, ReadsEveryExample) {
 TEST(CaseFile, AcceptsPlainSiNumbersAndUnits) {
   const Case c = parse_case_toml(replace(kMinimal, "mass = \"15960 kg\"", "mass = 15.96e3"), "case.toml").machine;
   EXPECT_DOUBLE_EQ(c.frame_mass_kg, 15960.0);
-  const Case d = parse_case_toml(replace(kMinimal, "frequency = \"16 Hz\"", "frequency = \"960 rpm\"\nphase = \"90 deg\""),
-                                 "case.toml").machine;
+  const Case d =
+      parse_case_toml(replace(kMinimal, "frequency = \"16 Hz\"", "frequency = \"960 rpm\"\nphase = \"90 deg\""),
+                      "case.toml")
+          .machine;
   EXPECT_DOUBLE_EQ(d.excitation.frequency_hz, 16.0);
   EXPECT_DOUBLE_EQ(d.excitation.phase_rad, std::numbers::pi / 2);
 }
@@ -207,7 +209,8 @@ TEST(CaseFileErrors, UnknownKeySuggestsTheNearestKey) {
   expect_case_error(replace(kMinimal, "stiffness = \"2e7 N/m\"", "stifness = \"2e7 N/m\""), "contact.stifness", 12,
                     "unknown key (did you mean 'contact.stiffness'?)");
   expect_case_error(replace(kMinimal, "[frame]", "[frme]"), "frme.mass", 4, "did you mean 'frame.mass'?");
-  expect_case_error(std::string(kMinimal) + "[solver]\nrtoll = 1e-6\n", "solver.rtoll", 19, "did you mean 'solver.rtol'?");
+  expect_case_error(std::string(kMinimal) + "[solver]\nrtoll = 1e-6\n", "solver.rtoll", 19,
+                    "did you mean 'solver.rtol'?");
 }
 
 TEST(CaseFileErrors, WrongType) {
@@ -232,10 +235,11 @@ TEST(CaseFileErrors, MissingRequiredValue) {
 }
 
 TEST(CaseFileErrors, KeyThatDoesNotApplyToTheLaw) {
-  expect_case_error(replace(kMinimal, "law = \"kelvin_voigt\"\nstiffness = \"2e7 N/m\"",
-                            "law = \"hertz\"\nstiffness = \"1e9 N/m^1.5\""),
-                    "contact.damping", 13,
-                    "does not apply to this case: it needs contact.law = kelvin_voigt, the case has contact.law = hertz");
+  expect_case_error(
+      replace(kMinimal, "law = \"kelvin_voigt\"\nstiffness = \"2e7 N/m\"",
+              "law = \"hertz\"\nstiffness = \"1e9 N/m^1.5\""),
+      "contact.damping", 13,
+      "does not apply to this case: it needs contact.law = kelvin_voigt, the case has contact.law = hertz");
 }
 
 TEST(CaseFileErrors, ContactStiffnessUnitFollowsTheLaw) {
@@ -262,9 +266,9 @@ TEST(CaseFileErrors, NaN) {
 }
 
 TEST(CaseFileErrors, FinalMassAboveInitialMass) {
-  expect_case_error(replace(kMinimal, "law = \"constant\"",
-                            "law = \"linear\"\nfinal_mass = \"6000 kg\"\nduration = \"100 s\""),
-                    "load.final_mass", 7, "final mass 6000 kg is above the initial mass 5000 kg");
+  expect_case_error(
+      replace(kMinimal, "law = \"constant\"", "law = \"linear\"\nfinal_mass = \"6000 kg\"\nduration = \"100 s\""),
+      "load.final_mass", 7, "final mass 6000 kg is above the initial mass 5000 kg");
 }
 
 TEST(CaseFileErrors, UnitOfWrongDimension) {
@@ -293,8 +297,7 @@ TEST(CaseFileErrors, ImpossibleValuesNameTheirKey) {
                             "break_mass = 6000"),
                     "load.break_mass", 10, "must lie in [final mass 2500 kg, initial mass 5000 kg]");
   expect_case_error(std::string(kMinimal) + "[solver]\nrtol = 0\n", "solver.rtol", 19, "must be positive");
-  expect_case_error(replace(kMinimal, "stiffness = \"5280 kN/m\"",
-                            "stiffness = \"5280 kN/m\"\ndamping = \"-1 N*s/m\""),
+  expect_case_error(replace(kMinimal, "stiffness = \"5280 kN/m\"", "stiffness = \"5280 kN/m\"\ndamping = \"-1 N*s/m\""),
                     "support.damping", 10, "must not be negative");
 }
 
@@ -310,12 +313,14 @@ TEST(CaseFile, ReadsSupportStages) {
   const Case c = parse_case_toml(std::string(kMinimal) +
                                      "[[support.stage]]\nstiffness = \"1 MN/m\"\noffset = \"10 mm\"\n"
                                      "[[support.stage]]\nstiffness = \"2 MN/m\"\noffset = \"20 mm\"\n",
-                                 "case.toml").machine;
+                                 "case.toml")
+                     .machine;
   ASSERT_EQ(c.support.extra_count, 2u);
   EXPECT_DOUBLE_EQ(get_case_value(c, "support.stage.3.offset"), 0.02);
   EXPECT_DOUBLE_EQ(get_case_value(c, "support.stage.2.stiffness"), 1e6);
-  expect_case_error(std::string(kMinimal) + "[[support.stage]]\nstiffness = \"1 MN/m\"\noffset = \"10 mm\"\n"
-                                            "[[support.stage]]\nstiffnes = \"2 MN/m\"\n",
+  expect_case_error(std::string(kMinimal) +
+                        "[[support.stage]]\nstiffness = \"1 MN/m\"\noffset = \"10 mm\"\n"
+                        "[[support.stage]]\nstiffnes = \"2 MN/m\"\n",
                     "support.stage.3.stiffnes", 22, "did you mean 'support.stage.3.stiffness'?");
 }
 
@@ -350,8 +355,8 @@ TEST(MassTableCsv, CaseFileErrorNamesTheKeyAndTheCsvPlace) {
   dir.write("mass.csv", "t,m2\n0,5000\n1,x\n");
   const auto path = dir.write("case.toml", replace(kMinimal, "law = \"constant\"\ninitial_mass = \"5000 kg\"",
                                                    "law = \"table\"\ntable = \"mass.csv\""));
-  VIBROIMPACT_EXPECT_THROW_WITH(read_case_file(path), CaseFileError, "case.toml:7: key 'load.table': ",
-                                "mass.csv:3:3: column 'm2'");
+  VIBROIMPACT_EXPECT_THROW_WITH(read_case_file(path), CaseFileError,
+                                "case.toml:7: key 'load.table': ", "mass.csv:3:3: column 'm2'");
 }
 
 TEST(ApplyOverride, SetsNumericKeysWithUnits) {

@@ -17,11 +17,10 @@ namespace vibroimpact {
 namespace {
 
 using testing::CliRun;
-using testing::TempDir;
 using testing::quoted;
-using testing::run_cli;
 using testing::read_text_file;
-
+using testing::run_cli;
+using testing::TempDir;
 
 constexpr const char* kGood = R"(name = "cli test"
 duration = "0.5 s"

@@ -54,26 +54,27 @@ TEST(DesignSpec, PaperExampleReadsToTheDocumentedValues) {
 TEST(DesignSpec, ErrorsNameFileLineAndKey) {
   const Case c;
   auto parse = [&](const std::string& text) { return parse_design_spec_toml(text, "spec.toml", c); };
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope]\nmass_point = 3\n"), CaseFileError, "spec.toml:2:",
-                                "envelope.mass_point", "did you mean 'envelope.mass_points'");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[limits]\n\nmax_impact_force = \"150 mm\"\n"), CaseFileError, "spec.toml:3:",
-                                "limits.max_impact_force", "expected force");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope]\nmass_points = \"many\"\n"), CaseFileError, "spec.toml:2:",
-                                "expected an integer");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope]\nfrequency_tolerance = \"20 Hz\"\n"), CaseFileError, "spec.toml:2:",
-                                "envelope.frequency_tolerance", "16 Hz");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope]\nmass_point = 3\n"), CaseFileError,
+                                "spec.toml:2:", "envelope.mass_point", "did you mean 'envelope.mass_points'");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[limits]\n\nmax_impact_force = \"150 mm\"\n"), CaseFileError,
+                                "spec.toml:3:", "limits.max_impact_force", "expected force");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope]\nmass_points = \"many\"\n"), CaseFileError,
+                                "spec.toml:2:", "expected an integer");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope]\nfrequency_tolerance = \"20 Hz\"\n"), CaseFileError,
+                                "spec.toml:2:", "envelope.frequency_tolerance", "16 Hz");
   VIBROIMPACT_EXPECT_THROW_WITH(parse("[fatigue.springs]\nreference_range = \"300 MPa\"\n"), CaseFileError,
                                 "fatigue.springs.reference_range", "stress_per_load");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[fatigue.grid]\nexponent = 3\n"), CaseFileError, "spec.toml:2:",
-                                "fatigue.grid.reference_range", "required");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[design]\nchoice = \"largest_margin\"\n"), CaseFileError, "spec.toml:2:",
-                                "[[design.variable]]");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[fatigue.grid]\nexponent = 3\n"), CaseFileError,
+                                "spec.toml:2:", "fatigue.grid.reference_range", "required");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[design]\nchoice = \"largest_margin\"\n"), CaseFileError,
+                                "spec.toml:2:", "[[design.variable]]");
   VIBROIMPACT_EXPECT_THROW_WITH(parse("[[design.variable]]\nkey = \"support.ofset\"\nmin = 0.02\nmax = 0.05\n"),
                                 CaseFileError, "spec.toml:2:", "did you mean 'support.offset'");
   // The default case has a single spring: the offset does not apply.
   VIBROIMPACT_EXPECT_THROW_WITH(parse("\n[[design.variable]]\nkey = \"support.offset\"\nmin = 0.02\nmax = 0.05\n"),
                                 CaseFileError, "spec.toml:2:", "does not apply");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("[startup]\nrate = \"-1 Hz/s\"\n"), CaseFileError, "spec.toml:2:", "startup.rate");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("[startup]\nrate = \"-1 Hz/s\"\n"), CaseFileError,
+                                "spec.toml:2:", "startup.rate");
   VIBROIMPACT_EXPECT_THROW_WITH(parse("[envelope\n"), CaseFileError, "spec.toml:1:");
 }
 
@@ -88,9 +89,10 @@ TEST(DesignSpec, VariableRangesTakeTheKeysUnits) {
   EXPECT_DOUBLE_EQ(s.search->variables[0].min, 10e6);
   EXPECT_EQ(s.search->variables[0].points, 3);
   EXPECT_DOUBLE_EQ(s.search->variables[1].max, 17.0);
-  EXPECT_THROW(parse_design_spec_toml("[[design.variable]]\nkey = \"support.extra_stiffness\"\nmin = \"10 mm\"\nmax = 1\n",
-                                      "spec.toml", c),
-               CaseFileError);
+  EXPECT_THROW(
+      parse_design_spec_toml("[[design.variable]]\nkey = \"support.extra_stiffness\"\nmin = \"10 mm\"\nmax = 1\n",
+                             "spec.toml", c),
+      CaseFileError);
 }
 
 TEST(DesignCommand, WritesTheVerdictAndARecommendedCaseThatPasses) {

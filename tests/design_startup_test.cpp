@@ -35,7 +35,9 @@ Case linear_machine() {
   return c;
 }
 
-struct ReferencePeak { double displacement, frequency_hz; };
+struct ReferencePeak {
+  double displacement, frequency_hz;
+};
 
 // Independent reference: classical RK4 of the linear equations (w positive down, contact
 // force kc (w2 - w1) + cc (v2 - v1) always transmitted), swept phase
@@ -59,7 +61,8 @@ ReferencePeak reference_run_up(const Case& c, double rate) {
   ReferencePeak peak{0.0, 0.0};
   for (double t = 0.0; t < t_end;) {
     const S k1s = rhs(t, x);
-    S y; for (int i = 0; i < 4; ++i) y[i] = x[i] + 0.5 * h * k1s[i];
+    S y;
+    for (int i = 0; i < 4; ++i) y[i] = x[i] + 0.5 * h * k1s[i];
     const S k2s = rhs(t + 0.5 * h, y);
     for (int i = 0; i < 4; ++i) y[i] = x[i] + 0.5 * h * k2s[i];
     const S k3s = rhs(t + 0.5 * h, y);
@@ -116,7 +119,7 @@ TEST(StartupTransient, LinearRunUpPeakLiesInTheNaturalFrequencyBandAndFallsWithR
     ASSERT_EQ(s.run_up.status, RunStatus::Finished) << s.run_up.status_message;
     const TransientPeak& p = s.run_up.peak_displacement;
     SCOPED_TRACE(::testing::Message() << "rate " << rate << " Hz/s: peak " << p.value * 1e3 << " mm at "
-                                    << p.frequency_hz << " Hz (stationary peak " << stationary * 1e3 << " mm)");
+                                      << p.frequency_hz << " Hz (stationary peak " << stationary * 1e3 << " mm)");
     // In the band (a faster run-up reaches the peak later, higher in the band).
     EXPECT_GE(p.frequency_hz, band.low_hz);
     EXPECT_LE(p.frequency_hz, band.high_hz);

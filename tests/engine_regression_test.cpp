@@ -26,8 +26,7 @@ TEST(EngineRegression, ReleaseThatTouchesZeroAndRecontactsNeverLetsTheLoadFallTh
   const SimulationResult r = simulate(c, so);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.status_message;
   double deepest = 0.0;
-  for (std::size_t i = 0; i < r.series.size(); ++i)
-    deepest = std::max(deepest, r.series.w2_m[i] - r.series.w1_m[i]);
+  for (std::size_t i = 0; i < r.series.size(); ++i) deepest = std::max(deepest, r.series.w2_m[i] - r.series.w1_m[i]);
   EXPECT_LT(deepest, 0.02) << "the load penetrated " << deepest << " m into the grid";
   EXPECT_GT(r.impacts.size(), 250u);  // about one impact per period throughout
 }

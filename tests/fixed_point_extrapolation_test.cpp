@@ -6,8 +6,8 @@
 // is the same regime a long run without extrapolation finds.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
 #include <cmath>
+#include <Eigen/Dense>
 
 #include "vibroimpact/analysis/fixed_point_extrapolation.hpp"
 #include "vibroimpact/analysis/regime.hpp"
@@ -22,14 +22,13 @@ Eigen::Matrix4d contraction() {
   Eigen::Matrix4d d = Eigen::Matrix4d::Zero();
   const double r = 0.9, a = 2.0 * 3.141592653589793 / 7.0;
   d(0, 0) = 0.97;
-  d(1, 1) = r * std::cos(a); d(1, 2) = -r * std::sin(a);
-  d(2, 1) = r * std::sin(a); d(2, 2) = r * std::cos(a);
+  d(1, 1) = r * std::cos(a);
+  d(1, 2) = -r * std::sin(a);
+  d(2, 1) = r * std::sin(a);
+  d(2, 2) = r * std::cos(a);
   d(3, 3) = -0.3;
   Eigen::Matrix4d basis;
-  basis << 1, 0.2, 0, 0.1,
-      0.3, 1, 0.1, 0,
-      0, 0.4, 1, 0.2,
-      0.1, 0, 0.3, 1;
+  basis << 1, 0.2, 0, 0.1, 0.3, 1, 0.1, 0, 0, 0.4, 1, 0.2, 0.1, 0, 0.3, 1;
   return basis * d * basis.inverse();
 }
 

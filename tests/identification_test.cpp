@@ -18,27 +18,27 @@
 #include <random>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include "support/cli_runner.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/errors.hpp"
-#include <nlohmann/json.hpp>
 
-#include "vibroimpact/output/identification_report.hpp"
-#include "vibroimpact/identification/identify.hpp"
-#include "vibroimpact/identification/model_sampling.hpp"
-#include "vibroimpact/identification/signal_estimates.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/identification/identify.hpp"
 #include "vibroimpact/identification/measurement_csv.hpp"
+#include "vibroimpact/identification/model_sampling.hpp"
+#include "vibroimpact/identification/signal_estimates.hpp"
+#include "vibroimpact/output/identification_report.hpp"
 
 namespace vibroimpact {
 namespace {
 
 using testing::CliRun;
-using testing::TempDir;
 using testing::quoted;
-using testing::run_cli;
 using testing::read_text_file;
+using testing::run_cli;
+using testing::TempDir;
 
 constexpr double kAlpha10 = 2e7;     // N/m, the paper machine's contact stiffness
 constexpr double kAlpha01 = 127680;  // N s/m
@@ -83,8 +83,7 @@ std::vector<double> uniform_times(double t0, double t1, double rate_hz) {
 /// Synthetic measurement of `truth` at `times`: the channels with a noise std > 0 are kept,
 /// each with its white noise added.
 MeasuredData synthetic_measurement(const Case& truth, const std::vector<double>& times,
-                                   const std::array<double, kMeasuredChannelCount>& noise_std,
-                                   std::uint32_t seed) {
+                                   const std::array<double, kMeasuredChannelCount>& noise_std, std::uint32_t seed) {
   SolverOptions tight;
   tight.relative_tolerance = 1e-12;
   tight.absolute_tolerance_m = 1e-14;
@@ -129,13 +128,11 @@ std::string describe(const IdentificationResult& r) {
 ::testing::AssertionResult within_standard_errors(const ParameterEstimate& e, double truth, double k) {
   const double z = std::abs(e.value - truth) / e.standard_error;
   if (std::isfinite(z) && z <= k) return ::testing::AssertionSuccess() << z;
-  return ::testing::AssertionFailure() << e.key << " = " << e.value << " +- " << e.standard_error << ", truth "
-                                       << truth << ": " << z << " standard errors off (limit " << k << ")";
+  return ::testing::AssertionFailure() << e.key << " = " << e.value << " +- " << e.standard_error << ", truth " << truth
+                                       << ": " << z << " standard errors off (limit " << k << ")";
 }
 
-std::array<double, kMeasuredChannelCount> noise_levels(double w, double v, double m = 0.0) {
-  return {w, w, v, v, m};
-}
+std::array<double, kMeasuredChannelCount> noise_levels(double w, double v, double m = 0.0) { return {w, w, v, v, m}; }
 
 std::string fmt_row(double t, double a, double b) {
   char buf[96];
@@ -376,12 +373,11 @@ TEST(Identification, RejectsBadProblems) {
                                 "kelvin_voigt");
   VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_10", 2e7}, {"contact.alpha_10", 2e7}})), InputError,
                                 "listed twice");
-  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_10", 2e9, 1e6, 1e9}})), InputError,
-                                "contact.alpha_10", "outside the bounds");
-  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_10", 2e7, 1e9, 1e6}})), InputError,
-                                "lower bound");
-  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_30", std::nullopt}})), InputError,
-                                "contact.alpha_30", "give a scale");
+  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_10", 2e9, 1e6, 1e9}})), InputError, "contact.alpha_10",
+                                "outside the bounds");
+  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_10", 2e7, 1e9, 1e6}})), InputError, "lower bound");
+  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"contact.alpha_30", std::nullopt}})), InputError, "contact.alpha_30",
+                                "give a scale");
   VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"solver.max_steps", 1e6}})), InputError, "solver.max_steps",
                                 "a run setting");
   IdentificationProblem q = with({{"contact.alpha_10", 2e7}});
@@ -403,7 +399,8 @@ TEST(ModelSampling, DenseOutputMatchesRestartedIntegration) {
   tight.absolute_tolerance_m = 1e-13;
   const auto grid = uniform_times(0.0, 0.5, 2000.0);
   std::vector<double> irregular;
-  for (std::size_t i = 0; i + 1 < grid.size(); ++i) irregular.push_back(grid[i] + 0.37 * (grid[i + 1] - grid[i]) * static_cast<double>(i % 3));
+  for (std::size_t i = 0; i + 1 < grid.size(); ++i)
+    irregular.push_back(grid[i] + 0.37 * (grid[i + 1] - grid[i]) * static_cast<double>(i % 3));
   for (const bool on_grid : {true, false}) {
     const std::vector<double>& times = on_grid ? grid : irregular;
     const auto ref = sample_simulation(c, times, {SamplingMethod::Restart, 8.0, tight});
@@ -434,12 +431,14 @@ TEST(SignalEstimates, SavitzkyGolayIsExactForPolynomialsOnNonUniformTimes) {
     y.push_back(2.0 - 3.0 * ti + 0.5 * ti * ti + 4.0 * ti * ti * ti);
   }
   const SmoothedDerivative d = savitzky_golay_derivative(t, y, {5, 3});
-  for (std::size_t i = 0; i < t.size(); ++i)
-    EXPECT_NEAR(d.derivative[i], -3.0 + t[i] + 12.0 * t[i] * t[i], 1e-9) << i;
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(d.derivative[i], -3.0 + t[i] + 12.0 * t[i] * t[i], 1e-9) << i;
   // Uniform grid, centred window: the classical 2nd-order, 5-point gain sqrt(sum c^2) =
   // sqrt(10) / (10 h) (coefficients -2..2 / 10h).
   std::vector<double> tu, yu;
-  for (int i = 0; i < 20; ++i) { tu.push_back(0.1 * i); yu.push_back(0.0); }
+  for (int i = 0; i < 20; ++i) {
+    tu.push_back(0.1 * i);
+    yu.push_back(0.0);
+  }
   const SmoothedDerivative du = savitzky_golay_derivative(tu, yu, {2, 2});
   EXPECT_NEAR(du.noise_gain[10], std::sqrt(10.0) / (10.0 * 0.1), 1e-9);
   VIBROIMPACT_EXPECT_THROW_WITH(savitzky_golay_derivative(tu, yu, {2, 5}), InputError, "polynomial_order");
@@ -495,7 +494,6 @@ TEST(IdentificationReport, JsonCarriesValuesErrorsCorrelationsAndWarnings) {
   EXPECT_EQ(figures[0].panels.size(), 3u);
 }
 
-
 TEST(IdentifyCommand, FitsAndWritesJsonAndAFittedCaseThatReadsBack) {
   TempDir dir;
   const Case truth = paper_taylor_case(0.8);
@@ -509,15 +507,17 @@ TEST(IdentifyCommand, FitsAndWritesJsonAndAFittedCaseThatReadsBack) {
   for (std::size_t i = 0; i < d.size(); ++i)
     csv += fmt_row(d.t_s[i], 1e3 * d[MeasuredChannel::W1][i], 1e3 * d[MeasuredChannel::W2][i]);
   dir.write("bench.csv", csv);
-  const CliRun r = run_cli(dir, "identify machine.toml --measured bench.csv --fit contact.alpha_10,contact.alpha_01 "
-                                "--start contact.alpha_10=\"24 MN/m\" --bounds contact.alpha_10=1e6:1e9 "
-                                "--start contact.alpha_01=1.5e5 --noise w1=\"10 um\" --noise w2=0.01mm "
-                                "--starts 2 --no-plots -q -o fit");
+  const CliRun r = run_cli(dir,
+                           "identify machine.toml --measured bench.csv --fit contact.alpha_10,contact.alpha_01 "
+                           "--start contact.alpha_10=\"24 MN/m\" --bounds contact.alpha_10=1e6:1e9 "
+                           "--start contact.alpha_01=1.5e5 --noise w1=\"10 um\" --noise w2=0.01mm "
+                           "--starts 2 --no-plots -q -o fit");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("contact.alpha_10"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(read_text_file(dir.path() / "fit" / "identify.json"));
   EXPECT_EQ(j["status"], "converged");
-  const double a10 = j["parameters"][0]["value"].get<double>(), se10 = j["parameters"][0]["standard_error"].get<double>();
+  const double a10 = j["parameters"][0]["value"].get<double>(),
+               se10 = j["parameters"][0]["standard_error"].get<double>();
   EXPECT_LT(std::abs(a10 - kAlpha10), 3.0 * se10) << a10 << " +- " << se10;
   EXPECT_DOUBLE_EQ(j["channels"][0]["noise_std"].get<double>(), 10e-6);
   const CaseFile fitted_file = read_case_file(dir.path() / "fit" / "fitted_case.toml");
@@ -527,12 +527,11 @@ TEST(IdentifyCommand, FitsAndWritesJsonAndAFittedCaseThatReadsBack) {
   EXPECT_DOUBLE_EQ(get_case_value(fitted, "contact.alpha_01"), j["parameters"][1]["value"].get<double>());
   EXPECT_DOUBLE_EQ(get_case_value(fitted, "contact.alpha_20"), kAlpha20);  // not fitted: unchanged
   // fit.csv: t and measured/fitted/residual per channel, readable as measured data again.
-  const MeasuredData back = read_measurement_csv(dir.path() / "fit" / "fit.csv",
-                                                 [] {
-                                                   MeasurementCsvOptions o;
-                                                   o.channel_columns[0] = "w1_fitted";
-                                                   return o;
-                                                 }());
+  const MeasuredData back = read_measurement_csv(dir.path() / "fit" / "fit.csv", [] {
+    MeasurementCsvOptions o;
+    o.channel_columns[0] = "w1_fitted";
+    return o;
+  }());
   EXPECT_EQ(back.size(), d.size());
 }
 
@@ -547,8 +546,9 @@ TEST(IdentifyCommand, BadInputExitsWithTwoAndNamesTheFileLineAndColumn) {
   r = run_cli(dir, "identify machine.toml --measured good.csv --fit contact.stifness --no-plots -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("contact.stifness"), std::string::npos) << r.err;
-  r = run_cli(dir, "identify machine.toml --measured good.csv --fit contact.alpha_10 --start contact.alpha_10=\"3 mm\" "
-                   "--no-plots -q");
+  r = run_cli(dir,
+              "identify machine.toml --measured good.csv --fit contact.alpha_10 --start contact.alpha_10=\"3 mm\" "
+              "--no-plots -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--start contact.alpha_10"), std::string::npos) << r.err;
   r = run_cli(dir, "identify machine.toml --measured good.csv --fit contact.alpha_10 --noise w3=1 --no-plots -q");

@@ -43,7 +43,9 @@ struct BallWithoutReset {
 /// An observer in the old style (on_step returns bool): it cannot say stop from cancel.
 struct BoolObserver {
   template <class Dense>
-  bool on_step(const Dense&) { return true; }
+  bool on_step(const Dense&) {
+    return true;
+  }
   template <class State, class Record>
   void on_event(std::size_t, double, const State&, const State&, const Record&) {}
 };
@@ -60,7 +62,9 @@ struct ActingObserver {
     return ++steps == act_on_step ? action : ObserverAction::Continue;
   }
   template <class State, class Record>
-  void on_event(std::size_t, double, const State&, const State&, const Record&) { ++events; }
+  void on_event(std::size_t, double, const State&, const State&, const Record&) {
+    ++events;
+  }
 };
 
 /// Stops on the first step cut short by an event (its end before the full step's end).
@@ -224,8 +228,8 @@ TEST(HybridIntegratorOptions, OutOfRangeValuesAreRejectedNotClamped) {
                                 "guard_samples: must be in 1..32, got 33");
   VIBROIMPACT_EXPECT_THROW_WITH(with([](auto& o) { o.relative_tolerance = 0.0; }).validate(), std::invalid_argument,
                                 "relative_tolerance: must be positive");
-  VIBROIMPACT_EXPECT_THROW_WITH(with([](auto& o) { o.absolute_tolerance[1] = -1.0; }).validate(),
-                                std::invalid_argument, "absolute_tolerance: ", "got -1");
+  VIBROIMPACT_EXPECT_THROW_WITH(with([](auto& o) { o.absolute_tolerance[1] = -1.0; }).validate(), std::invalid_argument,
+                                "absolute_tolerance: ", "got -1");
   VIBROIMPACT_EXPECT_THROW_WITH(with([](auto& o) { o.max_step = 0.0; }).validate(), std::invalid_argument,
                                 "max_step: must be positive, got 0");
   VIBROIMPACT_EXPECT_THROW_WITH(with([](auto& o) { o.min_step = -1e-3; }).validate(), std::invalid_argument,

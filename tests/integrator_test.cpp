@@ -70,10 +70,10 @@ struct MidStepComparison {
 struct EventTimes {
   std::vector<double> times;
   template <class Dense>
-  ObserverAction on_step(const Dense&) { return ObserverAction::Continue; }
-  void on_event(std::size_t, double t, const Vector<2>&, const Vector<2>&, const NoEventRecord&) {
-    times.push_back(t);
+  ObserverAction on_step(const Dense&) {
+    return ObserverAction::Continue;
   }
+  void on_event(std::size_t, double t, const Vector<2>&, const Vector<2>&, const NoEventRecord&) { times.push_back(t); }
 };
 
 template <class Stepper>

@@ -20,12 +20,12 @@ using namespace vibroimpact::testing;
 
 namespace {
 
-constexpr double kFrameMass = 15960.0;     // m1, kg (paper)
-constexpr double kLoadMass = 5000.0;       // m2, kg (paper)
+constexpr double kFrameMass = 15960.0;        // m1, kg (paper)
+constexpr double kLoadMass = 5000.0;          // m2, kg (paper)
 constexpr double kSupportStiffness = 5.28e6;  // C, N/m (paper)
-constexpr double kDamping = 127680.0;      // H, N s/m (paper)
-constexpr double kForce = 293e3;           // A, N (paper)
-constexpr double kFrequency = 16.0;        // nu, Hz (paper)
+constexpr double kDamping = 127680.0;         // H, N s/m (paper)
+constexpr double kForce = 293e3;              // A, N (paper)
+constexpr double kFrequency = 16.0;           // nu, Hz (paper)
 
 /// The frame alone: the load is parked far above the grid (w2 = w1 - parking) and never
 /// reaches it within the run. With gravity the load falls freely; `parking` must exceed
@@ -92,8 +92,10 @@ TEST(MachineWithoutContact, ForcedFrameMatchesExactSolution) {
     const double t_end = r.final_state.t_s;
     const double final_error = std::abs(r.final_state.x[kW1] - exact.position(t_end));
     const double velocity_error = std::abs(r.final_state.x[kV1] - exact.velocity(t_end));
-    std::printf("[ measured ] forced frame (g = %.2f): range %.3e m, max series error %.2e m, final %.2e m, "
-                "%.2e m/s\n", gravity, amplitude, series_error, final_error, velocity_error);
+    std::printf(
+        "[ measured ] forced frame (g = %.2f): range %.3e m, max series error %.2e m, final %.2e m, "
+        "%.2e m/s\n",
+        gravity, amplitude, series_error, final_error, velocity_error);
     // 1e-8 of the motion's range, at rtol 1e-10.
     EXPECT_LT(series_error, 1e-8 * amplitude);
     EXPECT_LT(final_error, 1e-8 * amplitude);
@@ -121,8 +123,8 @@ TEST(MachineWithoutContact, RungeKutta4ConvergesAtFourthOrder) {
     errors.push_back(std::abs(r.final_state.x[kW1] - exact.position(c.duration_s)));
   }
   const double p1 = observed_order(errors[0], errors[1]), p2 = observed_order(errors[1], errors[2]);
-  std::printf("[ measured ] machine RK4 errors %.3e %.3e %.3e m, orders %.3f %.3f\n", errors[0], errors[1],
-              errors[2], p1, p2);
+  std::printf("[ measured ] machine RK4 errors %.3e %.3e %.3e m, orders %.3f %.3f\n", errors[0], errors[1], errors[2],
+              p1, p2);
   EXPECT_GT(p1, 3.7);
   EXPECT_LT(p1, 4.3);
   EXPECT_GT(p2, 3.7);
@@ -149,8 +151,8 @@ TEST(MachineWithoutContact, DormandPrinceConvergesAtFifthOrder) {
     errors.push_back(std::abs(r.final_state.x[kW1] - exact.position(c.duration_s)));
   }
   const double p1 = observed_order(errors[0], errors[1]), p2 = observed_order(errors[1], errors[2]);
-  std::printf("[ measured ] machine DP54 errors %.3e %.3e %.3e m, orders %.3f %.3f\n", errors[0], errors[1],
-              errors[2], p1, p2);
+  std::printf("[ measured ] machine DP54 errors %.3e %.3e %.3e m, orders %.3f %.3f\n", errors[0], errors[1], errors[2],
+              p1, p2);
   EXPECT_GT(p1, 4.6);
   EXPECT_LT(p1, 5.4);
   EXPECT_GT(p2, 4.6);
@@ -179,11 +181,12 @@ double energy_drift(const Case& c, const Law& law, const SimulationResult& r) {
   const double e0 = machine_mechanical_energy(c, law, kLoadMass, s.w1_m[0], s.v1_mps[0], s.w2_m[0], s.v2_mps[0]);
   double drift = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i)
-    drift = std::max(drift, std::abs(machine_mechanical_energy(c, law, kLoadMass, s.w1_m[i], s.v1_mps[i],
-                                                               s.w2_m[i], s.v2_mps[i]) - e0));
+    drift = std::max(
+        drift,
+        std::abs(machine_mechanical_energy(c, law, kLoadMass, s.w1_m[i], s.v1_mps[i], s.w2_m[i], s.v2_mps[i]) - e0));
   const MachineState& f = r.final_state;
-  return std::max(drift, std::abs(machine_mechanical_energy(c, law, kLoadMass, f.x[kW1], f.x[kV1], f.x[kW2],
-                                                            f.x[kV2]) - e0));
+  return std::max(drift,
+                  std::abs(machine_mechanical_energy(c, law, kLoadMass, f.x[kW1], f.x[kV1], f.x[kW2], f.x[kV2]) - e0));
 }
 
 template <class Law>
@@ -198,14 +201,16 @@ void expect_energy_conserved(const Law& law, const char* name) {
   const double scale = kLoadMass * c.gravity_mps2 * 0.05;
   double drift = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i)
-    drift = std::max(drift, std::abs(machine_mechanical_energy(c, law, kLoadMass, s.w1_m[i], s.v1_mps[i],
-                                                               s.w2_m[i], s.v2_mps[i]) - e0));
+    drift = std::max(
+        drift,
+        std::abs(machine_mechanical_energy(c, law, kLoadMass, s.w1_m[i], s.v1_mps[i], s.w2_m[i], s.v2_mps[i]) - e0));
   const MachineState& f = r.final_state;
-  const double final_drift = std::abs(
-      machine_mechanical_energy(c, law, kLoadMass, f.x[kW1], f.x[kV1], f.x[kW2], f.x[kV2]) - e0);
-  std::printf("[ measured ] %s: %zu impacts, max energy drift %.2e of m2 g h (series), %.2e (final), "
-              "recorded dissipation %.2e J\n", name, r.impacts.size(), drift / scale, final_drift / scale,
-              r.dissipated_energy_j);
+  const double final_drift =
+      std::abs(machine_mechanical_energy(c, law, kLoadMass, f.x[kW1], f.x[kV1], f.x[kW2], f.x[kV2]) - e0);
+  std::printf(
+      "[ measured ] %s: %zu impacts, max energy drift %.2e of m2 g h (series), %.2e (final), "
+      "recorded dissipation %.2e J\n",
+      name, r.impacts.size(), drift / scale, final_drift / scale, r.dissipated_energy_j);
   EXPECT_GE(r.impacts.size(), 10u);
   // Tied to the tolerance: rtol = 1e-10; allow 1e3 rtol over the whole run (the drift of a
   // non-symplectic method grows with the number of steps and impacts).
@@ -228,9 +233,7 @@ void expect_energy_conserved(const Law& law, const char* name) {
 
 // Reference: conservation of mechanical energy (kinetic + spring + gravity + contact
 // elastic energy) when nothing dissipates: Hertz contact, no damping, no drive.
-TEST(ElasticContact, HertzConservesEnergyOverManyImpacts) {
-  expect_energy_conserved(HertzContact{1e9}, "Hertz");
-}
+TEST(ElasticContact, HertzConservesEnergyOverManyImpacts) { expect_energy_conserved(HertzContact{1e9}, "Hertz"); }
 
 // Reference: the same conservation law with a Kelvin-Voigt contact without damping (c = 0).
 TEST(ElasticContact, UndampedKelvinVoigtConservesEnergyOverManyImpacts) {
@@ -355,12 +358,15 @@ void expect_bilinear_period(double gravity) {
   const std::vector<double> maxima = downward_zero_crossings(r.series.t_s, r.series.v1_mps);
   ASSERT_GE(maxima.size(), 4u);
   double worst = 0.0;
-  for (std::size_t i = 1; i < maxima.size(); ++i) worst = std::max(worst, std::abs(maxima[i] - maxima[i - 1] - expected));
+  for (std::size_t i = 1; i < maxima.size(); ++i)
+    worst = std::max(worst, std::abs(maxima[i] - maxima[i - 1] - expected));
   const double mean = (maxima.back() - maxima.front()) / static_cast<double>(maxima.size() - 1);
   // The linear-law period would be 2 pi / omega1; the stiff coil must shorten it visibly.
   const double linear_period = kTwoPi / omega1;
-  std::printf("[ measured ] dual spring (g = %.2f): closed-form period %.9f s (linear %.6f s), mean measured "
-              "%.9f s, worst single period error %.2e s\n", gravity, expected, linear_period, mean, worst);
+  std::printf(
+      "[ measured ] dual spring (g = %.2f): closed-form period %.9f s (linear %.6f s), mean measured "
+      "%.9f s, worst single period error %.2e s\n",
+      gravity, expected, linear_period, mean, worst);
   EXPECT_LT(expected, 0.95 * linear_period);
   EXPECT_LT(std::abs(mean - expected), 1e-8 * expected);
   EXPECT_LT(worst, 1e-7 * expected);
@@ -401,10 +407,11 @@ TEST(KelvinVoigtContact, OneImpactMatchesClosedForm) {
   ASSERT_NEAR(t_release, exact.release_time_closed_form(), 1e-13);
   const double onset = gap / v0;
   const double restitution = -r.final_state.x[kV2] / v0;
-  std::printf("[ measured ] KV impact: contact time %.12f s (exact %.12f), e = %.10f (exact %.10f), "
-              "dissipated %.6f J (exact %.6f), peak %.4f N (exact %.4f)\n", impact.duration_s, t_release,
-              restitution, exact.restitution(), impact.dissipated_energy_j, exact.dissipated_energy(),
-              impact.peak_force_n, exact.peak_force());
+  std::printf(
+      "[ measured ] KV impact: contact time %.12f s (exact %.12f), e = %.10f (exact %.10f), "
+      "dissipated %.6f J (exact %.6f), peak %.4f N (exact %.4f)\n",
+      impact.duration_s, t_release, restitution, exact.restitution(), impact.dissipated_energy_j,
+      exact.dissipated_energy(), impact.peak_force_n, exact.peak_force());
   EXPECT_NEAR(impact.onset_s, onset, 1e-11);
   EXPECT_NEAR(impact.impact_velocity_mps, v0, 1e-9);
   EXPECT_NEAR(impact.duration_s, t_release, 1e-9);
@@ -451,8 +458,8 @@ TEST(EnergyMassLaw, MassLostEqualsKeTimesDissipatedEnergy) {
   const double lost = kLoadMass - r.final_mass_kg;
   std::printf("[ measured ] energy law: %zu impacts, dissipated %.1f J, mass lost %.3f kg\n", r.impacts.size(),
               r.dissipated_energy_j, lost);
-  EXPECT_GT(lost, 100.0);                      // measurable...
-  EXPECT_GT(r.final_mass_kg, 2500.0 + 1000.0); // ...but far from the floor
+  EXPECT_GT(lost, 100.0);                       // measurable...
+  EXPECT_GT(r.final_mass_kg, 2500.0 + 1000.0);  // ...but far from the floor
   EXPECT_FALSE(r.final_state.mass_at_floor);
   EXPECT_TRUE(near_relative(lost, ke * r.dissipated_energy_j, 1e-10));
   double impact_loss = 0.0, impact_energy = 0.0;
@@ -609,7 +616,8 @@ GrazeOutcome run_graze(double t_apex, double overlap, const ContactLaw& law, dou
 // that the graze falls at different places within the steps.
 TEST(Graze, ContactShorterThanAStepIsCaughtAndTheLoadNeverFallsThrough) {
   const double period = 1.0 / 16.0;
-  for (const ContactLaw& law : {ContactLaw{KelvinVoigtContact{2e7, 1000.0}}, ContactLaw{NewtonRestitutionContact{0.5, 1e-5}}}) {
+  for (const ContactLaw& law :
+       {ContactLaw{KelvinVoigtContact{2e7, 1000.0}}, ContactLaw{NewtonRestitutionContact{0.5, 1e-5}}}) {
     const char* name = std::holds_alternative<KelvinVoigtContact>(law) ? "Kelvin-Voigt" : "Newton";
     int missed = 0;
     double worst_contact_over_step = 0.0;

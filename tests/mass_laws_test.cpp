@@ -27,9 +27,9 @@ TEST(LinearMassLoss, MatchesThePaperFormulaAndHoldsTheFinalMass) {
 
 TEST(PiecewiseLinearMassLoss, MatchesEquations4And5) {
   const MassLaw law = PiecewiseLinearMassLoss{5000.0, 20.0, 3500.0, 2500.0, 120.0};
-  EXPECT_DOUBLE_EQ(prescribed_mass(law, 10.0), 4250.0);                    // eq. (4)
+  EXPECT_DOUBLE_EQ(prescribed_mass(law, 10.0), 4250.0);  // eq. (4)
   EXPECT_DOUBLE_EQ(prescribed_mass(law, 20.0), 3500.0);
-  EXPECT_DOUBLE_EQ(prescribed_mass(law, 70.0), 3500.0 - 1000.0 * 0.5);     // eq. (5)
+  EXPECT_DOUBLE_EQ(prescribed_mass(law, 70.0), 3500.0 - 1000.0 * 0.5);  // eq. (5)
   EXPECT_DOUBLE_EQ(prescribed_mass_rate(law, 19.9), -75.0);
   EXPECT_DOUBLE_EQ(prescribed_mass_rate(law, 20.0), -10.0);  // right derivative at the kink
   EXPECT_DOUBLE_EQ(prescribed_mass(law, 130.0), 2500.0);

@@ -20,9 +20,10 @@ MeasuredData parse(const std::string& text, const MeasurementCsvOptions& options
 }
 
 TEST(MeasurementCsv, ConvertsHeaderUnitsToSi) {
-  const MeasuredData d = parse("t [ms],w1 [mm],w2 (mm),v1 [mm/s],m2 [t]\n"
-                               "0,1.5,2,100,5\n"
-                               "0.5,1.25,2.5,-50,4.999\n");
+  const MeasuredData d = parse(
+      "t [ms],w1 [mm],w2 (mm),v1 [mm/s],m2 [t]\n"
+      "0,1.5,2,100,5\n"
+      "0.5,1.25,2.5,-50,4.999\n");
   ASSERT_EQ(d.size(), 2u);
   EXPECT_DOUBLE_EQ(d.t_s[1], 0.5e-3);
   EXPECT_DOUBLE_EQ(d[MeasuredChannel::W1][0], 1.5e-3);
@@ -50,11 +51,13 @@ TEST(MeasurementCsv, ConfigurableColumnNamesAndUnits) {
   o.time_unit = "ms";
   o.channel_columns[channel_index(MeasuredChannel::W1)] = "Frame";
   o.channel_units[channel_index(MeasuredChannel::W1)] = "mm";
-  const MeasuredData d = parse("# bench test 2024-05-02\n"
-                               "time_ms;frame;w2 [m];note\n"
-                               "0;1;0.002;x\n"
-                               "\n"
-                               "2;3;0.004;y\n", o);
+  const MeasuredData d = parse(
+      "# bench test 2024-05-02\n"
+      "time_ms;frame;w2 [m];note\n"
+      "0;1;0.002;x\n"
+      "\n"
+      "2;3;0.004;y\n",
+      o);
   ASSERT_EQ(d.size(), 2u);
   EXPECT_DOUBLE_EQ(d.t_s[1], 2e-3);
   EXPECT_DOUBLE_EQ(d[MeasuredChannel::W1][1], 3e-3);
@@ -99,8 +102,8 @@ TEST(MeasurementCsv, WriteThenReadIsExact) {
 TEST(MeasurementCsvErrors, MissingRequiredColumn) {
   MeasurementCsvOptions o;
   o.required = {MeasuredChannel::W2};
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n1,2\n", o), InputError, "data.csv:1:",
-                                "missing column 'w2'", "channel w2", "'t', 'w1'");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n1,2\n", o), InputError, "data.csv:1:", "missing column 'w2'",
+                                "channel w2", "'t', 'w1'");
 }
 
 TEST(MeasurementCsvErrors, MissingNamedColumn) {
@@ -119,8 +122,8 @@ TEST(MeasurementCsvErrors, NoChannelAtAll) {
 }
 
 TEST(MeasurementCsvErrors, NonMonotonicTime) {
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n0.2,2\n0.1,3\n"), InputError, "data.csv:4:",
-                                "column 1 't'", "not after the previous row's", "(line 3)");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n0.2,2\n0.1,3\n"), InputError, "data.csv:4:", "column 1 't'",
+                                "not after the previous row's", "(line 3)");
 }
 
 TEST(MeasurementCsvErrors, RepeatedTime) {
@@ -128,8 +131,8 @@ TEST(MeasurementCsvErrors, RepeatedTime) {
 }
 
 TEST(MeasurementCsvErrors, NanValue) {
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1,w2\n0,1,2\n0.1,nan,3\n"), InputError, "data.csv:3:",
-                                "column 2 'w1'", "not a finite number");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1,w2\n0,1,2\n0.1,nan,3\n"), InputError, "data.csv:3:", "column 2 'w1'",
+                                "not a finite number");
 }
 
 TEST(MeasurementCsvErrors, TextInNumber) {
@@ -138,18 +141,17 @@ TEST(MeasurementCsvErrors, TextInNumber) {
 }
 
 TEST(MeasurementCsvErrors, EmptyField) {
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n0.1,\n"), InputError, "data.csv:3:", "column 2 'w1'",
-                                "empty field");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n0.1,\n"), InputError, "data.csv:3:", "column 2 'w1'", "empty field");
 }
 
 TEST(MeasurementCsvErrors, WrongFieldCount) {
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1,w2\n0,1,2\n0.1,2\n"), InputError, "data.csv:3:",
-                                "2 field(s), the header has 3");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1,w2\n0,1,2\n0.1,2\n"), InputError,
+                                "data.csv:3:", "2 field(s), the header has 3");
 }
 
 TEST(MeasurementCsvErrors, UnitOfWrongDimensionInHeader) {
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t [s],w1 [Hz]\n0,1\n1,2\n"), InputError, "data.csv:1:",
-                                "column 2 'w1 [Hz]'", "unit 'Hz'", "frequency", "length");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t [s],w1 [Hz]\n0,1\n1,2\n"), InputError, "data.csv:1:", "column 2 'w1 [Hz]'",
+                                "unit 'Hz'", "frequency", "length");
 }
 
 TEST(MeasurementCsvErrors, UnitOfWrongDimensionInOptions) {
@@ -159,23 +161,22 @@ TEST(MeasurementCsvErrors, UnitOfWrongDimensionInOptions) {
 }
 
 TEST(MeasurementCsvErrors, UnknownUnit) {
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t [s],w2 [furlong]\n0,1\n1,2\n"), InputError, "data.csv:1:",
-                                "column 2 'w2 [furlong]'", "furlong");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t [s],w2 [furlong]\n0,1\n1,2\n"), InputError,
+                                "data.csv:1:", "column 2 'w2 [furlong]'", "furlong");
 }
 
 TEST(MeasurementCsvErrors, EmptyWindow) {
   MeasurementCsvOptions o;
   o.t_begin_s = 5.0;
   o.t_end_s = 6.0;
-  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n1,2\n", o), InputError, "data.csv", "time window",
-                                "[0, 1] s");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n1,2\n", o), InputError, "data.csv", "time window", "[0, 1] s");
 }
 
 TEST(MeasurementCsvErrors, TooFewRowsAndMissingFile) {
   VIBROIMPACT_EXPECT_THROW_WITH(parse("t,w1\n0,1\n"), InputError, "data.csv", "1 data row(s)");
   VIBROIMPACT_EXPECT_THROW_WITH(parse("# only a comment\n"), InputError, "data.csv", "no header");
-  VIBROIMPACT_EXPECT_THROW_WITH(read_measurement_csv("/nonexistent/dir/m.csv"), InputError,
-                                "/nonexistent/dir/m.csv", "cannot open");
+  VIBROIMPACT_EXPECT_THROW_WITH(read_measurement_csv("/nonexistent/dir/m.csv"), InputError, "/nonexistent/dir/m.csv",
+                                "cannot open");
 }
 
 TEST(MeasuredDataValidation, RejectsInconsistentData) {

@@ -57,10 +57,18 @@ class AllocationCounter {
 void* operator new(std::size_t size) { return counted_allocation(size); }
 void* operator new[](std::size_t size) { return counted_allocation(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try { return counted_allocation(size); } catch (...) { return nullptr; }
+  try {
+    return counted_allocation(size);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try { return counted_allocation(size); } catch (...) { return nullptr; }
+  try {
+    return counted_allocation(size);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new(std::size_t size, std::align_val_t a) { return counted_aligned_allocation(size, a); }
 void* operator new[](std::size_t size, std::align_val_t a) { return counted_aligned_allocation(size, a); }
@@ -84,8 +92,7 @@ HybridIntegratorOptions<kStateSize> machine_options(const Case& c, const SolverO
   const double omega = kTwoPi * c.excitation.frequency_hz;
   const double aw = s.absolute_tolerance_m;
   o.relative_tolerance = s.relative_tolerance;
-  o.absolute_tolerance = {aw, aw * omega, aw, aw * omega, s.relative_tolerance * initial_mass(c.load_mass),
-                          aw * 1e5};
+  o.absolute_tolerance = {aw, aw * omega, aw, aw * omega, s.relative_tolerance * initial_mass(c.load_mass), aw * 1e5};
   o.max_step = c.excitation.period_s() / 5.0;
   o.fixed_step = c.excitation.period_s() / 2000.0;
   o.guard_samples = s.guard_samples_per_step;

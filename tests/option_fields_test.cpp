@@ -54,8 +54,8 @@ std::string identity_before_field_lists(const SweepDefinition& def) {
   line("displacement box", st.displacement_box_m);
   line("velocity box", st.velocity_box_mps);
   line("identity tolerance", def.search.identity_tolerance);
-  line("reference force", def.search.reference_force_n ? fmt::format("{} N", *def.search.reference_force_n)
-                                                       : std::string("none"));
+  line("reference force",
+       def.search.reference_force_n ? fmt::format("{} N", *def.search.reference_force_n) : std::string("none"));
   line("bifurcation", def.bifurcation.enabled);
   line("bifurcation sample periods", def.bifurcation.sample_periods);
   return s;
@@ -77,8 +77,7 @@ FieldValue another_value(const OptionField<SweepDefinition>& f, const FieldValue
       const long long i = std::get<long long>(v);
       return f.bounds.max && static_cast<double>(i) + 1 > *f.bounds.max ? i - 1 : i + 1;
     }
-    case FieldKind::OptionalReal:
-      return std::holds_alternative<double>(v) ? FieldValue{} : FieldValue{1234.5};
+    case FieldKind::OptionalReal: return std::holds_alternative<double>(v) ? FieldValue{} : FieldValue{1234.5};
     case FieldKind::Real: {
       const double d = std::get<double>(v);
       return f.bounds.max ? d * 0.5 + 0.5 * *f.bounds.max : d * 2.0 + 0.125;
@@ -212,8 +211,9 @@ TEST(OptionFieldsDoc, StudyOptionTablesEqualTheCode) {
   OptionFieldList<AttractorSearchOptions> search_own;
   for (const auto& f : attractor_search_option_fields())
     if (f.name.starts_with("search.")) search_own.push_back(f);
-  for (const std::string& table : {markdown_table(regime_option_fields()), markdown_table(initial_condition_set_fields()),
-                                   markdown_table(search_own), markdown_table(bifurcation_option_fields())})
+  for (const std::string& table :
+       {markdown_table(regime_option_fields()), markdown_table(initial_condition_set_fields()),
+        markdown_table(search_own), markdown_table(bifurcation_option_fields())})
     EXPECT_NE(doc.find(table), std::string::npos) << "docs/regimes-and-sweeps.md lacks this table:\n" << table;
 }
 
@@ -322,7 +322,8 @@ TEST(UserErrors, CliNamesFlags) {
   EXPECT_NE(r.err.find("--capture-tolerance: must not be negative, got -1"), std::string::npos) << r.err;
   r = run_cli(dir, sweep + "--bifurcation-periods 0 --bifurcation");
   EXPECT_NE(r.err.find("--bifurcation-periods: must be at least 1, got 0"), std::string::npos) << r.err;
-  r = run_cli(dir, "sweep " + quoted(example) + " --vary support.offset=26mm:34mm:3 --vary support.offset=1mm:2mm:2 -q");
+  r = run_cli(dir,
+              "sweep " + quoted(example) + " --vary support.offset=26mm:34mm:3 --vary support.offset=1mm:2mm:2 -q");
   EXPECT_NE(r.err.find("--vary: key 'support.offset' is varied twice"), std::string::npos) << r.err;
   r = run_cli(dir, sweep + "--box '-1 mm'");
   EXPECT_NE(r.err.find("--box: must not be negative, got -0.001"), std::string::npos) << r.err;
@@ -338,10 +339,10 @@ TEST(UserErrors, TodaysStudyFlagsAllExist) {
   TempDir dir;
   for (const char* command : {"regime", "sweep"}) {
     const CliRun r = run_cli(dir, std::string(command) + " --help");
-    for (const char* flag : {"--starts", "--seed", "--max-k", "--threads", "--min-transient", "--max-transient",
-                             "--analysis-periods", "--chaos-periods", "--tolerance", "--loose-tolerance", "--mass",
-                             "--frozen-mass", "--box", "--velocity-box", "--reference-force", "--quiet", "--no-plots",
-                             "--no-extrapolation"})
+    for (const char* flag :
+         {"--starts", "--seed", "--max-k", "--threads", "--min-transient", "--max-transient", "--analysis-periods",
+          "--chaos-periods", "--tolerance", "--loose-tolerance", "--mass", "--frozen-mass", "--box", "--velocity-box",
+          "--reference-force", "--quiet", "--no-plots", "--no-extrapolation"})
       EXPECT_NE(r.out.find(std::string(flag) + " "), std::string::npos) << command << " lacks " << flag;
   }
 }

@@ -6,11 +6,11 @@
 // steady forced response, whose amplitude the frequency response gives.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <algorithm>
 #include <complex>
 #include <numbers>
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "vibroimpact/analysis/periodic_orbit.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
@@ -41,10 +41,7 @@ Eigen::Matrix4d system_matrix(const Case& c) {
   const double k = kv.stiffness_n_per_m, h = kv.damping_n_s_per_m;
   // x = (w1, v1, w2, v2); contact force k (w2 - w1) + h (v2 - v1) pushes the frame down.
   Eigen::Matrix4d a;
-  a << 0, 1, 0, 0,
-      (-cs - k) / m1, (-hs - h) / m1, k / m1, h / m1,
-      0, 0, 0, 1,
-      k / m2, h / m2, -k / m2, -h / m2;
+  a << 0, 1, 0, 0, (-cs - k) / m1, (-hs - h) / m1, k / m1, h / m1, 0, 0, 0, 1, k / m2, h / m2, -k / m2, -h / m2;
   return a;
 }
 
@@ -103,9 +100,10 @@ TEST(PeriodicOrbit, OrbitAmplitudeIsTheForcedResponse) {
   using C = std::complex<double>;
   const C i(0.0, 1.0);
   Eigen::Matrix2cd dynamic;
-  dynamic << c.support.base_stiffness_n_per_m + k + i * omega * (c.support.damping_n_s_per_m + kv.damping_n_s_per_m) - omega * omega * m1,
-      -(k + i * omega * kv.damping_n_s_per_m),
-      -(k + i * omega * kv.damping_n_s_per_m), k + i * omega * kv.damping_n_s_per_m - omega * omega * m2;
+  dynamic << c.support.base_stiffness_n_per_m + k + i * omega * (c.support.damping_n_s_per_m + kv.damping_n_s_per_m) -
+                 omega * omega * m1,
+      -(k + i * omega * kv.damping_n_s_per_m), -(k + i * omega * kv.damping_n_s_per_m),
+      k + i * omega * kv.damping_n_s_per_m - omega * omega * m2;
   const Eigen::Vector2cd response = dynamic.inverse() * Eigen::Vector2cd(c.excitation.force_amplitude_n, 0.0);
   const double exact = std::abs(response[0]);
   EXPECT_NEAR(one_period.frame_amplitude_m, exact, 2e-3 * exact);

@@ -12,8 +12,8 @@
 #include "plot_image_checks.hpp"
 #include "support/cli_runner.hpp"
 #include "support/test_helpers.hpp"
-#include "vibroimpact/plot/gnuplot.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "vibroimpact/plot/gnuplot.hpp"
 
 namespace vibroimpact::plot {
 namespace {

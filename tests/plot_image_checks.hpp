@@ -96,14 +96,14 @@ class Inflater {
   }
 
   void codes(const Huffman& lengths, const Huffman& distances) {
-    static const int len_base[29] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31,
-                                     35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static const int len_extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2,
-                                      3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-    static const int dist_base[30] = {1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129,
-                                      193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097,
-                                      6145, 8193, 12289, 16385, 24577};
-    static const int dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6,
+    static const int len_base[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                     31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    static const int len_extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                      2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+    static const int dist_base[30] = {1,    2,    3,    4,    5,    7,    9,    13,    17,    25,
+                                      33,   49,   65,   97,   129,  193,  257,  385,   513,   769,
+                                      1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+    static const int dist_extra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
                                        6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
     while (true) {
       int symbol = decode(lengths);
@@ -284,7 +284,7 @@ inline PixelStatistics pixel_statistics(const PngImage& image) {
 // ---- SVG / XML ----
 struct XmlCheck {
   bool well_formed = false;
-  std::string root;                 // name of the root element
+  std::string root;  // name of the root element
   std::string root_width, root_height;
   std::string error;
 };
@@ -339,7 +339,8 @@ inline XmlCheck check_xml(const std::string& text) {
       i = e + 1;
     } else {
       std::size_t k = i + 1;
-      while (k < text.size() && !std::isspace(static_cast<unsigned char>(text[k])) && text[k] != '>' && text[k] != '/') ++k;
+      while (k < text.size() && !std::isspace(static_cast<unsigned char>(text[k])) && text[k] != '>' && text[k] != '/')
+        ++k;
       const std::string name = text.substr(i + 1, k - i - 1);
       if (name.empty()) return fail("empty tag name");
       if (root_closed) return fail("second root element <" + name + ">");

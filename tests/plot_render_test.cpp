@@ -17,8 +17,8 @@ namespace {
 
 using vibroimpact::testing::TempDir;
 
-#define SKIP_WITHOUT_GNUPLOT()                                                                   \
-  if (!find_executable("gnuplot"))                                                               \
+#define SKIP_WITHOUT_GNUPLOT()     \
+  if (!find_executable("gnuplot")) \
   GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox); figure tests skipped"
 
 Figure simple_figure(std::string title = "simple") {
@@ -55,8 +55,8 @@ void keep_for_inspection(const std::filesystem::path& from, const std::string& n
   if (const char* keep = std::getenv("VIBROIMPACT_PLOT_TEST_KEEP")) {
     const auto to = std::filesystem::path(keep) / name;
     std::filesystem::create_directories(to);
-    std::filesystem::copy(from, to, std::filesystem::copy_options::overwrite_existing |
-                                        std::filesystem::copy_options::recursive);
+    std::filesystem::copy(from, to,
+                          std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive);
   }
 }
 
@@ -126,7 +126,7 @@ TEST(WriteFigure, MultiPanelFigureWithCustomSize) {
   Figure f = simple_figure();
   f.panels.push_back(f.panels[0]);
   f.panels.push_back(f.panels[0]);
-  f.panels[1].y.log = true;  // negative half not drawable on a log axis: dropped, not an error
+  f.panels[1].y.log = true;    // negative half not drawable on a log axis: dropped, not an error
   f.panels[2].series.clear();  // an empty panel says "no data"
   f.columns = 2;
   f.size = {900, 600};

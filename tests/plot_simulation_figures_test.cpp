@@ -12,8 +12,8 @@
 
 #include "plot_image_checks.hpp"
 #include "support/test_helpers.hpp"
-#include "vibroimpact/plot/gnuplot.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "vibroimpact/plot/gnuplot.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 
 namespace vibroimpact::plot {
@@ -21,8 +21,8 @@ namespace {
 
 using vibroimpact::testing::TempDir;
 
-#define SKIP_WITHOUT_GNUPLOT()                                                                   \
-  if (!find_executable("gnuplot"))                                                               \
+#define SKIP_WITHOUT_GNUPLOT()     \
+  if (!find_executable("gnuplot")) \
   GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox); figure tests skipped"
 
 // A 120 s run at 2 kHz, the size of the paper's runs: 240 000 samples, 1920 impacts.
@@ -97,8 +97,8 @@ void keep_for_inspection(const std::filesystem::path& from, const std::string& n
   if (const char* keep = std::getenv("VIBROIMPACT_PLOT_TEST_KEEP")) {
     const auto to = std::filesystem::path(keep) / name;
     std::filesystem::create_directories(to);
-    std::filesystem::copy(from, to, std::filesystem::copy_options::overwrite_existing |
-                                        std::filesystem::copy_options::recursive);
+    std::filesystem::copy(from, to,
+                          std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive);
   }
 }
 
@@ -109,7 +109,7 @@ TEST(SimulationFigures, EveryFigureIsAValidNonBlankPngAndSvg) {
   const PlotResult result = write_simulation_figures(c, synthetic_result(), dir.path());
   keep_for_inspection(dir.path(), "simulation");
   EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
-  const std::vector<std::string> expected = {"displacements", "load_mass", "contact_force", "support_force",
+  const std::vector<std::string> expected = {"displacements",  "load_mass",         "contact_force", "support_force",
                                              "phase_portrait", "dissipated_energy", "impact_peaks"};
   ASSERT_EQ(result.figures.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -226,9 +226,8 @@ TEST(ComparisonFigures, OverlaysRunsFromTheirFolders) {
     expect_valid_png(f.png, 1200, 700);
     expect_valid_svg(f.svg, 1200, 700);
   }
-  const std::string script = gnuplot_script(comparison_figures({{"constant_mass", constant.series},
-                                                                {"variable_mass", variable.series}})[0],
-                                            PlotOptions{});
+  const std::string script = gnuplot_script(
+      comparison_figures({{"constant_mass", constant.series}, {"variable_mass", variable.series}})[0], PlotOptions{});
   EXPECT_NE(script.find("title 'constant_mass'"), std::string::npos);
   EXPECT_NE(script.find("title 'variable_mass'"), std::string::npos);
 }
@@ -245,9 +244,11 @@ TEST(SimulationReport, EmbedsEveryFigureAndReferencesOnlyExistingFiles) {
   TempDir dir;
   const Case c = synthetic_case();
   const PlotResult plots = write_simulation_figures(c, synthetic_result(10.0), dir.path());
-  ReportContent content{"Simulation — " + c.name, "name = \"paper\"\n[load]\nmass_kg = 5000\n",
+  ReportContent content{"Simulation — " + c.name,
+                        "name = \"paper\"\n[load]\nmass_kg = 5000\n",
                         {{"frame amplitude", "1.00 mm"}, {"impacts", "160"}},
-                        report_figures(plots), {"a <warning> & more"}};
+                        report_figures(plots),
+                        {"a <warning> & more"}};
   content.figures.push_back({"not_there.png", "missing figure"});
   const WrittenReport report = write_html_report(dir.path(), content);
   keep_for_inspection(dir.path(), "report");

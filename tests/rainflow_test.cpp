@@ -33,10 +33,13 @@ TEST(RainflowCount, CyclesCarryTheStandardsPointsAndMeans) {
   // Reference: the E1049 5.4.4 procedure worked by hand on Fig. 6 (points A..I = 0..8):
   // half A-B, half B-C, full E-F, half C-D, then the residue D-G, G-H, H-I as halves.
   const auto cycles = rainflow_count(kE1049History);
-  struct Expected { std::size_t a, b; double range, mean, count; };
-  const std::vector<Expected> expected = {
-      {0, 1, 3, -0.5, 0.5}, {1, 2, 4, -1.0, 0.5}, {4, 5, 4, 1.0, 1.0}, {2, 3, 8, 1.0, 0.5},
-      {3, 6, 9, 0.5, 0.5},  {6, 7, 8, 0.0, 0.5},  {7, 8, 6, 1.0, 0.5}};
+  struct Expected {
+    std::size_t a, b;
+    double range, mean, count;
+  };
+  const std::vector<Expected> expected = {{0, 1, 3, -0.5, 0.5}, {1, 2, 4, -1.0, 0.5}, {4, 5, 4, 1.0, 1.0},
+                                          {2, 3, 8, 1.0, 0.5},  {3, 6, 9, 0.5, 0.5},  {6, 7, 8, 0.0, 0.5},
+                                          {7, 8, 6, 1.0, 0.5}};
   ASSERT_EQ(cycles.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(cycles[i].start, expected[i].a) << i;
@@ -53,7 +56,8 @@ TEST(RainflowCount, IntermediateSamplesAndPlateausDoNotChangeTheCount) {
   std::vector<double> dense;
   for (std::size_t i = 0; i + 1 < kE1049History.size(); ++i) {
     if (i == 3) dense.insert(dense.end(), 3, kE1049History[i]);
-    for (int j = 0; j < 10; ++j) dense.push_back(kE1049History[i] + (kE1049History[i + 1] - kE1049History[i]) * j / 10.0);
+    for (int j = 0; j < 10; ++j)
+      dense.push_back(kE1049History[i] + (kE1049History[i + 1] - kE1049History[i]) * j / 10.0);
   }
   dense.push_back(kE1049History.back());
   const auto a = count_by_range(rainflow_count(kE1049History));

@@ -144,7 +144,8 @@ TEST(ZeroOneTest, LogisticMapIsChaoticRotationIsRegular) {
   for (int i = 0; i < 2000; ++i) {
     x = 4.0 * x * (1.0 - x);
     logistic.push_back(x);
-    rotation.push_back(std::sin(2.0 * std::numbers::pi * 0.6180339887 * i) + 0.5 * std::sin(2.0 * std::numbers::pi * 0.2071 * i));
+    rotation.push_back(std::sin(2.0 * std::numbers::pi * 0.6180339887 * i) +
+                       0.5 * std::sin(2.0 * std::numbers::pi * 0.2071 * i));
     periodic.push_back(static_cast<double>((i * 3) % 5));
   }
   EXPECT_GT(zero_one_test_k(logistic), 0.9);

@@ -18,8 +18,8 @@
 namespace vibroimpact {
 namespace {
 
-using testing::TempDir;
 using testing::read_text_file;
+using testing::TempDir;
 
 SimulationResult sample_result() {
   SimulationResult r;
@@ -133,10 +133,11 @@ TEST(ResultWriters, WritesTheRunFolderWithoutTemporaryFiles) {
 TEST(AtomicFile, FailedWriteKeepsTheOldFileAndRemovesTheTemporary) {
   TempDir dir;
   const auto path = dir.write("out.txt", "old");
-  EXPECT_THROW(write_file_atomically(path, [](std::ostream& out) {
-                 out << "partial";
-                 throw std::runtime_error("interrupted");
-               }),
+  EXPECT_THROW(write_file_atomically(path,
+                                     [](std::ostream& out) {
+                                       out << "partial";
+                                       throw std::runtime_error("interrupted");
+                                     }),
                std::runtime_error);
   EXPECT_EQ(read_text_file(path), "old");
   std::size_t count = 0;

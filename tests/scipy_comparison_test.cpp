@@ -92,8 +92,8 @@ Reference run_reference(const fs::path& dir, const std::string& extra_args) {
   const fs::path script = fs::path(VIBROIMPACT_SOURCE_DIR) / "tests/reference/scipy_reference.py";
   std::ostringstream cmd;
   cmd.precision(17);
-  cmd << kPython << " '" << script.string() << "' --duration " << kDuration << " --rate "
-      << kSampleRate << " --out '" << dir.string() << "' " << extra_args << " 2>&1";
+  cmd << kPython << " '" << script.string() << "' --duration " << kDuration << " --rate " << kSampleRate << " --out '"
+      << dir.string() << "' " << extra_args << " 2>&1";
   std::string output;
   FILE* pipe = ::popen(cmd.str().c_str(), "r");
   EXPECT_NE(pipe, nullptr) << "popen failed: " << cmd.str();
@@ -179,15 +179,13 @@ class ScipyComparison : public ::testing::Test {
 
     double max_onset = 0, max_release = 0, max_peak_rel = 0, max_vel = 0;
     for (std::size_t i = 0; i < r.size(); ++i) {
-      SCOPED_TRACE("impact " + std::to_string(i) + " (reference onset " +
-                   std::to_string(r[i].onset_s) + " s)");
+      SCOPED_TRACE("impact " + std::to_string(i) + " (reference onset " + std::to_string(r[i].onset_s) + " s)");
       EXPECT_NEAR(s[i].onset_s, r[i].onset_s, kTimeTol);
       EXPECT_NEAR(s[i].impact_velocity_mps, r[i].impact_velocity_mps, kVelocityTol);
       EXPECT_NEAR(s[i].peak_force_n, r[i].peak_force_n, kPeakRelTol * r[i].peak_force_n);
       max_onset = std::max(max_onset, std::abs(s[i].onset_s - r[i].onset_s));
       max_vel = std::max(max_vel, std::abs(s[i].impact_velocity_mps - r[i].impact_velocity_mps));
-      max_peak_rel = std::max(max_peak_rel,
-                              std::abs(s[i].peak_force_n - r[i].peak_force_n) / r[i].peak_force_n);
+      max_peak_rel = std::max(max_peak_rel, std::abs(s[i].peak_force_n - r[i].peak_force_n) / r[i].peak_force_n);
       if (std::isfinite(r[i].release_s)) {  // NaN: the run ended inside this pulse
         EXPECT_NEAR(s[i].release_s, r[i].release_s, kTimeTol);
         max_release = std::max(max_release, std::abs(s[i].release_s - r[i].release_s));
@@ -212,10 +210,11 @@ class ScipyComparison : public ::testing::Test {
     // Every reference sample except possibly the last (t = duration) must have a partner.
     EXPECT_GE(matched + 1, ref.samples.size()) << "sample grids do not line up";
 
-    std::printf("agreement with SciPy: %zu impacts, |d onset| <= %.3g s, |d release| <= %.3g s, "
-                "|d peak|/peak <= %.3g, |d v_imp| <= %.3g m/s, |d w1| <= %.3g m, "
-                "|d w2| <= %.3g m over %zu samples\n",
-                r.size(), max_onset, max_release, max_peak_rel, max_vel, max_w1, max_w2, matched);
+    std::printf(
+        "agreement with SciPy: %zu impacts, |d onset| <= %.3g s, |d release| <= %.3g s, "
+        "|d peak|/peak <= %.3g, |d v_imp| <= %.3g m/s, |d w1| <= %.3g m, "
+        "|d w2| <= %.3g m over %zu samples\n",
+        r.size(), max_onset, max_release, max_peak_rel, max_vel, max_w1, max_w2, matched);
     RecordProperty("max_onset_error_s", std::to_string(max_onset));
     RecordProperty("max_peak_rel_error", std::to_string(max_peak_rel));
     RecordProperty("max_w1_error_m", std::to_string(max_w1));
@@ -225,9 +224,7 @@ class ScipyComparison : public ::testing::Test {
 };
 
 // The paper's machine: constant mass, linear supports, Kelvin-Voigt contact, from rest.
-TEST_F(ScipyComparison, PaperMachineFromRest) {
-  compare(paper_case(), "");
-}
+TEST_F(ScipyComparison, PaperMachineFromRest) { compare(paper_case(), ""); }
 
 // Dual spring (paper section 1.3): the second coil engages near the lowest point of every swing (w1 is positive down)
 // (static deflection 38.9 mm, amplitude ~2 mm), so the support kink is crossed twice per

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -23,14 +23,15 @@ namespace vibroimpact {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::TempDir;
 using testing::read_text_file;
+using testing::TempDir;
 
 const std::string kExample = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
 
 /// Short transients: each point takes a few tens of milliseconds.
-const std::vector<std::string> kQuick = {"--max-transient", "60", "--min-transient", "10", "--analysis-periods", "8",
-                                         "--chaos-periods", "64", "--starts", "3", "--quiet", "--no-plots"};
+const std::vector<std::string> kQuick = {"--max-transient",    "60", "--min-transient", "10",
+                                         "--analysis-periods", "8",  "--chaos-periods", "64",
+                                         "--starts",           "3",  "--quiet",         "--no-plots"};
 
 struct CliRun {
   int exit_code = -1;
@@ -163,10 +164,9 @@ TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
 TEST(SweepResume, KilledBifurcationContinuesFromTheStoredEndState) {
   TempDir dir;
   const auto err = dir.path() / "stderr.txt";
-  const std::vector<std::string> study =
-      with({"sweep", kExample, "--vary", "support.offset=24mm:36mm:16", "--bifurcation", "--bifurcation-periods", "6",
-            "--threads", "2"},
-           kQuick);
+  const std::vector<std::string> study = with({"sweep", kExample, "--vary", "support.offset=24mm:36mm:16",
+                                               "--bifurcation", "--bifurcation-periods", "6", "--threads", "2"},
+                                              kQuick);
   const CliRun ref = run_cli(with(study, {"-o", (dir.path() / "ref").string()}), err);
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
   const fs::path run = dir.path() / "run";
@@ -192,7 +192,8 @@ TEST(SweepResume, RefusedAgainstChangedCaseOrStudy) {
   // Without --resume an existing study is never overwritten.
   CliRun r = run_cli(study, err);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("already holds a study: use --resume to continue it, or --overwrite"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("already holds a study: use --resume to continue it, or --overwrite"), std::string::npos)
+      << r.err;
 
   // A --set that changes the case.
   r = run_cli(with(study, {"--resume", "--set", "support.damping=100000"}), err);

@@ -26,13 +26,15 @@ namespace vibroimpact {
 namespace {
 
 using testing::CliRun;
-using testing::TempDir;
-using testing::quoted;
-using testing::run_cli;
 using testing::near_relative;
+using testing::quoted;
 using testing::read_text_file;
+using testing::run_cli;
+using testing::TempDir;
 
-CaseFile paper_dual_spring() { return read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml"); }
+CaseFile paper_dual_spring() {
+  return read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml");
+}
 
 /// Short transients and windows: enough to classify, fast enough for a unit test.
 AttractorSearchOptions quick_search() {
@@ -93,12 +95,13 @@ TEST(SweepAxisParsing, BadInputNamesTheField) {
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:0", c), InputError,
                                 "COUNT must be at least 1");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm", c), InputError, "FROM:TO:COUNT");
-  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:1", c), InputError, "COUNT = 1 needs FROM = TO");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm:30mm:1", c), InputError,
+                                "COUNT = 1 needs FROM = TO");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm,30mm,20mm", c), InputError, "repeats a value");
   VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("support.offset=20mm,,30mm", c), InputError, "empty value");
   // A key that does not apply: the case's mass law is constant.
-  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("load.ke=1e-5:2e-5:2", c), InputError, "sweep.axes 'load.ke=1e-5:2e-5:2'",
-                                "load.law");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_sweep_axis("load.ke=1e-5:2e-5:2", c), InputError,
+                                "sweep.axes 'load.ke=1e-5:2e-5:2'", "load.law");
 }
 
 TEST(SweepDefinition, InvalidPointNamesFieldAndValue) {
@@ -182,7 +185,8 @@ TEST(SweepSigma, NearestHarmonicPointAlongFirstKeySameRow) {
                      "support.offset\""),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find(",nan,none: no harmonic regime here nor anywhere along support.offset,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",nan,none: no harmonic regime here nor anywhere along support.offset,"), std::string::npos)
+      << csv;
 }
 
 // ----- determinism -----
@@ -202,7 +206,6 @@ TEST(SweepDeterminism, SameResultsForOneAndTwoThreads) {
   ASSERT_TRUE(b.complete(def));
   EXPECT_EQ(sweep_csv(def, a), sweep_csv(def, b));
 }
-
 
 TEST(SweepDeterminism, CliCsvFilesByteIdenticalForOneAndTwoThreads) {
   TempDir dir;
@@ -225,7 +228,8 @@ TEST(SweepCli, BadVaryIsAClearErrorNamingTheOption) {
   const std::string example = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
   const CliRun r = run_cli(dir, "sweep " + quoted(example) + " --vary support.offset=20mm:30mm:x --quiet");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--vary 'support.offset=20mm:30mm:x': COUNT 'x' is not a whole number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--vary 'support.offset=20mm:30mm:x': COUNT 'x' is not a whole number"), std::string::npos)
+      << r.err;
 }
 
 // ----- store records -----
@@ -267,7 +271,7 @@ TEST(SweepStoreRecords, RoundTripIsExactAndTornLinesAreRejected) {
 Case linear_oscillator() {
   Case c;
   c.name = "linear oscillator";
-  c.support = linear_spring(5.28e6, 33000.0);  // 5 % of critical damping
+  c.support = linear_spring(5.28e6, 33000.0);     // 5 % of critical damping
   c.contact = KelvinVoigtContact{2e7, 127680.0};  // the paper's contact: its own mode well damped
   c.excitation.force_amplitude_n = 1000.0;
   c.excitation.frequency_hz = 2.5;

@@ -46,7 +46,7 @@ TEST(ParseQuantity, HandlesPrefixesAndTimeUnits) {
   EXPECT_DOUBLE_EQ(si("2 MPa", Dimension{1, -1, -2}), 2e6);
   EXPECT_DOUBLE_EQ(si("5 GN/m", kStiffness), 5e9);
   EXPECT_DOUBLE_EQ(si("3 um", kLength), 3e-6);
-  EXPECT_DOUBLE_EQ(si("3 \xC2\xB5m", kLength), 3e-6);  // µm
+  EXPECT_DOUBLE_EQ(si("3 \xC2\xB5m", kLength), 3e-6);                          // µm
   EXPECT_DOUBLE_EQ(si("90\xC2\xB0", kDimensionless), std::numbers::pi / 2.0);  // 90°
 }
 
@@ -109,8 +109,8 @@ TEST(DimensionName, NamesCommonDimensionsAndSpellsOthers) {
   EXPECT_EQ(si_unit(Dimension{0, -3, 1}), "s/m^3");
   EXPECT_EQ(si_unit(Dimension{2, 0, 0}), "kg^2");
   // Every unit it spells parses back to the same dimension.
-  for (const Dimension d : {Dimension{1, -1, 0}, Dimension{1, -2, 1}, Dimension{0, -3, 1}, Dimension{2, 1, -1},
-                            Dimension{1, -0.5, -2}})
+  for (const Dimension d :
+       {Dimension{1, -1, 0}, Dimension{1, -2, 1}, Dimension{0, -3, 1}, Dimension{2, 1, -1}, Dimension{1, -0.5, -2}})
     EXPECT_TRUE(parse_quantity("1 " + si_unit(d)).dimension.same_as(d)) << si_unit(d);
 }
 

@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
     vibroimpact::AttractorSearchOptions options;
     options.regime.solver = file.solver;
     const vibroimpact::AttractorSearch search = vibroimpact::find_attractors(machine, options);
-    std::printf("%s: %d starts, %zu attractor(s)\n", machine.name.c_str(), search.starts,
-                search.attractors.size());
+    std::printf("%s: %d starts, %zu attractor(s)\n", machine.name.c_str(), search.starts, search.attractors.size());
     for (const vibroimpact::Attractor& a : search.attractors) {
       const vibroimpact::RegimeReport& r = a.report;
       // sigma is NaN (printed "nan") when no harmonic regime coexists to serve as the reference.

@@ -21,12 +21,11 @@ class UserError : public std::runtime_error {
   UserError(std::string key, std::string why, std::string file = {}, long line = 0)
       : UserError(std::move(key), {}, std::move(why), std::move(file), line) {}
 
-
-  const std::string& key() const { return key_; }    // may be empty
-  const std::string& why() const { return why_; }    // the reason alone, without the key
+  const std::string& key() const { return key_; }      // may be empty
+  const std::string& why() const { return why_; }      // the reason alone, without the key
   const std::string& given() const { return given_; }  // the text given for the field, may be empty
-  const std::string& file() const { return file_; }  // may be empty
-  long line() const { return line_; }                // 0: unknown
+  const std::string& file() const { return file_; }    // may be empty
+  long line() const { return line_; }                  // 0: unknown
 
   /// The message composed with another name for the key (e.g. the CLI's flag for a field).
   std::string message_with_key(const std::string& key) const { return compose(key, given_, why_, file_, line_); }

@@ -5,10 +5,10 @@
 #include <numbers>
 #include <random>
 
-#include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/sigma_reference.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
 
 namespace vibroimpact {
 namespace {

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/analysis/fixed_point_extrapolation.hpp"
 
-#include <Eigen/Dense>
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <Eigen/Dense>
 
 namespace vibroimpact {
 namespace {
@@ -29,7 +29,8 @@ std::optional<FixedPointEstimate> extrapolate_fixed_point(std::span<const Strobo
   for (int j = 0; j <= kDifferences; ++j)
     y[static_cast<std::size_t>(j)] = scaled(samples[samples.size() - 1 - (kDifferences - j) * lag], scale);
   std::array<Eigen::Vector4d, kDifferences> u;
-  for (int j = 0; j < kDifferences; ++j) u[static_cast<std::size_t>(j)] = y[static_cast<std::size_t>(j) + 1] - y[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kDifferences; ++j)
+    u[static_cast<std::size_t>(j)] = y[static_cast<std::size_t>(j) + 1] - y[static_cast<std::size_t>(j)];
   // With g_last = 1 - sum of the others: minimise |u_last + sum_j g_j (u_j - u_last)|.
   Eigen::Matrix<double, 4, kDifferences - 1> d;
   for (int j = 0; j < kDifferences - 1; ++j) d.col(j) = u[static_cast<std::size_t>(j)] - u[kDifferences - 1];

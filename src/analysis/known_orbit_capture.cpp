@@ -22,8 +22,8 @@ std::optional<int> captured_by(const std::vector<StroboscopicPoint>& samples, co
     for (std::size_t shift = 0; shift < k; ++shift) {
       bool follows = true;
       for (std::size_t j = 0; j < k + 2 && follows; ++j)
-        follows = scaled_distance(samples[samples.size() - 1 - j], orbit.points[(shift + k - j % k) % k], orbit.scale) <=
-                  tolerance;
+        follows = scaled_distance(samples[samples.size() - 1 - j], orbit.points[(shift + k - j % k) % k],
+                                  orbit.scale) <= tolerance;
       if (follows) return orbit.index;
     }
   }

@@ -13,8 +13,8 @@ namespace vibroimpact {
 
 /// A known periodic orbit to capture starts by.
 struct KnownOrbit {
-  int index = -1;                           // into the `known` reports it was taken from
-  std::vector<StroboscopicPoint> points;    // the k points in time order
+  int index = -1;                         // into the `known` reports it was taken from
+  std::vector<StroboscopicPoint> points;  // the k points in time order
   PointScale scale;
 };
 

@@ -21,8 +21,10 @@ PointScale scale_of(const std::vector<StroboscopicPoint>& points, double omega_r
   // the samples alone would be zero; the static-deflection-sized floor keeps it meaningful.
   double w_lo = 1e300, w_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
   for (const auto& p : points) {
-    w_lo = std::min({w_lo, p.w1, p.w2}); w_hi = std::max({w_hi, p.w1, p.w2});
-    v_lo = std::min({v_lo, p.v1, p.v2}); v_hi = std::max({v_hi, p.v1, p.v2});
+    w_lo = std::min({w_lo, p.w1, p.w2});
+    w_hi = std::max({w_hi, p.w1, p.w2});
+    v_lo = std::min({v_lo, p.v1, p.v2});
+    v_hi = std::max({v_hi, p.v1, p.v2});
   }
   PointScale s;
   const double w_span = points.empty() ? 0.0 : w_hi - w_lo;
@@ -32,8 +34,8 @@ PointScale scale_of(const std::vector<StroboscopicPoint>& points, double omega_r
   return s;
 }
 
-double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window,
-                       PeriodTest test, const PointScale& scale) {
+double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window, PeriodTest test,
+                       const PointScale& scale) {
   if (k < 1) return INFINITY;
   const std::size_t lag = static_cast<std::size_t>(k);
   if (window == 0) window = default_settle_window(k);
@@ -48,8 +50,8 @@ double period_residual(const std::vector<StroboscopicPoint>& points, int k, std:
       const auto& a = points[n];
       const auto& b = points[n - lag];
       const auto& c = points[n - 2 * lag];
-      const StroboscopicPoint second{a.w1 - 2 * b.w1 + c.w1, a.v1 - 2 * b.v1 + c.v1,
-                                     a.w2 - 2 * b.w2 + c.w2, a.v2 - 2 * b.v2 + c.v2};
+      const StroboscopicPoint second{a.w1 - 2 * b.w1 + c.w1, a.v1 - 2 * b.v1 + c.v1, a.w2 - 2 * b.w2 + c.w2,
+                                     a.v2 - 2 * b.v2 + c.v2};
       worst = std::max(worst, scaled_distance(second, StroboscopicPoint{}, scale));
     }
   }
@@ -69,9 +71,8 @@ std::vector<double> period_residuals(const std::vector<StroboscopicPoint>& point
   return r;
 }
 
-std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k,
-                                       std::size_t window, double tolerance, PeriodTest test,
-                                       const PointScale& scale) {
+std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k, std::size_t window,
+                                       double tolerance, PeriodTest test, const PointScale& scale) {
   return smallest_lag_within(period_residuals(points, max_k, window, test, scale), tolerance);
 }
 

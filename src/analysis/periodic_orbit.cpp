@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/analysis/periodic_orbit.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <Eigen/Dense>
 
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -102,13 +102,15 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
       orbit.points = std::move(points);
       break;
     }
-    if (iteration == o.max_iterations) return fail("no convergence in " + std::to_string(o.max_iterations) + " iterations");
+    if (iteration == o.max_iterations)
+      return fail("no convergence in " + std::to_string(o.max_iterations) + " iterations");
     // Forward-difference Jacobian of P^k, one k-period run per coordinate.
     for (Eigen::Index j = 0; j < n; ++j) {
       const double step = o.relative_perturbation * coordinate_scale(coords[static_cast<std::size_t>(j)], scale);
       Eigen::VectorXd xp = x0;
       xp[j] += step;
-      const std::optional<MachineState> perturbed = flow_map(c, with_coordinates(c, x, coords, xp), k, nullptr, o.solver);
+      const std::optional<MachineState> perturbed =
+          flow_map(c, with_coordinates(c, x, coords, xp), k, nullptr, o.solver);
       orbit.periods_simulated += k;
       if (!perturbed) return fail("the flow map failed on a perturbed state");
       jacobian.col(j) = (coordinates_of(*perturbed, coords) - coordinates_of(image, coords)) / step;

@@ -40,8 +40,8 @@ RegimeReport unfinished_transient(const RegimeSetup& setup, const SettledTransie
   const bool diverged = run.status == RunStatus::Diverged;
   report.regime = diverged ? RegimeClass::Diverged : RegimeClass::Failed;
   report.method = diverged ? "state bound" : "solver";
-  report.detail = setup.mass_note + (diverged ? run.status_message
-                                              : std::string(to_string(run.status)) + ": " + run.status_message);
+  report.detail = setup.mass_note +
+                  (diverged ? run.status_message : std::string(to_string(run.status)) + ": " + run.status_message);
   report.end_state = run.final_state;
   return report;
 }
@@ -76,8 +76,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   report.extrapolations = transient.extrapolations;
   report.transient_periods = static_cast<int>(transient.points.size());
   if (!ended_as_asked(transient.run.status)) return unfinished_transient(setup, transient, report);
-  if (transient.captured_by)
-    return captured_report(setup, transient, known, *transient.captured_by);
+  if (transient.captured_by) return captured_report(setup, transient, known, *transient.captured_by);
 
   // 2. Classify: periodic k, or (no repeat) quasi-periodic or chaotic.
   const RegimeClassification found = classify_regime(setup, transient);

@@ -12,8 +12,8 @@ namespace {
 /// A period found, and how firmly.
 struct PeriodFound {
   int k = 0;
-  bool settled = false;              // at the strict tolerance
-  bool loose = false;                // only at the loose tolerance (slow convergence)
+  bool settled = false;  // at the strict tolerance
+  bool loose = false;    // only at the loose tolerance (slow convergence)
 };
 
 double strict_divisor_tolerance(const RegimeOptions& o) { return std::max(10.0 * o.tolerance, o.loose_tolerance); }
@@ -52,8 +52,10 @@ RegimeClassification zero_one_classification(const RegimeSetup& setup, const std
   const RegimeOptions& o = setup.options;
   double w1_lo = 1e300, w1_hi = -1e300, w2_lo = 1e300, w2_hi = -1e300;
   for (std::size_t i = first; i < points.size(); ++i) {
-    w1_lo = std::min(w1_lo, points[i].w1); w1_hi = std::max(w1_hi, points[i].w1);
-    w2_lo = std::min(w2_lo, points[i].w2); w2_hi = std::max(w2_hi, points[i].w2);
+    w1_lo = std::min(w1_lo, points[i].w1);
+    w1_hi = std::max(w1_hi, points[i].w1);
+    w2_lo = std::min(w2_lo, points[i].w2);
+    w2_hi = std::max(w2_hi, points[i].w2);
   }
   const bool use_w2 = (w2_hi - w2_lo) > (w1_hi - w1_lo);
   std::vector<double> tail;
@@ -100,7 +102,10 @@ ExtraPeriods run_extra_periods(const RegimeSetup& setup, const MachineState& sta
   ExtraPeriods out;
   const double first_sample_s = next_stroboscopic_instant(setup.c, state.t_s, o.stroboscope_phase_rad);
   SimulateOptions more = setup.stroboscope_only(first_sample_s);
-  more.on_stroboscope = [&](const MachineState& s) { out.points.push_back(stroboscopic_point(s)); return true; };
+  more.on_stroboscope = [&](const MachineState& s) {
+    out.points.push_back(stroboscopic_point(s));
+    return true;
+  };
   out.run = simulate_from(setup.c, state, state.t_s + o.chaos_test_periods * setup.period_s, more);
   return out;
 }

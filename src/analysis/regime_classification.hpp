@@ -19,16 +19,16 @@ namespace vibroimpact {
 /// The class of the regime, as the report states it, and where its steady window starts.
 struct RegimeClassification {
   RegimeClass regime = RegimeClass::Failed;
-  int multiplicity = 0;              // k for Periodic, 0 otherwise
-  bool settled = false;              // the strict repeat test passed
+  int multiplicity = 0;  // k for Periodic, 0 otherwise
+  bool settled = false;  // the strict repeat test passed
   std::string method;
   std::string detail;
   double period_residual = 0.0;
   double zero_one_k = 0.0;
-  int late_periods = 0;              // extra periods that belong to the transient (a late repeat)
+  int late_periods = 0;  // extra periods that belong to the transient (a late repeat)
   /// Diverged during the extra periods: the analysis ends here, without a steady window.
   bool ended = false;
-  MachineState steady_start;         // where the steady window starts (when not ended)
+  MachineState steady_start;  // where the steady window starts (when not ended)
 };
 
 /// Classifies the transient that settle_transient() finished (status Finished, no capture).

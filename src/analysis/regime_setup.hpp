@@ -19,16 +19,16 @@ struct RegimeSetup {
   RegimeSetup(const Case& analysed, const MachineState& from, const RegimeOptions& o)
       : c(analysed), start(from), options(o) {}
 
-  Case c;                            // the analysed case: no output; a variable mass frozen if asked
-  MachineState start;                // the start state (its mass frozen with the case's)
-  const RegimeOptions& options;      // outlives the analysis
+  Case c;                        // the analysed case: no output; a variable mass frozen if asked
+  MachineState start;            // the start state (its mass frozen with the case's)
+  const RegimeOptions& options;  // outlives the analysis
   PeriodTest test = PeriodTest::Repeat;
-  std::string mass_note;             // how the mass was handled, prefixed to every detail
-  double period_s = 0.0;             // excitation period
-  double omega_rad_s = 0.0;          // excitation circular frequency
-  int max_k = 1;                     // largest lag tested, at least 1
-  std::size_t window = 0;            // samples that must repeat (0: two cycles of the lag tested)
-  std::size_t scale_window = 0;      // samples the scale of the period tests is taken over
+  std::string mass_note;         // how the mass was handled, prefixed to every detail
+  double period_s = 0.0;         // excitation period
+  double omega_rad_s = 0.0;      // excitation circular frequency
+  int max_k = 1;                 // largest lag tested, at least 1
+  std::size_t window = 0;        // samples that must repeat (0: two cycles of the lag tested)
+  std::size_t scale_window = 0;  // samples the scale of the period tests is taken over
 
   /// Scale of the last scale_window samples (the settled part), for the period tests.
   PointScale tail_scale(const std::vector<StroboscopicPoint>& points) const;

@@ -9,8 +9,7 @@ namespace vibroimpact {
 namespace {
 
 /// The window's run from a stroboscopic instant; it records the portrait if asked.
-SimulationResult run_window(const RegimeSetup& setup, const MachineState& state, double t_window0,
-                            int window_periods) {
+SimulationResult run_window(const RegimeSetup& setup, const MachineState& state, double t_window0, int window_periods) {
   const RegimeOptions& o = setup.options;
   SimulateOptions wo;
   wo.solver = o.solver;
@@ -43,7 +42,8 @@ void record_loads(const SimulationResult& w, int cycle, int window_periods, Regi
   for (const auto& im : w.impacts) v_sum += im.impact_velocity_mps;
   report.mean_impact_velocity_mps = w.impacts.empty() ? 0.0 : v_sum / static_cast<double>(w.impacts.size());
   report.load_amplitude_m = w.load_amplitude_m;
-  const std::size_t keep = report.regime == RegimeClass::Periodic ? static_cast<std::size_t>(cycle) : w.stroboscope.size();
+  const std::size_t keep =
+      report.regime == RegimeClass::Periodic ? static_cast<std::size_t>(cycle) : w.stroboscope.size();
   for (std::size_t i = w.stroboscope.size() >= keep ? w.stroboscope.size() - keep : 0; i < w.stroboscope.size(); ++i)
     report.stroboscope.push_back(stroboscopic_point(w.stroboscope[i]));
 }

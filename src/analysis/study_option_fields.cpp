@@ -44,22 +44,21 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
   chaos.zero_allowed = true;
   chaos.zero_means = "test the transient's second half";
   f.push_back(field("regime.chaos_test_periods", &R::chaos_test_periods, kDimensionless,
-                    "extra periods for the 0-1 test when no period is found (0: the transient's second half), 1",
-                    chaos, line<R>("chaos test periods")));
+                    "extra periods for the 0-1 test when no period is found (0: the transient's second half), 1", chaos,
+                    line<R>("chaos test periods")));
   f.push_back(field("regime.chaos_threshold", &R::chaos_threshold, kDimensionless,
                     "0-1 test statistic K above which a regime is chaotic, 1", in_range(0, 1),
                     line<R>("chaos threshold")));
   f.push_back(field("regime.capture_tolerance", &R::capture_tolerance, kDimensionless,
                     "scaled distance at which a start has reached a known attractor (0: no capture), 1", at_least(0),
                     line<R>("capture tolerance")));
-  f.push_back(field("regime.extrapolate", &R::extrapolate, kDimensionless,
-                    "jump slowly converging transients to their extrapolated limit", {},
-                    line<R>("extrapolation", [](const R& r) {
-                      return r.extrapolate ? fmt::format("trigger {} max jump {} max multiplier {}",
-                                                         r.extrapolation_trigger, r.max_extrapolation_jump,
-                                                         r.max_extrapolated_multiplier)
-                                           : std::string("off");
-                    })));
+  f.push_back(field(
+      "regime.extrapolate", &R::extrapolate, kDimensionless,
+      "jump slowly converging transients to their extrapolated limit", {}, line<R>("extrapolation", [](const R& r) {
+        return r.extrapolate ? fmt::format("trigger {} max jump {} max multiplier {}", r.extrapolation_trigger,
+                                           r.max_extrapolation_jump, r.max_extrapolated_multiplier)
+                             : std::string("off");
+      })));
   f.push_back(field("regime.extrapolation_trigger", &R::extrapolation_trigger, kDimensionless,
                     "scaled near-repeat at which extrapolation is tried, 1", positive(),
                     covered_by<R>("regime.extrapolate")));
@@ -81,9 +80,10 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
                     line<R>("frozen mass", [](const R& r) {
                       return r.frozen_mass_kg ? fmt::format("{} kg", *r.frozen_mass_kg) : std::string("initial mass");
                     })));
-  f.push_back(field("regime.portrait_samples_per_period", &R::portrait_samples_per_period, kDimensionless,
-                    "phase-portrait samples per period, 1", at_least(1),
-                    excluded<R>("studies record no phase portrait (compute_sweep_point sets record_portrait = false)")));
+  f.push_back(
+      field("regime.portrait_samples_per_period", &R::portrait_samples_per_period, kDimensionless,
+            "phase-portrait samples per period, 1", at_least(1),
+            excluded<R>("studies record no phase portrait (compute_sweep_point sets record_portrait = false)")));
   f.push_back(field("regime.record_portrait", &R::record_portrait, kDimensionless,
                     "record the phase portrait and force history of one cycle", {},
                     excluded<R>("studies record no phase portrait (compute_sweep_point sets it false)")));
@@ -115,7 +115,8 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
   append_nested(f, &A::regime, regime_option_fields());
   append_nested(f, &A::starts, initial_condition_set_fields());
   f.push_back(field("search.identity_tolerance", &A::identity_tolerance, kDimensionless,
-                    "scaled distance under which two attractors are one, 1", positive(), line<A>("identity tolerance")));
+                    "scaled distance under which two attractors are one, 1", positive(),
+                    line<A>("identity tolerance")));
   f.push_back(field("search.reference_force", &A::reference_force_n, kForce,
                     "sigma reference where no harmonic regime coexists (unset: none), N", positive(),
                     line<A>("reference force", [](const A& a) {
@@ -186,8 +187,9 @@ void RegimeOptions::validate() const {
 void InitialConditionSet::validate() const {
   validate_fields(initial_condition_set_fields(), *this);
   if (!zero && !static_equilibrium && random_starts < 1)
-    throw InvalidOption("starts.random", "the set has no start: give starts.zero, starts.static_equilibrium or "
-                                         "starts.random > 0");
+    throw InvalidOption("starts.random",
+                        "the set has no start: give starts.zero, starts.static_equilibrium or "
+                        "starts.random > 0");
 }
 
 void AttractorSearchOptions::validate() const {

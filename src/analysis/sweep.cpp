@@ -5,14 +5,16 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/errors.hpp"
 #include "vibroimpact/analysis/study_option_fields.hpp"
+#include "vibroimpact/errors.hpp"
 
 namespace vibroimpact {
 
 void SweepDefinition::validate() const {
-  if (axes.empty()) throw InvalidOption("sweep.axes", "give one or two keys to vary (e.g. support.offset=20mm:45mm:26)");
-  if (axes.size() > 2) throw InvalidOption("sweep.axes", fmt::format("at most two keys can be varied, got {}", axes.size()));
+  if (axes.empty())
+    throw InvalidOption("sweep.axes", "give one or two keys to vary (e.g. support.offset=20mm:45mm:26)");
+  if (axes.size() > 2)
+    throw InvalidOption("sweep.axes", fmt::format("at most two keys can be varied, got {}", axes.size()));
   for (const auto& a : axes)
     if (a.values.empty()) throw InputError::about_text("sweep.axes", a.spec, "no values");
   if (axes.size() == 2 && axes[0].key == axes[1].key)
@@ -39,6 +41,5 @@ std::string sweep_definition_text(const SweepDefinition& def) {
   s += identity_text(sweep_definition_fields(), def);
   return s;
 }
-
 
 }  // namespace vibroimpact

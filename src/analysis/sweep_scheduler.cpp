@@ -24,7 +24,10 @@ struct SweepTask {
 class SweepScheduler {
  public:
   SweepScheduler(const CaseFile& base, const SweepDefinition& def, SweepResults& done, const SweepRunOptions& run)
-      : base_(base), def_(def), done_(done), run_(run),
+      : base_(base),
+        def_(def),
+        done_(done),
+        run_(run),
         branch_length_(def.bifurcation.enabled ? def.axes.at(0).values.size() : 0) {}
 
   /// Cuts the results to the study's shape and lists the work: the two branches first (long
@@ -110,7 +113,7 @@ class SweepScheduler {
   const SweepRunOptions& run_;
   const std::size_t branch_length_;
   std::size_t total_units_ = 0;
-  std::mutex mutex_;                 // guards done_, units_done_ and on_progress
+  std::mutex mutex_;  // guards done_, units_done_ and on_progress
   std::size_t units_done_ = 0;
   std::atomic<bool> failed_{false};  // a unit threw (e.g. the store could not be written): stop
 };
@@ -124,7 +127,8 @@ SweepResults SweepResults::empty_for(const SweepDefinition& def) {
 }
 
 std::size_t SweepResults::points_done() const {
-  return static_cast<std::size_t>(std::count_if(points.begin(), points.end(), [](const auto& p) { return p.has_value(); }));
+  return static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), [](const auto& p) { return p.has_value(); }));
 }
 
 bool SweepResults::complete(const SweepDefinition& def) const {
@@ -134,7 +138,8 @@ bool SweepResults::complete(const SweepDefinition& def) const {
   return up.size() == n && down.size() == n;
 }
 
-SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepResults done, const SweepRunOptions& run) {
+SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepResults done,
+                       const SweepRunOptions& run) {
   def.validate();
   SweepScheduler scheduler(base, def, done, run);
   const std::vector<SweepTask> tasks = scheduler.plan();

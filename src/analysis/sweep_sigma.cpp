@@ -66,8 +66,8 @@ std::vector<std::vector<ResolvedSigma>> resolve_sigma(const SweepDefinition& def
       s.reference = ref.reference.source;
       s.reference_point = ref.point;
       const bool failed = a.regime == RegimeClass::Diverged || a.regime == RegimeClass::Failed;
-      s.sigma = failed ? std::numeric_limits<double>::quiet_NaN()
-                       : sigma_ratio(a.max_impact_force_n, ref.reference.force_n);
+      s.sigma =
+          failed ? std::numeric_limits<double>::quiet_NaN() : sigma_ratio(a.max_impact_force_n, ref.reference.force_n);
       out[p].push_back(s);
     }
   }

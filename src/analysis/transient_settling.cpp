@@ -47,8 +47,7 @@ std::optional<MachineState> extrapolation_jump(const Case& c, const MachineState
 
 }  // namespace
 
-TransientSampler::TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known)
-    : setup_(setup) {
+TransientSampler::TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known) : setup_(setup) {
   const RegimeOptions& o = setup.options;
   // Capture needs a fixed orbit to compare with: constant or frozen mass only.
   if (o.capture_tolerance > 0.0 && setup.test == PeriodTest::Repeat) orbits_ = known_orbits(known, setup.omega_rad_s);

@@ -19,9 +19,15 @@ namespace vibroimpact {
 
 /// The decisions after one stroboscopic sample.
 struct KeepSampling {};
-struct SamplesRepeat { int lag = 0; };         // the smallest lag within the tolerance
-struct CapturedByKnown { int index = 0; };     // into analyse_regime's `known`
-struct JumpToLimit { MachineState state; };    // the extrapolated limit, at the sample's instant
+struct SamplesRepeat {
+  int lag = 0;
+};  // the smallest lag within the tolerance
+struct CapturedByKnown {
+  int index = 0;
+};  // into analyse_regime's `known`
+struct JumpToLimit {
+  MachineState state;
+};  // the extrapolated limit, at the sample's instant
 using TransientDecision = std::variant<KeepSampling, SamplesRepeat, CapturedByKnown, JumpToLimit>;
 
 /// The samples of the transient and the decision each new one leads to.
@@ -37,19 +43,19 @@ class TransientSampler {
 
  private:
   const RegimeSetup& setup_;
-  std::vector<KnownOrbit> orbits_;     // empty: no capture
+  std::vector<KnownOrbit> orbits_;  // empty: no capture
   bool may_extrapolate_ = false;
   std::vector<StroboscopicPoint> points_;
-  std::size_t last_jump_ = 0;          // sample count at the last jump (later samples are post-jump)
+  std::size_t last_jump_ = 0;  // sample count at the last jump (later samples are post-jump)
 };
 
 /// What settling the transient ended with.
 struct SettledTransient {
-  SimulationResult run;                      // the last leg: status and final state
-  std::vector<StroboscopicPoint> points;     // every sample, a jump's sample replaced by its limit
-  std::optional<int> repeat_lag;             // the samples repeat at this lag (before divisor checks)
-  std::optional<int> captured_by;            // index into `known` of the capturing attractor
-  int extrapolations = 0;                    // jumps to an extrapolated limit
+  SimulationResult run;                   // the last leg: status and final state
+  std::vector<StroboscopicPoint> points;  // every sample, a jump's sample replaced by its limit
+  std::optional<int> repeat_lag;          // the samples repeat at this lag (before divisor checks)
+  std::optional<int> captured_by;         // index into `known` of the capturing attractor
+  int extrapolations = 0;                 // jumps to an extrapolated limit
 };
 
 /// Runs from setup.start until the samples repeat, a known attractor captures the run, or

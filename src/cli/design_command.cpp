@@ -13,16 +13,16 @@
 
 #include "case_input.hpp"
 #include "commands.hpp"
-#include "vibroimpact/output/design_report.hpp"
 #include "vibroimpact/design/design_spec.hpp"
 #include "vibroimpact/errors.hpp"
+#include "vibroimpact/output/design_report.hpp"
 
 namespace vibroimpact::cli {
 namespace {
 
 struct DesignCommandOptions {
   std::filesystem::path spec_file;
-  CaseInput input;                 // case_file empty: the spec's `case`
+  CaseInput input;  // case_file empty: the spec's `case`
   std::filesystem::path output_dir;
   unsigned threads = 0;
   bool no_recommend = false;

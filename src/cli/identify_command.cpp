@@ -14,11 +14,11 @@
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "vibroimpact/errors.hpp"
-#include "vibroimpact/output/identification_report.hpp"
-#include "vibroimpact/identification/identify.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
-#include "vibroimpact/identification/measurement_csv.hpp"
 #include "vibroimpact/formats/units.hpp"
+#include "vibroimpact/identification/identify.hpp"
+#include "vibroimpact/identification/measurement_csv.hpp"
+#include "vibroimpact/output/identification_report.hpp"
 
 namespace vibroimpact::cli {
 namespace {
@@ -26,16 +26,16 @@ namespace {
 struct IdentifyCommandOptions {
   CaseInput input;
   std::filesystem::path measured;
-  std::vector<std::string> fit;          // keys, each entry may hold several separated by ','
-  std::vector<std::string> starts;       // KEY=VALUE
-  std::vector<std::string> bounds;       // KEY=LOW:HIGH
-  std::vector<std::string> scales;       // KEY=VALUE
-  std::string window;                    // T0:T1
+  std::vector<std::string> fit;     // keys, each entry may hold several separated by ','
+  std::vector<std::string> starts;  // KEY=VALUE
+  std::vector<std::string> bounds;  // KEY=LOW:HIGH
+  std::vector<std::string> scales;  // KEY=VALUE
+  std::string window;               // T0:T1
   std::string time_column, time_unit;
-  std::vector<std::string> columns;      // CH=NAME
-  std::vector<std::string> units;        // CH=UNIT
-  std::vector<std::string> noise;        // CH=VALUE
-  std::vector<std::string> channels;     // subset to fit
+  std::vector<std::string> columns;   // CH=NAME
+  std::vector<std::string> units;     // CH=UNIT
+  std::vector<std::string> noise;     // CH=VALUE
+  std::vector<std::string> channels;  // subset to fit
   std::string velocities = "none";
   int sg_half_window = SavitzkyGolayOptions{}.half_window;
   int sg_order = SavitzkyGolayOptions{}.polynomial_order;
@@ -107,7 +107,8 @@ IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseF
       pos = comma + 1;
     }
   }
-  if (p.parameters.empty()) throw InputError("--fit: give at least one case key, e.g. --fit contact.alpha_10,contact.alpha_01");
+  if (p.parameters.empty())
+    throw InputError("--fit: give at least one case key, e.g. --fit contact.alpha_10,contact.alpha_01");
   for (const auto& s : o.starts) {
     const auto [key, value] = split_assignment(s, "--start");
     parameter(p.parameters, key, "--start").start = value_of(value, case_key_dimension(c, key), "--start " + key);
@@ -142,7 +143,8 @@ IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseF
   }
   if (!o.window.empty()) {
     const auto colon = o.window.find(':');
-    if (colon == std::string::npos) throw InputError(fmt::format("--window '{}': expected T0:T1, e.g. 0.5:2.5", o.window));
+    if (colon == std::string::npos)
+      throw InputError(fmt::format("--window '{}': expected T0:T1, e.g. 0.5:2.5", o.window));
     const std::string a = o.window.substr(0, colon), b = o.window.substr(colon + 1);
     if (!a.empty()) csv.t_begin_s = value_of(a, dimensions::kTime, "--window (begin)");
     if (!b.empty()) csv.t_end_s = value_of(b, dimensions::kTime, "--window (end)");
@@ -171,7 +173,8 @@ IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseF
     }
   }
   if (o.velocities == "none") io.velocity_estimate = VelocityEstimate::None;
-  else if (o.velocities == "savitzky-golay" || o.velocities == "sg") io.velocity_estimate = VelocityEstimate::SavitzkyGolay;
+  else if (o.velocities == "savitzky-golay" || o.velocities == "sg")
+    io.velocity_estimate = VelocityEstimate::SavitzkyGolay;
   else throw InputError(fmt::format("--velocities '{}': expected none or savitzky-golay", o.velocities));
   io.savitzky_golay = {o.sg_half_window, o.sg_order};
   io.starts = o.start_count;
@@ -243,22 +246,29 @@ void add_identify_command(CLI::App& app) {
   add_case_input_options(*cmd, o->input);
   cmd->add_option("--measured", o->measured, "Measured data (CSV: a time column and any of w1, w2, v1, v2, m2)")
       ->required();
-  cmd->add_option("--fit", o->fit, "Case keys to fit, comma-separated or repeated, e.g. contact.alpha_10,contact.alpha_01")
-      ->required()->type_name("KEY[,KEY...]");
-  cmd->add_option("--start", o->starts, "Start value of a key (default: the case's value), e.g. contact.alpha_10=\"15 MN/m\"")
+  cmd->add_option("--fit", o->fit,
+                  "Case keys to fit, comma-separated or repeated, e.g. contact.alpha_10,contact.alpha_01")
+      ->required()
+      ->type_name("KEY[,KEY...]");
+  cmd->add_option("--start", o->starts,
+                  "Start value of a key (default: the case's value), e.g. contact.alpha_10=\"15 MN/m\"")
       ->type_name("KEY=VALUE");
   cmd->add_option("--bounds", o->bounds, "Bounds of a key, either side may be empty, e.g. contact.alpha_10=1e6:1e9")
       ->type_name("KEY=LOW:HIGH");
   cmd->add_option("--scale", o->scales, "Typical magnitude of a key (needed when its start is 0 and it has no bounds)")
       ->type_name("KEY=VALUE");
-  cmd->add_option("--window", o->window, "Time window of the data used, e.g. 0.5:2.5 or \"500 ms:2 s\"")->type_name("T0:T1");
+  cmd->add_option("--window", o->window, "Time window of the data used, e.g. 0.5:2.5 or \"500 ms:2 s\"")
+      ->type_name("T0:T1");
   cmd->add_option("--time-column", o->time_column, "Name of the time column (default: t, time or t_s)");
   cmd->add_option("--time-unit", o->time_unit, "Unit of the time column when its header has none, e.g. ms");
   cmd->add_option("--column", o->columns, "Column name of a channel, e.g. w1=frame_disp")->type_name("CH=NAME");
-  cmd->add_option("--unit", o->units, "Unit of a channel's column when its header has none, e.g. w1=mm")->type_name("CH=UNIT");
-  cmd->add_option("--noise", o->noise, "Noise std of a channel = its residual weight, e.g. w1=\"10 um\" (default: estimated)")
+  cmd->add_option("--unit", o->units, "Unit of a channel's column when its header has none, e.g. w1=mm")
+      ->type_name("CH=UNIT");
+  cmd->add_option("--noise", o->noise,
+                  "Noise std of a channel = its residual weight, e.g. w1=\"10 um\" (default: estimated)")
       ->type_name("CH=VALUE");
-  cmd->add_option("--channels", o->channels, "Channels to fit (default: all measured), e.g. w1,w2")->type_name("CH[,CH...]");
+  cmd->add_option("--channels", o->channels, "Channels to fit (default: all measured), e.g. w1,w2")
+      ->type_name("CH[,CH...]");
   cmd->add_option("--velocities", o->velocities,
                   "Velocities not measured: none (fit what is measured) or savitzky-golay (derive them from w)")
       ->capture_default_str();
@@ -274,7 +284,8 @@ void add_identify_command(CLI::App& app) {
   cmd->add_flag("--central", o->central, "Central instead of forward differences (twice the simulations)");
   cmd->add_option("--sampling", o->sampling, "Model at the sample times: dense (one run) or restart (exact, slower)")
       ->capture_default_str();
-  cmd->add_option("--max-iterations", o->max_iterations, "Levenberg-Marquardt iterations per start")->capture_default_str();
+  cmd->add_option("--max-iterations", o->max_iterations, "Levenberg-Marquardt iterations per start")
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Simulations at once (0: all hardware threads)")->capture_default_str();
   cmd->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>/identify)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");

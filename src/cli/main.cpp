@@ -14,10 +14,11 @@
 #include "vibroimpact/version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"vibroimpact: dynamics of vibroimpact shake-out machines with variable load mass\n"
-               "and nonlinear supports. Every command reads a case file (TOML, see\n"
-               "docs/case-file-schema.md); `--set key=value` overrides any numeric key.",
-               "vibroimpact"};
+  CLI::App app{
+      "vibroimpact: dynamics of vibroimpact shake-out machines with variable load mass\n"
+      "and nonlinear supports. Every command reads a case file (TOML, see\n"
+      "docs/case-file-schema.md); `--set key=value` overrides any numeric key.",
+      "vibroimpact"};
   app.set_version_flag("--version", vibroimpact::kVersion);
   app.require_subcommand(1);
   app.footer("Run `vibroimpact COMMAND --help` for the options of a command.");

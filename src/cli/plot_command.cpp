@@ -54,8 +54,9 @@ void run_plot(const PlotCommandOptions& o) {
   }
   for (const auto& dir : o.compare)
     if (!std::filesystem::is_regular_file(dir / "timeseries.csv"))
-      throw InputError(dir.string() + ": no timeseries.csv in this folder (is it the output folder of "
-                                      "`vibroimpact simulate`, run without --no-plots or with timeseries on?)");
+      throw InputError(dir.string() +
+                       ": no timeseries.csv in this folder (is it the output folder of "
+                       "`vibroimpact simulate`, run without --no-plots or with timeseries on?)");
 
   try {
     std::filesystem::create_directories(o.output_dir);

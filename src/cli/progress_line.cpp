@@ -22,7 +22,10 @@ std::string format_duration(double s) {
 }
 
 ProgressLine::ProgressLine(std::string label, Options options)
-    : label_(std::move(label)), options_(options), terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()),
+    : label_(std::move(label)),
+      options_(options),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      start_(Clock::now()),
       last_print_(start_) {}
 
 ProgressLine::~ProgressLine() { finish(); }
@@ -37,8 +40,8 @@ void ProgressLine::update(double fraction, const std::string& detail) {
   if (printed_ && since_last < interval) return;
   fraction = std::clamp(fraction, 0.0, 1.0);
   const std::string eta = fraction > 1e-6 ? format_duration(elapsed * (1.0 - fraction) / fraction) : "?";
-  std::string text = fmt::format("{}: {:5.1f} %  elapsed {}  ETA {}", label_, 100.0 * fraction,
-                                 format_duration(elapsed), eta);
+  std::string text =
+      fmt::format("{}: {:5.1f} %  elapsed {}  ETA {}", label_, 100.0 * fraction, format_duration(elapsed), eta);
   if (!detail.empty()) text += "  " + detail;
   if (terminal_) {
     const std::size_t width = text.size();

@@ -12,10 +12,10 @@ namespace vibroimpact::cli {
 class ProgressLine {
  public:
   struct Options {
-    bool enabled = true;            // false: never print (--quiet)
-    double delay_s = 1.0;           // print nothing before this much wall time has passed
-    double max_updates_per_s = 4.0; // terminal refresh rate
-    double log_interval_s = 5.0;    // interval between lines when stderr is not a terminal
+    bool enabled = true;             // false: never print (--quiet)
+    double delay_s = 1.0;            // print nothing before this much wall time has passed
+    double max_updates_per_s = 4.0;  // terminal refresh rate
+    double log_interval_s = 5.0;     // interval between lines when stderr is not a terminal
   };
 
   ProgressLine(std::string label, Options options);

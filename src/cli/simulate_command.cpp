@@ -11,9 +11,9 @@
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "progress_line.hpp"
-#include "vibroimpact/output/result_writers.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "vibroimpact/output/result_writers.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -130,7 +130,8 @@ void run_simulate(const SimulateCommandOptions& o) {
   }
 
   print_summary(c, result, dir);
-  if (g_interrupted.load()) std::fprintf(stderr, "vibroimpact: interrupted; partial results written to %s\n", dir.string().c_str());
+  if (g_interrupted.load())
+    std::fprintf(stderr, "vibroimpact: interrupted; partial results written to %s\n", dir.string().c_str());
   if (result.status != RunStatus::Finished) throw CLI::RuntimeError(1);
 }
 

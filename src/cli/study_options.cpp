@@ -29,9 +29,10 @@ std::string help_of(const OptionField<AttractorSearchOptions>& f, const Attracto
 }  // namespace
 
 void add_study_options(CLI::App& command, StudyCommandOptions& o) {
-  command.add_option("--starts", o.starts,
-                     "Initial conditions per point: zero, static equilibrium, and N - 2 random ones from a box "
-                     "around the equilibrium (1: static equilibrium only)")
+  command
+      .add_option("--starts", o.starts,
+                  "Initial conditions per point: zero, static equilibrium, and N - 2 random ones from a box "
+                  "around the equilibrium (1: static equilibrium only)")
       ->capture_default_str();
   command.add_option("--threads", o.threads, "Worker threads (0: all cores)")->capture_default_str();
   const AttractorSearchOptions defaults;

@@ -18,8 +18,8 @@ class App;
 namespace vibroimpact::cli {
 
 struct StudyCommandOptions {
-  int starts = 4;                   // zero, static equilibrium, starts - 2 random
-  unsigned threads = 0;             // 0: all cores
+  int starts = 4;                                  // zero, static equilibrium, starts - 2 random
+  unsigned threads = 0;                            // 0: all cores
   std::map<std::string, std::string> field_texts;  // field name -> the text given for its flag
   bool quiet = false;
   bool no_plots = false;

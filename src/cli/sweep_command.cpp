@@ -66,8 +66,8 @@ class InterruptScope {
 std::string bar(std::size_t done, std::size_t total) {
   constexpr int width = 24;
   const int filled = total ? static_cast<int>(width * done / total) : width;
-  return "[" + std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(width - filled), '.') +
-         "]";
+  return "[" + std::string(static_cast<std::size_t>(filled), '#') +
+         std::string(static_cast<std::size_t>(width - filled), '.') + "]";
 }
 
 void print_summary(const SweepDefinition& def, const SweepResults& results, const std::filesystem::path& dir,
@@ -118,12 +118,14 @@ void run_sweep_command(const SweepCommandOptions& o) {
         store_file.string()));
   if (o.resume && !can_resume && !o.study.quiet)
     std::fprintf(stderr, "vibroimpact: no store in %s to resume; starting the study\n", dir.string().c_str());
-  SweepStore store = can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);
+  SweepStore store =
+      can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);
   const SweepStoreReadReport& rr = store.read_report();
   if (can_resume && !o.study.quiet) {
-    std::fprintf(stderr, "vibroimpact: resuming: %zu of %zu points and %zu + %zu bifurcation steps in the store", store.loaded().points_done(),
-                 def.point_count(), store.loaded().up.size(), store.loaded().down.size());
-    if (rr.torn_tail || rr.invalid_lines) std::fprintf(stderr, "; %zu torn or invalid line(s) ignored", rr.invalid_lines + (rr.torn_tail ? 1 : 0));
+    std::fprintf(stderr, "vibroimpact: resuming: %zu of %zu points and %zu + %zu bifurcation steps in the store",
+                 store.loaded().points_done(), def.point_count(), store.loaded().up.size(), store.loaded().down.size());
+    if (rr.torn_tail || rr.invalid_lines)
+      std::fprintf(stderr, "; %zu torn or invalid line(s) ignored", rr.invalid_lines + (rr.torn_tail ? 1 : 0));
     std::fprintf(stderr, "\n");
   }
 
@@ -186,12 +188,12 @@ void add_sweep_command(CLI::App& app) {
       ->take_all()
       ->allow_extra_args(false);
   command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_sweep)");
-  command->add_flag("--resume", options->resume, "Continue the study in the output folder (computes only missing points)");
+  command->add_flag("--resume", options->resume,
+                    "Continue the study in the output folder (computes only missing points)");
   command->add_flag("--overwrite", options->overwrite, "Discard a study already in the output folder and start again");
   command->add_flag("--bifurcation", options->bifurcation,
                     "1-D: also run a bifurcation diagram by continuation, up and down the range");
-  command->add_option("--bifurcation-periods", options->bifurcation_periods,
-                      "Periods sampled per continuation step")
+  command->add_option("--bifurcation-periods", options->bifurcation_periods, "Periods sampled per continuation step")
       ->capture_default_str();
   add_study_options(*command, options->study);
   command->callback([options] { run_sweep_command(*options); });

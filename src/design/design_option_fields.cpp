@@ -15,8 +15,8 @@ OptionFieldList<OperatingEnvelope> build_envelope() {
                     "lightest load (unset: the mass law's final mass), kg", positive()));
   f.push_back(field("envelope.max_mass", &E::max_mass_kg, dimensions::kMass,
                     "heaviest load (unset: the mass law's initial mass), kg", positive()));
-  f.push_back(field("envelope.mass_points", &E::mass_points, kDimensionless, "masses sampled, evenly spaced, 1",
-                    at_least(1)));
+  f.push_back(
+      field("envelope.mass_points", &E::mass_points, kDimensionless, "masses sampled, evenly spaced, 1", at_least(1)));
   f.push_back(field("envelope.frequency_tolerance", &E::frequency_tolerance_hz, kFrequency,
                     "band: nominal excitation.frequency +- this, Hz", at_least(0)));
   f.push_back(field("envelope.frequency_points", &E::frequency_points, kDimensionless,
@@ -43,8 +43,8 @@ OptionFieldList<DesignLimits> build_limits() {
                     "Fmax of any reachable regime (unset: no limit), N", positive()));
   f.push_back(field("limits.max_support_force", &L::max_support_force_n, kForce,
                     "support force of any reachable regime (unset: no limit), N", positive()));
-  f.push_back(field("limits.max_sigma", &L::max_sigma, kDimensionless,
-                    "sigma = Fmax(k) / Fmax(1) (unset: no limit), 1", positive()));
+  f.push_back(field("limits.max_sigma", &L::max_sigma, kDimensionless, "sigma = Fmax(k) / Fmax(1) (unset: no limit), 1",
+                    positive()));
   f.push_back(field("limits.max_frame_amplitude", &L::max_frame_amplitude_m, kLength,
                     "half peak-to-peak of w1 (unset: no limit), m", positive()));
   f.push_back(field("limits.max_startup_support_force", &L::max_startup_support_force_n, kForce,
@@ -64,8 +64,8 @@ OptionFieldList<StartupOptions> build_startup() {
   f.push_back(field("startup.settle", &S::settle_s, kTime,
                     "time at the working frequency after the run-up / before the run-down, s", at_least(0)));
   f.push_back(field("startup.run_down", &S::run_down, kDimensionless, "also simulate the run-down"));
-  f.push_back(field("startup.run_down_end", &S::run_down_end_hz, kFrequency, "run-down target frequency, Hz",
-                    positive()));
+  f.push_back(
+      field("startup.run_down_end", &S::run_down_end_hz, kFrequency, "run-down target frequency, Hz", positive()));
   f.push_back(field("startup.force_scales_with_frequency", &S::force_scales_with_frequency, kDimensionless,
                     "a force amplitude scales as (f / nu)^2 during the ramps (an unbalance)"));
   f.push_back(field("startup.run_up_mass", &S::run_up_mass_kg, dimensions::kMass,
@@ -86,8 +86,8 @@ OptionFieldList<ShakeOutLoadOptions> build_loads() {
                     "length of one shake-out cycle (unset: the mass law's duration, else the case's), s", positive()));
   f.push_back(field("loads.samples_per_period", &O::samples_per_period, kDimensionless,
                     "force samples per excitation period for the counting, 1", positive()));
-  f.push_back(field("loads.histogram_bins", &O::histogram_bins, kDimensionless, "bins of the load histograms, 1",
-                    at_least(1)));
+  f.push_back(
+      field("loads.histogram_bins", &O::histogram_bins, kDimensionless, "bins of the load histograms, 1", at_least(1)));
   f.push_back(field("loads.hysteresis", &O::hysteresis_fraction, kDimensionless,
                     "rainflow gate: reversals below this x the largest range are ignored, 1", at_least(0)));
   return f;
@@ -97,9 +97,10 @@ OptionFieldList<DesignCheckOptions> build_design_check() {
   using D = DesignCheckOptions;
   OptionFieldList<D> f;
   append_nested(f, &D::envelope, operating_envelope_fields());
-  append_nested(f, [](auto& o) -> auto& { return o.envelope_check.search.starts; }, initial_condition_set_fields(),
-                "envelope.");
-  append_nested(f, [](auto& o) -> auto& { return o.envelope_check.search.regime; }, regime_option_fields());
+  append_nested(
+      f, [](auto& o) -> auto& { return o.envelope_check.search.starts; }, initial_condition_set_fields(), "envelope.");
+  append_nested(
+      f, [](auto& o) -> auto& { return o.envelope_check.search.regime; }, regime_option_fields());
   OptionFieldList<EnvelopeCheckOptions> sigma;
   sigma.push_back(field("regime.single_spring_sigma_reference", &EnvelopeCheckOptions::single_spring_sigma_reference,
                         kDimensionless, "sigma's reference regime is that of the single-spring machine"));

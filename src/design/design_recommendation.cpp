@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -97,7 +97,8 @@ DesignRecommendation recommend_design(const Case& current, const DesignSearchOpt
   const std::vector<double> u_current = normalised(vars, rec.current_values);
 
   // The grid of designs (first variable fastest); designs that are not valid cases fail.
-  const std::size_t n = std::accumulate(rec.grid_shape.begin(), rec.grid_shape.end(), std::size_t{1}, std::multiplies<>());
+  const std::size_t n =
+      std::accumulate(rec.grid_shape.begin(), rec.grid_shape.end(), std::size_t{1}, std::multiplies<>());
   std::vector<Case> designs;
   std::vector<std::size_t> design_of(n, n);  // candidate -> index into designs
   rec.candidates.resize(n);
@@ -193,7 +194,8 @@ DesignRecommendation recommend_design(const Case& current, const DesignSearchOpt
   if (order.empty()) {
     rec.message = fmt::format("no design of the {} in the grid passes the check", n);
   }
-  for (std::size_t tried = 0; tried < order.size() && tried < static_cast<std::size_t>(search.max_verifications); ++tried) {
+  for (std::size_t tried = 0; tried < order.size() && tried < static_cast<std::size_t>(search.max_verifications);
+       ++tried) {
     const std::size_t i = order[tried];
     const Case d = apply_design(current, vars, rec.candidates[i].values);
     DesignCheck full = check_design(d, check);
@@ -206,7 +208,8 @@ DesignRecommendation recommend_design(const Case& current, const DesignSearchOpt
       break;
     }
     rec.rejected_by_verification.push_back(
-        {i, full.verdict.summary + (full.verdict.findings.empty() ? std::string() : "; " + first_failure(full.verdict.findings))});
+        {i, full.verdict.summary +
+                (full.verdict.findings.empty() ? std::string() : "; " + first_failure(full.verdict.findings))});
     if (tried + 1 == order.size() || tried + 1 == static_cast<std::size_t>(search.max_verifications)) {
       rec.verification = std::move(full);
       rec.message = fmt::format("{} passing design(s) of the search failed the full check; none recommended",

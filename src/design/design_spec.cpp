@@ -24,8 +24,8 @@ using namespace dimensions;
 
 long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
 
-constexpr Dimension kStress{1, -1, -2};          // Pa
-constexpr Dimension kStressPerForce{0, -2, 0};   // Pa/N
+constexpr Dimension kStress{1, -1, -2};         // Pa
+constexpr Dimension kStressPerForce{0, -2, 0};  // Pa/N
 
 /// A number that is a force (N) or a stress (Pa), or a bare number (either, in SI).
 struct ForceOrStress {
@@ -59,7 +59,8 @@ class SpecParser {
       }
     }
     if (const auto v = n.value<double>()) return *v;
-    fail(line_of(n), key, fmt::format("expected a number or a quantity string in {}", si_unit(dim).empty() ? "1" : si_unit(dim)));
+    fail(line_of(n), key,
+         fmt::format("expected a number or a quantity string in {}", si_unit(dim).empty() ? "1" : si_unit(dim)));
   }
   int integer(const toml::node& n, const std::string& key) const {
     if (const auto* i = n.as_integer()) return static_cast<int>(i->get());
@@ -87,8 +88,9 @@ class SpecParser {
       if (q.dimension.same_as(kForce)) r.is_stress = false;
       else if (q.dimension.same_as(kStress)) r.is_stress = true;
       else if (!q.dimension.same_as(kDimensionless))
-        fail(r.line, key, fmt::format("\"{}\" has dimension {}, expected a force (N) or a stress (Pa)", s->get(),
-                                      dimension_name(q.dimension)));
+        fail(r.line, key,
+             fmt::format("\"{}\" has dimension {}, expected a force (N) or a stress (Pa)", s->get(),
+                         dimension_name(q.dimension)));
       r.value = q.value;
       return r;
     }
@@ -152,7 +154,8 @@ std::map<std::string, Setter> spec_fields() {
     else if (c == "nearest_to_current") s.search->choice = RecommendationChoice::NearestToCurrent;
     else p.fail(line_of(n), k, fmt::format("unknown choice '{}' (known: largest_margin, nearest_to_current)", c));
   });
-  add("design.max_verifications", [](DesignSpec& s, N& n, P& p, K& k) { s.search->max_verifications = p.integer(n, k); });
+  add("design.max_verifications",
+      [](DesignSpec& s, N& n, P& p, K& k) { s.search->max_verifications = p.integer(n, k); });
   add("design.check_startup", [](DesignSpec& s, N& n, P& p, K& k) { s.search->check_startup = p.boolean(n, k); });
   add("design.random_starts", [](DesignSpec& s, N& n, P& p, K& k) {
     InitialConditionSet set = s.search->starts.value_or(s.check.envelope_check.search.starts);
@@ -208,12 +211,14 @@ void parse_fatigue(FatigueEntry& entry, const std::string& component, const std:
 
 BasquinCurve finish_fatigue(FatigueEntry& entry, const std::string& component, const SpecParser& p) {
   const std::string base = "fatigue." + component;
-  if (!entry.ranges.count("reference_range")) p.fail(entry.line, base + ".reference_range", "is required for an S-N curve");
+  if (!entry.ranges.count("reference_range"))
+    p.fail(entry.line, base + ".reference_range", "is required for an S-N curve");
   for (const auto& [field, r] : entry.ranges) {
     if (r.is_stress && *r.is_stress != entry.stress_per_load_given)
       p.fail(r.line, base + "." + field,
-             entry.stress_per_load_given ? "is a force, but stress_per_load is given: give a stress (Pa)"
-                                         : "is a stress: give stress_per_load (Pa/N) to convert the force to stress, or give a force (N)");
+             entry.stress_per_load_given
+                 ? "is a force, but stress_per_load is given: give a stress (Pa)"
+                 : "is a stress: give stress_per_load (Pa/N) to convert the force to stress, or give a force (N)");
     if (field == "reference_range") entry.curve.reference_range = r.value;
     else if (field == "endurance_range") entry.curve.endurance_range = r.value;
     else entry.curve.ultimate_mean = r.value;
@@ -229,15 +234,19 @@ BasquinCurve finish_fatigue(FatigueEntry& entry, const std::string& component, c
 DesignVariable parse_variable(const toml::table& t, const SpecParser& p, long line) {
   DesignVariable v;
   const toml::node* key = t.get("key");
-  if (!key) p.fail(line, "design.variable.key", "every [[design.variable]] needs a key (a numeric case key, e.g. \"support.offset\")");
+  if (!key)
+    p.fail(line, "design.variable.key",
+           "every [[design.variable]] needs a key (a numeric case key, e.g. \"support.offset\")");
   v.key = p.text(*key, "design.variable.key");
   const KeyInfo* info = find_case_key(v.key);
   if (!info) {
     std::vector<std::string> names;
     for (const auto& k : numeric_case_keys()) names.push_back(k.key);
-    p.fail(line_of(*key), "design.variable.key", fmt::format("unknown case key '{}'{}", v.key, did_you_mean(v.key, names)));
+    p.fail(line_of(*key), "design.variable.key",
+           fmt::format("unknown case key '{}'{}", v.key, did_you_mean(v.key, names)));
   }
-  const Dimension dim = case_key_applies(p.design_case(), v.key) ? case_key_dimension(p.design_case(), v.key) : info->dimension;
+  const Dimension dim =
+      case_key_applies(p.design_case(), v.key) ? case_key_dimension(p.design_case(), v.key) : info->dimension;
   const std::string prefix = "design.variable." + v.key;
   for (const auto& [k, node] : t) {
     const std::string field(k.str());
@@ -280,7 +289,8 @@ std::optional<std::filesystem::path> case_entry(const toml::table& doc, const st
   const toml::node* n = doc.get("case");
   if (!n) return std::nullopt;
   const auto* s = n->as_string();
-  if (!s) throw CaseFileError(source_name, line_of(*n), "case", "expected a string (the case file, relative to this file)");
+  if (!s)
+    throw CaseFileError(source_name, line_of(*n), "case", "expected a string (the case file, relative to this file)");
   std::filesystem::path p(s->get());
   if (p.is_relative()) p = std::filesystem::path(source_name).parent_path() / p;
   return p;
@@ -292,7 +302,10 @@ std::optional<std::filesystem::path> case_entry(const toml::table& doc, const st
   long line = 1;
   // "envelope.mass_points" etc. map directly; "startup.rate" too; fall back to the table.
   for (std::string k = key; !k.empty();) {
-    if (const auto it = lines.find(k); it != lines.end()) { line = it->second; break; }
+    if (const auto it = lines.find(k); it != lines.end()) {
+      line = it->second;
+      break;
+    }
     const auto dot = k.rfind('.');
     if (dot == std::string::npos) break;
     k = k.substr(0, dot);

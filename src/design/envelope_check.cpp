@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/util/parallel_for.hpp"
 #include "vibroimpact/analysis/sigma_reference.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -17,7 +17,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string regime_name(const RegimeReport& r) {
-  if (r.regime == RegimeClass::Periodic) return r.multiplicity == 1 ? "harmonic (k = 1)" : fmt::format("k = {}", r.multiplicity);
+  if (r.regime == RegimeClass::Periodic)
+    return r.multiplicity == 1 ? "harmonic (k = 1)" : fmt::format("k = {}", r.multiplicity);
   return to_string(r.regime);
 }
 
@@ -100,10 +101,16 @@ double multiplicity_code(const EnvelopePointCheck& p) {
       case RegimeClass::Diverged:
       case RegimeClass::Failed: failed = true; break;
       case RegimeClass::QuasiPeriodic:
-      case RegimeClass::Chaotic: irregular = true; any_impacts = true; break;
+      case RegimeClass::Chaotic:
+        irregular = true;
+        any_impacts = true;
+        break;
       case RegimeClass::NoImpacts: break;
       case RegimeClass::Periodic:
-        if (a.report.impacts_in_window > 0) { any_impacts = true; k = std::max(k, a.report.multiplicity); }
+        if (a.report.impacts_in_window > 0) {
+          any_impacts = true;
+          k = std::max(k, a.report.multiplicity);
+        }
         break;
     }
   }
@@ -134,7 +141,8 @@ std::vector<Finding> envelope_point_findings(const EnvelopePoint& p, const Attra
     const RegimeReport& r = a.report;
     const std::string basin = fmt::format("{} of {} starts", a.starts_reached, search.starts);
     if (r.regime == RegimeClass::Diverged || r.regime == RegimeClass::Failed) {
-      failed_runs += fmt::format("{}{} from {} ({})", failed_runs.empty() ? "" : "; ", to_string(r.regime), basin, r.detail);
+      failed_runs +=
+          fmt::format("{}{} from {} ({})", failed_runs.empty() ? "" : "; ", to_string(r.regime), basin, r.detail);
     } else if (r.regime == RegimeClass::NoImpacts) {
       no_impacts += fmt::format("{}{} ({})", no_impacts.empty() ? "" : "; ", r.detail, basin);
     } else if (!is_harmonic_impacting(r)) {
@@ -189,7 +197,9 @@ std::vector<EnvelopeCheck> check_envelopes(std::span<const Case> designs, const 
                                            const DesignLimits& limits, const EnvelopeCheckOptions& options) {
   limits.validate();
   std::vector<EnvelopeCheck> checks(designs.size());
-  struct Item { std::size_t design, point; };
+  struct Item {
+    std::size_t design, point;
+  };
   std::vector<Item> items;
   for (std::size_t d = 0; d < designs.size(); ++d) {
     checks[d].grid = envelope_grid(designs[d], envelope);

@@ -9,9 +9,7 @@
 namespace vibroimpact {
 
 void BasquinCurve::validate() const {
-  auto fail = [&](const char* field, const char* why) {
-    throw InvalidCase("fatigue." + component + "." + field, why);
-  };
+  auto fail = [&](const char* field, const char* why) { throw InvalidCase("fatigue." + component + "." + field, why); };
   if (!(stress_per_load > 0.0) || !std::isfinite(stress_per_load)) fail("stress_per_load", "must be positive");
   if (!(reference_range > 0.0) || !std::isfinite(reference_range)) fail("reference_range", "must be positive");
   if (!(reference_cycles > 0.0) || !std::isfinite(reference_cycles)) fail("reference_cycles", "must be positive");

@@ -22,7 +22,8 @@ LoadHistogram make_histogram(std::span<const double> values, std::span<const dou
   }
   LoadHistogram h;
   h.edges.resize(bins + 1);
-  for (std::size_t i = 0; i <= bins; ++i) h.edges[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(bins);
+  for (std::size_t i = 0; i <= bins; ++i)
+    h.edges[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(bins);
   h.edges.back() = hi;
   h.counts.assign(bins, 0.0);
   for (std::size_t i = 0; i < values.size(); ++i) {

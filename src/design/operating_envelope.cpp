@@ -12,7 +12,9 @@ namespace vibroimpact {
 namespace {
 
 double lower_mass(const Case& c, const OperatingEnvelope& e) { return e.min_mass_kg.value_or(final_mass(c.load_mass)); }
-double upper_mass(const Case& c, const OperatingEnvelope& e) { return e.max_mass_kg.value_or(initial_mass(c.load_mass)); }
+double upper_mass(const Case& c, const OperatingEnvelope& e) {
+  return e.max_mass_kg.value_or(initial_mass(c.load_mass));
+}
 
 /// n evenly spaced values over [lo, hi]; one value (the middle) when n == 1 or lo == hi.
 std::vector<double> spaced(double lo, double hi, int n) {
@@ -31,8 +33,7 @@ void check_spread(const Case& c, const char* field, double spread, const char* k
   if (!(spread >= 0.0 && spread < 1.0))
     throw InvalidCase(std::string("envelope.") + field, fmt::format("must be in [0, 1), got {}", spread));
   if (spread > 0.0 && !case_key_applies(c, key))
-    throw InvalidCase(std::string("envelope.") + field,
-                      fmt::format("the case's contact law has no {} to spread", key));
+    throw InvalidCase(std::string("envelope.") + field, fmt::format("the case's contact law has no {} to spread", key));
 }
 
 }  // namespace
@@ -42,7 +43,8 @@ void OperatingEnvelope::validate(const Case& c) const {
   if (!(lo > 0.0) || !std::isfinite(lo))
     throw InvalidCase("envelope.min_mass", fmt::format("must be a positive mass, got {} kg", lo));
   if (!(hi >= lo) || !std::isfinite(hi))
-    throw InvalidCase("envelope.max_mass", fmt::format("must be at least envelope.min_mass ({} kg), got {} kg", lo, hi));
+    throw InvalidCase("envelope.max_mass",
+                      fmt::format("must be at least envelope.min_mass ({} kg), got {} kg", lo, hi));
   check_points("mass_points", mass_points);
   check_points("frequency_points", frequency_points);
   check_points("contact_stiffness_points", contact_stiffness_points);
@@ -60,14 +62,16 @@ EnvelopeGrid envelope_grid(const Case& design, const OperatingEnvelope& e) {
   EnvelopeGrid g;
   g.masses_kg = spaced(lower_mass(design, e), upper_mass(design, e), e.mass_points);
   const double f = design.excitation.frequency_hz;
-  g.frequencies_hz = e.frequency_tolerance_hz > 0.0 ? spaced(f - e.frequency_tolerance_hz, f + e.frequency_tolerance_hz, e.frequency_points)
-                                                    : std::vector<double>{f};
-  g.stiffness_factors = e.contact_stiffness_spread > 0.0
-                            ? spaced(1.0 - e.contact_stiffness_spread, 1.0 + e.contact_stiffness_spread, e.contact_stiffness_points)
-                            : std::vector<double>{1.0};
-  g.damping_factors = e.contact_damping_spread > 0.0
-                          ? spaced(1.0 - e.contact_damping_spread, 1.0 + e.contact_damping_spread, e.contact_damping_points)
-                          : std::vector<double>{1.0};
+  g.frequencies_hz = e.frequency_tolerance_hz > 0.0
+                         ? spaced(f - e.frequency_tolerance_hz, f + e.frequency_tolerance_hz, e.frequency_points)
+                         : std::vector<double>{f};
+  g.stiffness_factors =
+      e.contact_stiffness_spread > 0.0
+          ? spaced(1.0 - e.contact_stiffness_spread, 1.0 + e.contact_stiffness_spread, e.contact_stiffness_points)
+          : std::vector<double>{1.0};
+  g.damping_factors = e.contact_damping_spread > 0.0 ? spaced(1.0 - e.contact_damping_spread,
+                                                              1.0 + e.contact_damping_spread, e.contact_damping_points)
+                                                     : std::vector<double>{1.0};
   for (std::size_t d = 0; d < g.damping_factors.size(); ++d)
     for (std::size_t s = 0; s < g.stiffness_factors.size(); ++s)
       for (std::size_t fi = 0; fi < g.frequencies_hz.size(); ++fi)

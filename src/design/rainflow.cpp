@@ -85,8 +85,7 @@ std::vector<RangeCount> count_by_range(std::span<const RainflowCycle> cycles, do
   for (const auto& rc : out) {
     if (!merged.empty() && std::abs(rc.range - merged.back().range) <= tolerance * std::max(1.0, std::abs(rc.range)))
       merged.back().count += rc.count;
-    else
-      merged.push_back(rc);
+    else merged.push_back(rc);
   }
   return merged;
 }

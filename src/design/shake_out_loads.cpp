@@ -25,8 +25,7 @@ struct MassLawDuration {
 };
 
 ComponentLoads count_component(std::string name, const std::vector<double>& force,
-                               const std::optional<BasquinCurve>& curve, double cycle_s,
-                               const ShakeOutLoadOptions& o) {
+                               const std::optional<BasquinCurve>& curve, double cycle_s, const ShakeOutLoadOptions& o) {
   ComponentLoads c;
   c.component = std::move(name);
   if (!force.empty()) {

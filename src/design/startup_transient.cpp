@@ -88,7 +88,10 @@ void find_peaks(TransientPassage& p, double t0, double t1, double f_window) {
 double working_amplitude(const TransientPassage& p, double t0, double t1) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = 0; i < p.t_s.size(); ++i)
-    if (p.t_s[i] >= t0 && p.t_s[i] <= t1) { lo = std::min(lo, p.w1_m[i]); hi = std::max(hi, p.w1_m[i]); }
+    if (p.t_s[i] >= t0 && p.t_s[i] <= t1) {
+      lo = std::min(lo, p.w1_m[i]);
+      hi = std::max(hi, p.w1_m[i]);
+    }
   return hi >= lo ? 0.5 * (hi - lo) : 0.0;
 }
 
@@ -159,13 +162,16 @@ TransientPassage run_down(const Case& design, const StartupOptions& o, double f_
 }  // namespace
 
 void StartupOptions::validate(const Case& c) const {
-  auto fail = [](const char* field, const std::string& why) { throw InvalidCase(std::string("startup.") + field, why); };
+  auto fail = [](const char* field, const std::string& why) {
+    throw InvalidCase(std::string("startup.") + field, why);
+  };
   const double f = c.excitation.frequency_hz;
   if (c.excitation.kind == ExcitationKind::PrescribedMotion)
     fail("enabled", "a start-up transient needs a force or unbalance excitation, not excitation.kind = motion");
   if (!(start_hz >= 0.0 && start_hz < f))
     fail("start", fmt::format("must be in [0, excitation.frequency = {} Hz), got {} Hz", f, start_hz));
-  if (!(rate_hz_per_s > 0.0 && std::isfinite(rate_hz_per_s))) fail("rate", fmt::format("must be positive, got {} Hz/s", rate_hz_per_s));
+  if (!(rate_hz_per_s > 0.0 && std::isfinite(rate_hz_per_s)))
+    fail("rate", fmt::format("must be positive, got {} Hz/s", rate_hz_per_s));
   if (!(settle_s >= 0.0 && std::isfinite(settle_s))) fail("settle", fmt::format("must be >= 0, got {} s", settle_s));
   if (run_down && !(run_down_end_hz > 0.0 && run_down_end_hz < f))
     fail("run_down_end", fmt::format("must be in (0, excitation.frequency = {} Hz), got {} Hz", f, run_down_end_hz));

@@ -22,22 +22,23 @@ Finding finding(FindingKind kind, std::string where, std::string what, double va
 
 void passage_findings(const TransientPassage& p, const DesignLimits& limits, std::vector<Finding>& out) {
   if (p.status != RunStatus::Finished) {
-    out.push_back(finding(FindingKind::SolverFailure, p.name, fmt::format("{}: {}", to_string(p.status), p.status_message),
+    out.push_back(finding(FindingKind::SolverFailure, p.name,
+                          fmt::format("{}: {}", to_string(p.status), p.status_message),
                           std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()));
     return;
   }
   if (limits.max_startup_support_force_n && p.peak_support_force.value > *limits.max_startup_support_force_n)
-    out.push_back(finding(FindingKind::StartupSupportForce, p.name,
-                          fmt::format("peak support force {:.1f} kN at {:.2f} Hz exceeds {:.1f} kN",
-                                      p.peak_support_force.value / 1e3, p.peak_support_force.frequency_hz,
-                                      *limits.max_startup_support_force_n / 1e3),
-                          p.peak_support_force.value, *limits.max_startup_support_force_n));
+    out.push_back(finding(
+        FindingKind::StartupSupportForce, p.name,
+        fmt::format("peak support force {:.1f} kN at {:.2f} Hz exceeds {:.1f} kN", p.peak_support_force.value / 1e3,
+                    p.peak_support_force.frequency_hz, *limits.max_startup_support_force_n / 1e3),
+        p.peak_support_force.value, *limits.max_startup_support_force_n));
   if (limits.max_startup_displacement_m && p.peak_displacement.value > *limits.max_startup_displacement_m)
-    out.push_back(finding(FindingKind::StartupDisplacement, p.name,
-                          fmt::format("peak frame displacement {:.2f} mm at {:.2f} Hz exceeds {:.2f} mm",
-                                      p.peak_displacement.value * 1e3, p.peak_displacement.frequency_hz,
-                                      *limits.max_startup_displacement_m * 1e3),
-                          p.peak_displacement.value, *limits.max_startup_displacement_m));
+    out.push_back(finding(
+        FindingKind::StartupDisplacement, p.name,
+        fmt::format("peak frame displacement {:.2f} mm at {:.2f} Hz exceeds {:.2f} mm", p.peak_displacement.value * 1e3,
+                    p.peak_displacement.frequency_hz, *limits.max_startup_displacement_m * 1e3),
+        p.peak_displacement.value, *limits.max_startup_displacement_m));
 }
 
 }  // namespace

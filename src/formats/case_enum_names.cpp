@@ -9,10 +9,9 @@ namespace vibroimpact {
 namespace {
 
 // Index i of each table is the variant index / enumerator order of the model type.
-constexpr std::array<std::string_view, 5> kMassLawNames = {"constant", "linear", "piecewise_linear",
-                                                           "energy", "table"};
-constexpr std::array<std::string_view, 5> kContactLawNames = {"taylor", "kelvin_voigt", "hunt_crossley",
-                                                              "hertz", "restitution"};
+constexpr std::array<std::string_view, 5> kMassLawNames = {"constant", "linear", "piecewise_linear", "energy", "table"};
+constexpr std::array<std::string_view, 5> kContactLawNames = {"taylor", "kelvin_voigt", "hunt_crossley", "hertz",
+                                                              "restitution"};
 constexpr std::array<std::string_view, 3> kExcitationKindNames = {"force", "unbalance", "motion"};
 constexpr std::array<std::string_view, 3> kInitialKindNames = {"zero", "static", "given"};
 constexpr std::array<std::string_view, 2> kMethodNames = {"dopri5", "rk4"};
@@ -65,9 +64,7 @@ std::string_view initial_condition_kind_name(InitialConditionKind kind) {
 std::string_view integration_method_name(IntegrationMethod method) {
   return kMethodNames[static_cast<std::size_t>(method)];
 }
-std::string_view reactive_term_name(ReactiveTerm term) {
-  return kReactiveTermNames[static_cast<std::size_t>(term)];
-}
+std::string_view reactive_term_name(ReactiveTerm term) { return kReactiveTermNames[static_cast<std::size_t>(term)]; }
 
 std::optional<MassLaw> mass_law_from_name(std::string_view name) {
   const auto i = index_of(kMassLawNames, name);

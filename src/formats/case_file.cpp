@@ -24,9 +24,9 @@ namespace {
 
 // The non-numeric keys of the schema (numeric keys come from the registry).
 const std::vector<std::string>& choice_keys() {
-  static const std::vector<std::string> keys = {
-      "name",           "load.law",     "load.reactive_term", "load.table",    "contact.law",
-      "excitation.kind", "initial.kind", "solver.method",      "output.timeseries"};
+  static const std::vector<std::string> keys = {"name",         "load.law",      "load.reactive_term",
+                                                "load.table",   "contact.law",   "excitation.kind",
+                                                "initial.kind", "solver.method", "output.timeseries"};
   return keys;
 }
 
@@ -35,8 +35,8 @@ const std::vector<std::string>& all_known_keys() {
     std::vector<std::string> k = choice_keys();
     for (const auto& info : numeric_case_keys()) k.push_back(info.key);
     // Tables (an empty one is a leaf) and the arrays of an inline mass table.
-    for (const char* t : {"frame", "load", "support", "support.stage", "contact", "excitation",
-                          "excitation.ramp", "initial", "solver", "output", "load.table.t", "load.table.m2"})
+    for (const char* t : {"frame", "load", "support", "support.stage", "contact", "excitation", "excitation.ramp",
+                          "initial", "solver", "output", "load.table.t", "load.table.m2"})
       k.push_back(t);
     return k;
   }();
@@ -114,7 +114,8 @@ class CaseReader {
     std::size_t start = 0;
     for (;;) {
       const std::size_t dot = key.find('.', start);
-      const std::string_view part = key.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start);
+      const std::string_view part =
+          key.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start);
       const toml::table* t = n->as_table();
       if (!t) return nullptr;
       n = t->get(part);
@@ -160,19 +161,19 @@ class CaseReader {
       item.erase(item.find_last_not_of(' ') + 1);
       options.push_back(item);
     }
-    fail_at(*find(key), key, fmt::format("unknown value \"{}\"{}; expected one of: {}", *name,
-                                         did_you_mean(*name, options), names));
+    fail_at(*find(key), key,
+            fmt::format("unknown value \"{}\"{}; expected one of: {}", *name, did_you_mean(*name, options), names));
   }
 
   void read_choices(CaseFile& f) {
     Case& c = f.machine;
     if (const auto name = choice("name")) c.name = *name;
     c.load_mass = choose<MassLaw>("load.law", &mass_law_from_name, mass_law_names(), c.load_mass);
-    c.reactive_term = choose<ReactiveTerm>("load.reactive_term", &reactive_term_from_name, reactive_term_names(),
-                                           c.reactive_term);
+    c.reactive_term =
+        choose<ReactiveTerm>("load.reactive_term", &reactive_term_from_name, reactive_term_names(), c.reactive_term);
     c.contact = choose<ContactLaw>("contact.law", &contact_law_from_name, contact_law_names(), c.contact);
-    c.excitation.kind = choose<ExcitationKind>("excitation.kind", &excitation_kind_from_name,
-                                               excitation_kind_names(), c.excitation.kind);
+    c.excitation.kind = choose<ExcitationKind>("excitation.kind", &excitation_kind_from_name, excitation_kind_names(),
+                                               c.excitation.kind);
     c.initial.kind = choose<InitialConditionKind>("initial.kind", &initial_condition_kind_from_name,
                                                   initial_condition_kind_names(), c.initial.kind);
     f.solver.method = choose<IntegrationMethod>("solver.method", &integration_method_from_name,
@@ -184,7 +185,8 @@ class CaseReader {
     }
     if (const toml::node* ramp = find("excitation.ramp")) {
       if (!ramp->is_table())
-        fail_at(*ramp, "excitation.ramp", fmt::format("expected a table [excitation.ramp], got {}", node_type_name(*ramp)));
+        fail_at(*ramp, "excitation.ramp",
+                fmt::format("expected a table [excitation.ramp], got {}", node_type_name(*ramp)));
       c.excitation.ramp.enabled = true;
     }
   }
@@ -200,7 +202,8 @@ class CaseReader {
       if (!arr || !arr->is_array_of_tables())
         fail_at(*stages, "support.stage", "expected [[support.stage]] tables with stiffness and offset");
       if (shorthand_)
-        fail_at(shorthand_c2 ? *shorthand_c2 : *shorthand_offset, shorthand_c2 ? "support.extra_stiffness" : "support.offset",
+        fail_at(shorthand_c2 ? *shorthand_c2 : *shorthand_offset,
+                shorthand_c2 ? "support.extra_stiffness" : "support.offset",
                 "give either the dual-spring shorthand (support.extra_stiffness, support.offset) or "
                 "[[support.stage]] tables, not both");
       if (arr->size() > MultiStageSpring::kMaxStages)
@@ -222,8 +225,9 @@ class CaseReader {
         fail_at(n, key, e.what());
       }
     }
-    fail_at(n, key, fmt::format("expected a number (SI, {}) or a quantity string such as \"{}\", got {}",
-                                si_unit(dimension), example_quantity(dimension), node_type_name(n)));
+    fail_at(n, key,
+            fmt::format("expected a number (SI, {}) or a quantity string such as \"{}\", got {}", si_unit(dimension),
+                        example_quantity(dimension), node_type_name(n)));
   }
 
   static std::string example_quantity(const Dimension& d) {
@@ -261,8 +265,10 @@ class CaseReader {
     auto* table = std::get_if<TabulatedMass>(&c.load_mass);
     if (!table) {
       if (n)
-        fail_at(*n, "load.table", fmt::format("does not apply to this case: it needs load.law = table, the case has "
-                                              "load.law = {}", mass_law_name(c.load_mass)));
+        fail_at(*n, "load.table",
+                fmt::format("does not apply to this case: it needs load.law = table, the case has "
+                            "load.law = {}",
+                            mass_law_name(c.load_mass)));
       return;
     }
     if (!n) fail(line_for_missing("load.table"), "load.table", "missing required value (needed with load.law = table)");
@@ -278,12 +284,13 @@ class CaseReader {
     }
     const toml::table* inline_table = n->as_table();
     if (!inline_table)
-      fail_at(*n, "load.table", fmt::format("expected a CSV file name or a table with arrays t and m2, got {}",
-                                            node_type_name(*n)));
+      fail_at(*n, "load.table",
+              fmt::format("expected a CSV file name or a table with arrays t and m2, got {}", node_type_name(*n)));
     table->time_s = number_array(*inline_table, "t", "load.table.t", dimensions::kTime, *n);
     table->mass_kg = number_array(*inline_table, "m2", "load.table.m2", dimensions::kMass, *n);
     if (table->time_s.size() != table->mass_kg.size())
-      fail_at(*n, "load.table", fmt::format("t has {} values but m2 has {}", table->time_s.size(), table->mass_kg.size()));
+      fail_at(*n, "load.table",
+              fmt::format("t has {} values but m2 has {}", table->time_s.size(), table->mass_kg.size()));
   }
 
   std::vector<double> number_array(const toml::table& t, std::string_view name, const std::string& key,
@@ -423,7 +430,6 @@ std::string trim(std::string_view s) {
 
 }  // namespace
 
-
 CaseFile parse_case_toml(std::string_view text, std::string source_name) {
   toml::table doc;
   try {
@@ -481,7 +487,8 @@ void apply_overrides(CaseFile& c, std::span<const std::string> assignments) {
       if (trim(std::string_view(a).substr(0, eq)) == e.key())
         throw InputError::about_text("case.overrides", a, fmt::format("key '{}': {}", e.key(), e.why()));
     }
-    throw InputError("case.overrides", fmt::format("the case after the overrides is not valid: key '{}': {}", e.key(), e.why()));
+    throw InputError("case.overrides",
+                     fmt::format("the case after the overrides is not valid: key '{}': {}", e.key(), e.why()));
   }
 }
 

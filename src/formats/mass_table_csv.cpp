@@ -60,7 +60,8 @@ TabulatedMass parse_mass_table_csv(std::string_view text, const std::string& sou
     if (!header_seen) {
       const bool ok = fields.size() == 2 && (fields[0].text == "t" || fields[0].text == "t_s") &&
                       (fields[1].text == "m2" || fields[1].text == "m2_kg");
-      if (!ok) fail(line_number, first + 1, fmt::format("expected the header 't,m2' (time s, mass kg), got '{}'", line));
+      if (!ok)
+        fail(line_number, first + 1, fmt::format("expected the header 't,m2' (time s, mass kg), got '{}'", line));
       header_seen = true;
       continue;
     }

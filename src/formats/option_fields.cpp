@@ -55,8 +55,7 @@ std::string field_bounds_violation(const FieldBounds& b, FieldKind kind, const F
     FieldBounds range = b;
     range.zero_allowed = false;
     rule = "must be in " + field_bounds_text(range);
-  }
-  else if (b.min && b.exclusive_min && *b.min == 0.0) rule = "must be positive";
+  } else if (b.min && b.exclusive_min && *b.min == 0.0) rule = "must be positive";
   else if (b.min && b.exclusive_min) rule = fmt::format("must be more than {}", number_text(*b.min));
   else if (b.min && *b.min == 0.0) rule = "must not be negative";
   else if (b.min) rule = fmt::format("must be at least {}", number_text(*b.min));
@@ -94,9 +93,7 @@ FieldValue parse_field_text(const std::string& name, FieldKind kind, const Dimen
     case FieldKind::OptionalReal:
       if (text.empty() || text == "unset") return std::monostate{};
       [[fallthrough]];
-    case FieldKind::Real:
-      try {
-        return parse_value_as(text, dimension);
+    case FieldKind::Real: try { return parse_value_as(text, dimension);
       } catch (const InputError& e) {
         throw InvalidOption(name, e.why());
       }

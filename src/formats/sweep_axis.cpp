@@ -82,18 +82,16 @@ SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c) {
     if (count == 1 && from != to) throw fail("COUNT = 1 needs FROM = TO (use a list for one value)");
     if (count > 1 && from == to) throw fail("FROM and TO are equal: the range has one distinct value");
     for (long i = 0; i < count; ++i) {
-      const double v = count == 1 ? from
-                       : i == count - 1
-                           ? to
-                           : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+      const double v = count == 1       ? from
+                       : i == count - 1 ? to
+                                        : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
       axis.values.push_back(v);
     }
   } else {
     for (const auto part : split(rhs, ',')) axis.values.push_back(value(part, "value"));
     std::vector<double> sorted = axis.values;
     std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      throw fail("the list repeats a value");
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw fail("the list repeats a value");
   }
   for (double v : axis.values) {
     if (!std::isfinite(v)) throw fail("values must be finite");

@@ -50,9 +50,16 @@ struct Prefix {
   double factor;
 };
 constexpr Prefix kPrefixes[] = {
-    {"p", 1e-12}, {"n", 1e-9}, {"u", 1e-6}, {"\xC2\xB5", 1e-6} /* µ micro sign */,
-    {"\xCE\xBC", 1e-6} /* μ greek mu */, {"m", 1e-3}, {"c", 1e-2}, {"k", 1e3},
-    {"M", 1e6}, {"G", 1e9},
+    {"p", 1e-12},
+    {"n", 1e-9},
+    {"u", 1e-6},
+    {"\xC2\xB5", 1e-6} /* µ micro sign */,
+    {"\xCE\xBC", 1e-6} /* μ greek mu */,
+    {"m", 1e-3},
+    {"c", 1e-2},
+    {"k", 1e3},
+    {"M", 1e6},
+    {"G", 1e9},
 };
 
 std::string known_units_list() {
@@ -156,8 +163,7 @@ class UnitParser {
       const std::string_view symbol = text_.substr(start, pos_ - start);
       const auto found = lookup_symbol(symbol);
       if (!found)
-        throw InputError(fmt::format("unknown unit '{}' in \"{}\" (known: {})", symbol, whole_,
-                                     known_units_list()));
+        throw InputError(fmt::format("unknown unit '{}' in \"{}\" (known: {})", symbol, whole_, known_units_list()));
       base = *found;
     } else {
       fail(fmt::format("expected a unit symbol, found '{}'", rest_char()));
@@ -271,8 +277,7 @@ Quantity parse_quantity(std::string_view text) {
   if (*first == '+') ++first;
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (ec == std::errc::result_out_of_range)
-    throw InputError(fmt::format("number out of range in \"{}\"", text));
+  if (ec == std::errc::result_out_of_range) throw InputError(fmt::format("number out of range in \"{}\"", text));
   if (ec != std::errc())
     throw InputError(fmt::format("\"{}\" does not start with a number (expected e.g. \"16 Hz\")", text));
   const std::string_view unit = trim(t.substr(static_cast<std::size_t>(ptr - t.data())));
@@ -286,11 +291,10 @@ double parse_quantity_as(std::string_view text, const Dimension& expected) {
   if (!q.dimension.same_as(expected)) {
     const std::string_view t = trim(text);
     if (q.dimension.same_as(kDimensionless))
-      throw InputError(fmt::format("\"{}\" has no unit, expected {} ({})", t,
-                                   dimension_name(expected), si_unit(expected)));
-    throw InputError(fmt::format("\"{}\" has dimension {}, expected {} ({})", t,
-                                 dimension_name(q.dimension), dimension_name(expected),
-                                 si_unit(expected)));
+      throw InputError(
+          fmt::format("\"{}\" has no unit, expected {} ({})", t, dimension_name(expected), si_unit(expected)));
+    throw InputError(fmt::format("\"{}\" has dimension {}, expected {} ({})", t, dimension_name(q.dimension),
+                                 dimension_name(expected), si_unit(expected)));
   }
   return q.value;
 }

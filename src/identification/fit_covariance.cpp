@@ -36,9 +36,10 @@ IdentificationWarning flat_direction_warning(const Eigen::MatrixXd& V, Eigen::In
     w.keys.push_back(p.keys[j]);
     combo += fmt::format("{}{:+.3f} {}", combo.empty() ? "" : " ", comp, p.keys[j]);
   }
-  w.message = fmt::format("the data do not determine {}: the mismatch is flat along ({}) in scaled "
-                          "parameters (relative singular value {:.2g} < {:.2g}); its standard error is unbounded",
-                          fmt::join(w.keys, ", "), combo, rel, o.flat_direction_tolerance);
+  w.message = fmt::format(
+      "the data do not determine {}: the mismatch is flat along ({}) in scaled "
+      "parameters (relative singular value {:.2g} < {:.2g}); its standard error is unbounded",
+      fmt::join(w.keys, ", "), combo, rel, o.flat_direction_tolerance);
   return w;
 }
 
@@ -97,10 +98,12 @@ void add_standard_error_warnings(const std::vector<bool>& undetermined, const Id
     const double reference = std::max(std::abs(e.value), e.scale);
     if (e.standard_error > o.max_relative_standard_error * reference) {
       result.warnings.push_back(
-          {IdentifiabilityIssue::LargeStandardError, {e.key},
+          {IdentifiabilityIssue::LargeStandardError,
+           {e.key},
            fmt::format("{} = {:.6g} +- {:.3g} {}: the standard error is {:.3g} times max(|value|, scale) = {:.3g} "
-                       "(limit {:.3g}): the data hardly determine it", e.key, e.value, e.standard_error, e.unit,
-                       e.standard_error / reference, reference, o.max_relative_standard_error)});
+                       "(limit {:.3g}): the data hardly determine it",
+                       e.key, e.value, e.standard_error, e.unit, e.standard_error / reference, reference,
+                       o.max_relative_standard_error)});
     }
   }
 }
@@ -113,7 +116,8 @@ void add_correlation_warnings(const ScaledParameters& p, const IdentificationOpt
       const double rho = result.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
       if (std::isfinite(rho) && std::abs(rho) > o.max_correlation)
         result.warnings.push_back(
-            {IdentifiabilityIssue::StrongCorrelation, {p.keys[a], p.keys[b]},
+            {IdentifiabilityIssue::StrongCorrelation,
+             {p.keys[a], p.keys[b]},
              fmt::format("{} and {} are correlated (rho = {:.4f}): the data determine mainly a combination of them",
                          p.keys[a], p.keys[b], rho)});
     }
@@ -138,9 +142,11 @@ void add_bound_warnings(IdentificationResult& result) {
     if (!e.at_bound) continue;
     const bool low = std::abs(e.value - e.lower) <= std::abs(e.value - e.upper);
     result.warnings.push_back(
-        {IdentifiabilityIssue::AtBound, {e.key},
+        {IdentifiabilityIssue::AtBound,
+         {e.key},
          fmt::format("{} = {:.6g} {} is at its {} bound: the optimum may lie beyond it, and its standard error "
-                     "treats it as free", e.key, e.value, e.unit, low ? "lower" : "upper")});
+                     "treats it as free",
+                     e.key, e.value, e.unit, low ? "lower" : "upper")});
   }
 }
 

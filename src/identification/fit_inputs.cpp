@@ -25,8 +25,7 @@ std::vector<PreparedParameter> prepare_parameters(const IdentificationProblem& p
     q.upper = fp.upper;
     if (std::isnan(q.lower) || std::isnan(q.upper) || !(q.lower < q.upper))
       throw InputError(fmt::format("{}: lower bound {} must be below upper bound {}", fp.key, q.lower, q.upper));
-    if (!std::isfinite(q.start))
-      throw InputError(fmt::format("{}: start value {} is not finite", fp.key, q.start));
+    if (!std::isfinite(q.start)) throw InputError(fmt::format("{}: start value {} is not finite", fp.key, q.start));
     if (q.start < q.lower || q.start > q.upper)
       throw InputError(fmt::format("{}: start value {} {} is outside the bounds [{}, {}]", fp.key, q.start, q.unit,
                                    q.lower, q.upper));
@@ -39,8 +38,10 @@ std::vector<PreparedParameter> prepare_parameters(const IdentificationProblem& p
         if (std::isfinite(b)) q.scale = std::max(q.scale, std::abs(b));
     }
     if (q.scale == 0.0)
-      throw InputError(fmt::format("{}: the start value is 0 and there are no bounds: give a scale (its typical "
-                                   "magnitude, {}) or a non-zero start", fp.key, q.unit));
+      throw InputError(
+          fmt::format("{}: the start value is 0 and there are no bounds: give a scale (its typical "
+                      "magnitude, {}) or a non-zero start",
+                      fp.key, q.unit));
     out.push_back(std::move(q));
   }
   return out;
@@ -57,9 +58,8 @@ std::vector<UsedChannel> prepare_channels(const IdentificationProblem& p) {
     double derived_sigma_gain = 0.0;
     if (data.has(ch)) {
       u.measured = data[ch];
-    } else if (const auto w = displacement_of(ch);
-               w && o.velocity_estimate == VelocityEstimate::SavitzkyGolay && data.has(*w) &&
-               o.use_channel[channel_index(*w)]) {
+    } else if (const auto w = displacement_of(ch); w && o.velocity_estimate == VelocityEstimate::SavitzkyGolay &&
+                                                   data.has(*w) && o.use_channel[channel_index(*w)]) {
       const SmoothedDerivative d = savitzky_golay_derivative(data.t_s, data[*w], o.savitzky_golay);
       u.measured = d.derivative;
       u.estimated = true;
@@ -71,15 +71,16 @@ std::vector<UsedChannel> prepare_channels(const IdentificationProblem& p) {
     }
     const double given = p.noise_std[k];
     if (!(given >= 0.0) || !std::isfinite(given))
-      throw InputError(fmt::format("identify: noise std of {} must be finite and >= 0, got {}", channel_name(ch), given));
+      throw InputError(
+          fmt::format("identify: noise std of {} must be finite and >= 0, got {}", channel_name(ch), given));
     if (given > 0.0) {
       u.sigma = given;
     } else {
       u.noise_estimated = true;
       if (u.estimated) {
         const auto w = *displacement_of(ch);
-        const double sw = p.noise_std[channel_index(w)] > 0.0 ? p.noise_std[channel_index(w)]
-                                                               : estimate_noise_std(data.t_s, data[w]);
+        const double sw =
+            p.noise_std[channel_index(w)] > 0.0 ? p.noise_std[channel_index(w)] : estimate_noise_std(data.t_s, data[w]);
         u.sigma = sw * derived_sigma_gain;
       } else {
         u.sigma = estimate_noise_std(data.t_s, u.measured);
@@ -94,7 +95,8 @@ std::vector<UsedChannel> prepare_channels(const IdentificationProblem& p) {
   }
   if (out.empty()) {
     std::string have;
-    for (MeasuredChannel ch : data.channels()) have += std::string(have.empty() ? "" : ", ") + std::string(channel_name(ch));
+    for (MeasuredChannel ch : data.channels())
+      have += std::string(have.empty() ? "" : ", ") + std::string(channel_name(ch));
     throw InputError(fmt::format("identify: no channel to fit (measured: {}; check the channels selected)",
                                  have.empty() ? "none" : have));
   }

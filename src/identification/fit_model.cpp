@@ -7,13 +7,13 @@
 
 namespace vibroimpact {
 
-bool finite_difference_jacobian(const ResidualModel& model, const DifferenceScheme& scheme,
-                                const double* x, const double* r0, double* jacobian) {
+bool finite_difference_jacobian(const ResidualModel& model, const DifferenceScheme& scheme, const double* x,
+                                const double* r0, double* jacobian) {
   const std::size_t n = model.parameter_count(), m = model.residual_count();
   struct Perturbation {
-    std::size_t j;        // parameter perturbed
-    double step;          // scaled step, signed
-    bool central;         // one of a +h / -h pair
+    std::size_t j;  // parameter perturbed
+    double step;    // scaled step, signed
+    bool central;   // one of a +h / -h pair
     std::vector<double> r{};
     bool ok = false;
   };

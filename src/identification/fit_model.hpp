@@ -27,10 +27,14 @@ struct UsedChannel {
 /// Thread-safe: evaluate() only reads shared state (and counts in atomics).
 class ResidualModel {
  public:
-  ResidualModel(Case fit_case, std::vector<std::string> keys, std::vector<double> scales,
-                std::vector<double> times, std::vector<UsedChannel> channels, SamplingOptions sampling)
-      : case_(std::move(fit_case)), keys_(std::move(keys)), scales_(std::move(scales)),
-        times_(std::move(times)), channels_(std::move(channels)), sampling_(sampling) {}
+  ResidualModel(Case fit_case, std::vector<std::string> keys, std::vector<double> scales, std::vector<double> times,
+                std::vector<UsedChannel> channels, SamplingOptions sampling)
+      : case_(std::move(fit_case)),
+        keys_(std::move(keys)),
+        scales_(std::move(scales)),
+        times_(std::move(times)),
+        channels_(std::move(channels)),
+        sampling_(sampling) {}
 
   std::size_t parameter_count() const { return keys_.size(); }
   std::size_t residual_count() const { return times_.size() * channels_.size(); }
@@ -75,7 +79,10 @@ class ResidualModel {
       const auto& sim = s.motion[ch.channel];
       for (std::size_t i = 0; i < n; ++i) {
         const double v = (sim[i] - ch.measured[i]) / ch.sigma;
-        if (!std::isfinite(v)) { ++failures; return false; }
+        if (!std::isfinite(v)) {
+          ++failures;
+          return false;
+        }
         r[k * n + i] = v;
       }
     }
@@ -105,7 +112,7 @@ struct DifferenceScheme {
 /// Jacobian J (row-major m x n) of the residuals at x, whose residuals r0 are known.
 /// Steps are one-sided inwards at a bound; a failed perturbed simulation is retried on the
 /// other side. False when a column cannot be formed.
-bool finite_difference_jacobian(const ResidualModel& model, const DifferenceScheme& scheme,
-                                const double* x, const double* r0, double* jacobian);
+bool finite_difference_jacobian(const ResidualModel& model, const DifferenceScheme& scheme, const double* x,
+                                const double* r0, double* jacobian);
 
 }  // namespace vibroimpact

@@ -10,10 +10,10 @@ namespace vibroimpact {
 
 /// The model evaluated at the best scaled parameters.
 struct FitOptimum {
-  bool have_point = false;           // the simulation at the optimum ran
-  SampledSimulation fitted;          // its motion at the measured times
-  std::vector<double> residuals;     // m weighted residuals (when have_point)
-  std::vector<double> jacobian;      // row-major m x n; empty when it could not be formed
+  bool have_point = false;        // the simulation at the optimum ran
+  SampledSimulation fitted;       // its motion at the measured times
+  std::vector<double> residuals;  // m weighted residuals (when have_point)
+  std::vector<double> jacobian;   // row-major m x n; empty when it could not be formed
 };
 
 /// Simulates at `best` (when `usable`: some start gave a usable fit) and forms the Jacobian

@@ -3,8 +3,8 @@
 // Private to identification/: one Levenberg-Marquardt solve (Ceres) per start.
 #include <vector>
 
-#include "fit_model.hpp"
 #include "fit_inputs.hpp"
+#include "fit_model.hpp"
 
 namespace vibroimpact {
 

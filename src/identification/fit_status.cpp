@@ -10,8 +10,8 @@ FitStatus fit_status(const IdentificationResult& result, bool have_point, bool h
   if (result.best_start < 0 || !have_point) {
     out.status = IdentificationStatus::Failed;
     out.message = result.best_start < 0
-        ? fmt::format("no start produced a usable fit (first start: {})", result.starts.front().message)
-        : "the simulation at the best parameters failed";
+                      ? fmt::format("no start produced a usable fit (first start: {})", result.starts.front().message)
+                      : "the simulation at the best parameters failed";
     return out;
   }
   const StartOutcome& best = result.starts[static_cast<std::size_t>(result.best_start)];

@@ -26,8 +26,8 @@ OptionFieldList<IdentificationOptions> build() {
                     "further starts: the first times exp(u), |u| <= ln(1 + spread), 1", at_least(0)));
   f.push_back(field("identification.starts_within_bounds", &O::starts_within_bounds, kDimensionless,
                     "further starts drawn between finite bounds instead"));
-  f.push_back(field("identification.simulation_relative_tolerance", &O::simulation_relative_tolerance,
-                    kDimensionless, "solver rtol of the simulations inside the fit, 1", in_open_range(0, 1)));
+  f.push_back(field("identification.simulation_relative_tolerance", &O::simulation_relative_tolerance, kDimensionless,
+                    "solver rtol of the simulations inside the fit, 1", in_open_range(0, 1)));
   f.push_back(field("identification.simulation_absolute_tolerance", &O::simulation_absolute_tolerance_m, kLength,
                     "solver atol of the simulations inside the fit, m", positive()));
   append_nested(f, &O::sampling, build_sampling(), "identification.");

@@ -90,8 +90,7 @@ void check_data_size(const IdentificationProblem& problem, std::size_t channels,
     throw InputError(fmt::format("{}: measured times start at {} s; the simulation starts at t = 0",
                                  problem.measured.source, times.front()));
   const std::size_t m = times.size() * channels;
-  if (m <= n)
-    throw InputError(fmt::format("identify: {} residual(s) for {} parameter(s): need more data", m, n));
+  if (m <= n) throw InputError(fmt::format("identify: {} residual(s) for {} parameter(s): need more data", m, n));
 }
 
 /// The scaled parameters of the best start, or the given start when every start failed.

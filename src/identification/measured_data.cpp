@@ -63,14 +63,12 @@ std::vector<MeasuredChannel> MeasuredData::channels() const {
 
 void validate(const MeasuredData& data) {
   const std::string& src = data.source.empty() ? std::string("measured data") : data.source;
-  if (data.t_s.size() < 2)
-    throw InputError(fmt::format("{}: needs at least 2 samples, has {}", src, data.t_s.size()));
+  if (data.t_s.size() < 2) throw InputError(fmt::format("{}: needs at least 2 samples, has {}", src, data.t_s.size()));
   for (std::size_t i = 0; i < data.t_s.size(); ++i) {
-    if (!std::isfinite(data.t_s[i]))
-      throw InputError(fmt::format("{}: sample {}: time is not finite", src, i + 1));
+    if (!std::isfinite(data.t_s[i])) throw InputError(fmt::format("{}: sample {}: time is not finite", src, i + 1));
     if (i > 0 && !(data.t_s[i] > data.t_s[i - 1]))
-      throw InputError(fmt::format("{}: sample {}: time {} s is not after the previous sample's {} s",
-                                   src, i + 1, data.t_s[i], data.t_s[i - 1]));
+      throw InputError(fmt::format("{}: sample {}: time {} s is not after the previous sample's {} s", src, i + 1,
+                                   data.t_s[i], data.t_s[i - 1]));
   }
   bool any = false;
   for (MeasuredChannel ch : kMeasuredChannels) {
@@ -78,8 +76,8 @@ void validate(const MeasuredData& data) {
     if (v.empty()) continue;
     any = true;
     if (v.size() != data.t_s.size())
-      throw InputError(fmt::format("{}: channel {} has {} values for {} sample times", src,
-                                   channel_name(ch), v.size(), data.t_s.size()));
+      throw InputError(fmt::format("{}: channel {} has {} values for {} sample times", src, channel_name(ch), v.size(),
+                                   data.t_s.size()));
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!std::isfinite(v[i]))
         throw InputError(fmt::format("{}: sample {}: {} is not finite", src, i + 1, channel_name(ch)));
@@ -99,8 +97,8 @@ MeasuredData restrict_to_window(const MeasuredData& data, double t_begin_s, doub
   }
   if (out.t_s.size() < 2)
     throw InputError(fmt::format("{}: {} sample(s) in the time window [{}, {}] s, need at least 2",
-                                 data.source.empty() ? "measured data" : data.source, out.t_s.size(),
-                                 t_begin_s, t_end_s));
+                                 data.source.empty() ? "measured data" : data.source, out.t_s.size(), t_begin_s,
+                                 t_end_s));
   return out;
 }
 

@@ -55,8 +55,10 @@ std::vector<std::string> split_fields(std::string_view line, char delimiter) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { field += '"'; ++i; }
-      else if (c == '"') quoted = false;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') quoted = false;
       else field += c;
     } else if (c == '"') {
       quoted = true;
@@ -154,13 +156,14 @@ class CsvReader {
     while (next_content_line()) {
       const auto fields = split_fields(line_, delimiter_);
       if (fields.size() != header_.size())
-        throw InputError(where(fmt::format("the row has {} field(s), the header has {} ({})",
-                                           fields.size(), header_.size(), list_columns(header_))));
+        throw InputError(where(fmt::format("the row has {} field(s), the header has {} ({})", fields.size(),
+                                           header_.size(), list_columns(header_))));
       const double t = number(fields, time_);
       if (!t_all.empty() && !(t > previous_t))
-        throw InputError(where(fmt::format("{}: time {} s is not after the previous row's time {} s "
-                                           "(line {}): times must strictly increase",
-                                           time_.label, t, previous_t, previous_line)));
+        throw InputError(
+            where(fmt::format("{}: time {} s is not after the previous row's time {} s "
+                              "(line {}): times must strictly increase",
+                              time_.label, t, previous_t, previous_line)));
       previous_t = t;
       previous_line = line_number_;
       t_all.push_back(t);
@@ -177,9 +180,10 @@ class CsvReader {
         if (channels_[channel_index(ch)]) data[ch].push_back(all[channel_index(ch)][i]);
     }
     if (data.t_s.size() < 2)
-      throw InputError(fmt::format("{}: {} row(s) in the time window [{}, {}] s (the file covers [{}, {}] s), "
-                                   "need at least 2", source_, data.t_s.size(), options_.t_begin_s,
-                                   options_.t_end_s, t_all.front(), t_all.back()));
+      throw InputError(
+          fmt::format("{}: {} row(s) in the time window [{}, {}] s (the file covers [{}, {}] s), "
+                      "need at least 2",
+                      source_, data.t_s.size(), options_.t_begin_s, options_.t_end_s, t_all.front(), t_all.back()));
     return data;
   }
 
@@ -187,7 +191,10 @@ class CsvReader {
   /// Advances to the next line that is neither blank nor a comment. False at the end.
   bool next_content_line() {
     while (pos_ <= text_.size()) {
-      if (pos_ == text_.size()) { pos_ = text_.size() + 1; return false; }
+      if (pos_ == text_.size()) {
+        pos_ = text_.size() + 1;
+        return false;
+      }
       const auto end = text_.find('\n', pos_);
       std::string_view raw = text_.substr(pos_, end == std::string_view::npos ? std::string_view::npos : end - pos_);
       pos_ = end == std::string_view::npos ? text_.size() + 1 : end + 1;
@@ -224,10 +231,10 @@ class CsvReader {
       r.factor = unit_factor(unit, dimension);
     } catch (const InputError& e) {
       if (from_header)
-        throw InputError(fmt::format("{}:{}: {}: unit '{}' does not fit: {}", source_, header_line_number_,
-                                     r.label, unit, e.what()));
-      throw InputError(fmt::format("{}: {}: unit '{}' given by {} does not fit: {}", source_, r.label, unit,
-                                   option_name, e.what()));
+        throw InputError(fmt::format("{}:{}: {}: unit '{}' does not fit: {}", source_, header_line_number_, r.label,
+                                     unit, e.what()));
+      throw InputError(
+          fmt::format("{}: {}: unit '{}' given by {} does not fit: {}", source_, r.label, unit, option_name, e.what()));
     }
     return r;
   }
@@ -250,8 +257,8 @@ class CsvReader {
       const bool named = !options_.channel_columns[k].empty();
       const auto names = named ? std::vector<std::string>{options_.channel_columns[k]} : default_channel_names(ch);
       const auto col = find_column(names);
-      const bool required = named || std::find(options_.required.begin(), options_.required.end(), ch) !=
-                                         options_.required.end();
+      const bool required =
+          named || std::find(options_.required.begin(), options_.required.end(), ch) != options_.required.end();
       if (!col) {
         if (required)
           throw InputError(fmt::format("{}:{}: missing column '{}' for channel {} (columns: {})", source_,
@@ -266,8 +273,10 @@ class CsvReader {
       any = true;
     }
     if (!any)
-      throw InputError(fmt::format("{}:{}: no measured channel: expected a column w1, w2, v1, v2 or m2 "
-                                   "(columns: {})", source_, header_line_number_, list_columns(header_)));
+      throw InputError(
+          fmt::format("{}:{}: no measured channel: expected a column w1, w2, v1, v2 or m2 "
+                      "(columns: {})",
+                      source_, header_line_number_, list_columns(header_)));
   }
 
   double number(const std::vector<std::string>& fields, const ColumnRole& role) const {
@@ -282,8 +291,10 @@ class CsvReader {
     if (ec != std::errc() || end != digits.data() + digits.size())
       throw InputError(where(fmt::format("{}: \"{}\" is not a number", role.label, text)));
     if (!std::isfinite(value))
-      throw InputError(where(fmt::format("{}: \"{}\" is not a finite number (NaN and infinity are not "
-                                         "allowed: remove the row, or choose a time window without it)", role.label, text)));
+      throw InputError(
+          where(fmt::format("{}: \"{}\" is not a finite number (NaN and infinity are not "
+                            "allowed: remove the row, or choose a time window without it)",
+                            role.label, text)));
     return value * role.factor;
   }
 

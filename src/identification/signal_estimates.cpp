@@ -30,8 +30,7 @@ double estimate_noise_std(std::span<const double> t, std::span<const double> y) 
 }
 
 void SavitzkyGolayOptions::validate() const {
-  if (half_window < 1)
-    throw InputError(fmt::format("savitzky_golay.half_window: must be >= 1, got {}", half_window));
+  if (half_window < 1) throw InputError(fmt::format("savitzky_golay.half_window: must be >= 1, got {}", half_window));
   if (polynomial_order < 1 || polynomial_order > 2 * half_window)
     throw InputError(fmt::format("savitzky_golay.polynomial_order: must be in [1, {}] (2 * half_window), got {}",
                                  2 * half_window, polynomial_order));
@@ -43,8 +42,7 @@ SmoothedDerivative savitzky_golay_derivative(std::span<const double> t, std::spa
   const std::size_t n = t.size();
   const std::size_t window = 2 * static_cast<std::size_t>(options.half_window) + 1;
   if (y.size() != n) throw InputError(fmt::format("savitzky_golay: {} times but {} values", n, y.size()));
-  if (n < window)
-    throw InputError(fmt::format("savitzky_golay: {} samples, the window needs at least {}", n, window));
+  if (n < window) throw InputError(fmt::format("savitzky_golay: {} samples, the window needs at least {}", n, window));
   for (std::size_t i = 1; i < n; ++i)
     if (!(t[i] > t[i - 1])) throw InputError("savitzky_golay: times must strictly increase");
 
@@ -63,7 +61,10 @@ SmoothedDerivative savitzky_golay_derivative(std::span<const double> t, std::spa
     for (std::size_t j = 0; j < window; ++j) {
       const double s = (t[first + j] - t[i]) / scale;
       double p = 1.0;
-      for (int k = 0; k <= order; ++k) { v(static_cast<Eigen::Index>(j), k) = p; p *= s; }
+      for (int k = 0; k <= order; ++k) {
+        v(static_cast<Eigen::Index>(j), k) = p;
+        p *= s;
+      }
       ys(static_cast<Eigen::Index>(j)) = y[first + j];
     }
     // Derivative at s = 0 is the coefficient of s^1 divided by the scale: row 1 of pinv(V).

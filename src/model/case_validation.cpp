@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "vibroimpact/errors.hpp"
 #include "value_checks.hpp"
+#include "vibroimpact/errors.hpp"
 #include "vibroimpact/model/case.hpp"
 
 namespace vibroimpact {
@@ -102,8 +102,8 @@ void validate_support(const MultiStageSpring& s) {
   positive("support.stiffness", s.base_stiffness_n_per_m);
   non_negative("support.damping", s.damping_n_s_per_m);
   if (s.extra_count > MultiStageSpring::kMaxStages)
-    throw InvalidCase("support.stage", fmt::format("at most {} extra stages, got {}", MultiStageSpring::kMaxStages,
-                                                   s.extra_count));
+    throw InvalidCase("support.stage",
+                      fmt::format("at most {} extra stages, got {}", MultiStageSpring::kMaxStages, s.extra_count));
   // Stage 2 is also the dual-spring shorthand (support.extra_stiffness, support.offset); the
   // reader maps either spelling back to the line it came from.
   for (std::size_t i = 0; i < s.extra_count; ++i) {

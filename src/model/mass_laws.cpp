@@ -25,8 +25,7 @@ std::size_t table_segment(const TabulatedMass& table, double t) {
 }
 
 [[noreturn]] void energy_law_has_no_prescribed_mass(const char* what) {
-  throw std::logic_error(std::string(what) +
-                         ": the energy law's mass is a state variable, not a function of time");
+  throw std::logic_error(std::string(what) + ": the energy law's mass is a state variable, not a function of time");
 }
 
 }  // namespace
@@ -103,9 +102,7 @@ double prescribed_mass_rate(const MassLaw& law, double t) {
             if (t < l.break_time_s) return -(l.initial_mass_kg - l.break_mass_kg) / l.break_time_s;
             return -(l.break_mass_kg - l.final_mass_kg) / (l.duration_s - l.break_time_s);
           },
-          [](const EnergyDissipationMassLaw&) -> double {
-            energy_law_has_no_prescribed_mass("prescribed_mass_rate");
-          },
+          [](const EnergyDissipationMassLaw&) -> double { energy_law_has_no_prescribed_mass("prescribed_mass_rate"); },
           [t](const TabulatedMass& l) {
             if (l.time_s.size() < 2 || t < l.time_s.front() || t >= l.time_s.back()) return 0.0;
             const std::size_t i = table_segment(l, t);

@@ -21,8 +21,8 @@ void validate(const SolverOptions& s) {
   non_negative("solver.rk4_step", s.rk4_step_s);
   positive("solver.min_step", s.min_step_s);
   if (s.max_step_s > 0.0 && s.min_step_s > s.max_step_s)
-    throw InvalidCase("solver.min_step", fmt::format("min step {} s is above solver.max_step = {} s", s.min_step_s,
-                                                     s.max_step_s));
+    throw InvalidCase("solver.min_step",
+                      fmt::format("min step {} s is above solver.max_step = {} s", s.min_step_s, s.max_step_s));
   if (s.max_steps <= 0) throw InvalidCase("solver.max_steps", fmt::format("must be positive, got {}", s.max_steps));
   if (s.guard_samples_per_step < 1 || s.guard_samples_per_step > SolverOptions::kMaxGuardSamples)
     throw InvalidCase("solver.guard_samples", fmt::format("must be in 1..{}, got {}", SolverOptions::kMaxGuardSamples,

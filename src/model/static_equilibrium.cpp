@@ -20,7 +20,10 @@ struct StaticPenetration {
     double delta = weight_n / k1;
     for (int i = 0; i < 100; ++i) {
       double slope = 0.0, dp = 1.0;
-      for (int p = 1; p <= TaylorSeriesContact::kMaxOrder; ++p) { slope += p * law.alpha[p][0] * dp; dp *= delta; }
+      for (int p = 1; p <= TaylorSeriesContact::kMaxOrder; ++p) {
+        slope += p * law.alpha[p][0] * dp;
+        dp *= delta;
+      }
       const double step = (law.elastic_force(delta) - weight_n) / slope;
       delta -= step;
       if (std::abs(step) < 1e-15 * std::max(1e-9, std::abs(delta))) break;

@@ -212,21 +212,23 @@ Json check_json(const DesignCheck& check) {
 Json recommendation_json(const DesignCheck& check, const DesignRecommendation& r) {
   Json vars = Json::array();
   for (const auto& v : r.variables)
-    vars.push_back(Json{{"key", v.key}, {"unit", si_unit_of(v.key)}, {"min", v.min}, {"max", v.max}, {"points", v.points}});
+    vars.push_back(
+        Json{{"key", v.key}, {"unit", si_unit_of(v.key)}, {"min", v.min}, {"max", v.max}, {"points", v.points}});
   Json candidates = Json::array();
   for (const auto& c : r.candidates)
-    candidates.push_back(Json{{"values", numbers(c.values)},
-                              {"passes", c.passes},
-                              {"margin", c.passes ? number(c.margin) : Json(nullptr)},
-                              {"distance_to_current", c.distance_to_current},
-                              {"failing_points", c.failing_points},
-                              {"max_impact_force_n", number(c.max_impact_force_n)},
-                              {"max_support_force_n", number(c.max_support_force_n)},
-                              {"max_sigma", number(c.max_sigma)},
-                              {"worst_multiplicity_code", c.worst_code},
-                              {"startup_peak_support_force_n",
-                               c.startup_peak_support_force_n ? number(*c.startup_peak_support_force_n) : Json(nullptr)},
-                              {"first_failure", c.first_failure}});
+    candidates.push_back(
+        Json{{"values", numbers(c.values)},
+             {"passes", c.passes},
+             {"margin", c.passes ? number(c.margin) : Json(nullptr)},
+             {"distance_to_current", c.distance_to_current},
+             {"failing_points", c.failing_points},
+             {"max_impact_force_n", number(c.max_impact_force_n)},
+             {"max_support_force_n", number(c.max_support_force_n)},
+             {"max_sigma", number(c.max_sigma)},
+             {"worst_multiplicity_code", c.worst_code},
+             {"startup_peak_support_force_n",
+              c.startup_peak_support_force_n ? number(*c.startup_peak_support_force_n) : Json(nullptr)},
+             {"first_failure", c.first_failure}});
   Json j{{"variables", vars},
          {"current_values", numbers(r.current_values)},
          {"passing", r.passing},
@@ -247,11 +249,11 @@ Json recommendation_json(const DesignCheck& check, const DesignRecommendation& r
     j["fmax_drop"] = Json{{"current_max_impact_force_n", number(drop->current)},
                           {"recommended_max_impact_force_n", number(drop->recommended)},
                           {"relative", number(drop->relative())}};
-  else
-    j["fmax_drop"] = nullptr;
+  else j["fmax_drop"] = nullptr;
   Json rejected = Json::array();
   for (const auto& x : r.rejected_by_verification)
-    rejected.push_back(Json{{"candidate", x.candidate}, {"values", numbers(r.candidates[x.candidate].values)}, {"reason", x.reason}});
+    rejected.push_back(
+        Json{{"candidate", x.candidate}, {"values", numbers(r.candidates[x.candidate].values)}, {"reason", x.reason}});
   j["rejected_by_verification"] = rejected;
   j["candidates"] = candidates;
   return j;
@@ -305,9 +307,10 @@ plot::Figure startup_figure(const Case& c, const StartupTransient& s) {
   plot::Figure f;
   f.name = "startup";
   f.title = "Start-up and run-down — " + c.name;
-  f.caption = fmt::format("Frame displacement and support force against the excitation frequency during the run-up "
-                          "(and run-down); shaded: the natural-frequency band {:.2f}–{:.2f} Hz.",
-                          s.natural_frequencies.low_hz, s.natural_frequencies.high_hz);
+  f.caption = fmt::format(
+      "Frame displacement and support force against the excitation frequency during the run-up "
+      "(and run-down); shaded: the natural-frequency band {:.2f}–{:.2f} Hz.",
+      s.natural_frequencies.low_hz, s.natural_frequencies.high_hz);
   f.panels = {disp, force};
   f.columns = 1;
   return f;
@@ -337,13 +340,14 @@ plot::Figure loads_figure(const Case& c, const ShakeOutLoads& l) {
   plot::Figure f;
   f.name = "loads";
   f.title = fmt::format("Loads of one shake-out cycle ({:.0f} s) — {}", l.cycle_duration_s, c.name);
-  f.caption = fmt::format("Impact-force peaks ({} impacts) and rainflow ranges (ASTM E1049) of the support force "
-                          "(springs) and of the contact force (grid).",
-                          l.impacts);
-  f.panels = {histogram_panel("impact-force peaks", l.impact_peak_histogram, plot::colours::red),
-              histogram_panel("springs: rainflow ranges of the support force", l.springs.range_histogram,
-                              plot::colours::blue),
-              histogram_panel("grid: rainflow ranges of the contact force", l.grid.range_histogram, plot::colours::green)};
+  f.caption = fmt::format(
+      "Impact-force peaks ({} impacts) and rainflow ranges (ASTM E1049) of the support force "
+      "(springs) and of the contact force (grid).",
+      l.impacts);
+  f.panels = {
+      histogram_panel("impact-force peaks", l.impact_peak_histogram, plot::colours::red),
+      histogram_panel("springs: rainflow ranges of the support force", l.springs.range_histogram, plot::colours::blue),
+      histogram_panel("grid: rainflow ranges of the contact force", l.grid.range_histogram, plot::colours::green)};
   return f;
 }
 
@@ -389,8 +393,9 @@ plot::Figure safe_region_figure(const Case& current, const DesignRecommendation&
     }
     p.key = plot::KeyPlacement::OutsideRight;
     f.panels = {p};
-    f.caption = "Designs of the grid that pass (green) and fail (red) the check over the search envelope; "
-                "the current design (black square) and the recommended one (blue triangle).";
+    f.caption =
+        "Designs of the grid that pass (green) and fail (red) the check over the search envelope; "
+        "the current design (black square) and the recommended one (blue triangle).";
     return f;
   }
   // Two (or more) variables: map over the first two at the recommended (else the first) value
@@ -423,7 +428,8 @@ plot::Figure safe_region_figure(const Case& current, const DesignRecommendation&
   force.title = "largest impact force Fmax";
   force.heat_map = plot::HeatMap{xs, ys, fmax, plot::ColourBar{plot::axis("Fmax", plot::DisplayUnit::Kilonewton)}};
   for (plot::Panel* p : {&map, &force}) {
-    plot::Series cur = plot::points("current design", {r.current_values[0]}, {r.current_values[1]}, plot::colours::black);
+    plot::Series cur =
+        plot::points("current design", {r.current_values[0]}, {r.current_values[1]}, plot::colours::black);
     cur.point_type = 5;
     cur.point_size = 1.6;
     p->series.push_back(cur);
@@ -440,8 +446,9 @@ plot::Figure safe_region_figure(const Case& current, const DesignRecommendation&
   f.panels = {map, force};
   f.columns = 1;
   f.size = {1200, 1200};
-  f.caption = "Safe region of the design grid (green) with the current design (black square) and the recommended "
-              "one (blue triangle); right: the largest impact force over the search envelope.";
+  f.caption =
+      "Safe region of the design grid (green) with the current design (black square) and the recommended "
+      "one (blue triangle); right: the largest impact force over the search envelope.";
   return f;
 }
 
@@ -478,27 +485,31 @@ std::vector<plot::Figure> design_figures(const Case& current, const DesignCheck&
   {
     plot::Panel p = envelope_panel("worst regime reachable");
     p.heat_map = plot::HeatMap{e.grid.masses_kg, e.grid.frequencies_hz,
-                               envelope_map(e, [](const EnvelopePointCheck& x) { return multiplicity_code(x); },
-                                            [](double a, double b) { return severity(a) > severity(b); }),
+                               envelope_map(
+                                   e, [](const EnvelopePointCheck& x) { return multiplicity_code(x); },
+                                   [](double a, double b) { return severity(a) > severity(b); }),
                                plot::multiplicity_legend()};
     plot::Figure f;
     f.name = "envelope_multiplicity";
     f.title = "Operating envelope: multiplicity — " + current.name;
-    f.caption = "Worst regime reachable from the initial-condition set at each load mass and excitation frequency "
-                "(k = 1: harmonic; worst over the contact spread).";
+    f.caption =
+        "Worst regime reachable from the initial-condition set at each load mass and excitation frequency "
+        "(k = 1: harmonic; worst over the contact spread).";
     f.panels = {p};
     figures.push_back(f);
   }
   {
     plot::Panel s = envelope_panel("σ = Fmax(k) / Fmax(1)");
-    s.heat_map = plot::HeatMap{e.grid.masses_kg, e.grid.frequencies_hz,
-                               envelope_map(e, [](const EnvelopePointCheck& x) { return x.max_sigma; },
-                                            [](double a, double b) { return a > b; }),
-                               plot::ColourBar{plot::axis("σ", plot::DisplayUnit::None)}};
+    s.heat_map = plot::HeatMap{
+        e.grid.masses_kg, e.grid.frequencies_hz,
+        envelope_map(
+            e, [](const EnvelopePointCheck& x) { return x.max_sigma; }, [](double a, double b) { return a > b; }),
+        plot::ColourBar{plot::axis("σ", plot::DisplayUnit::None)}};
     plot::Panel fm = envelope_panel("largest impact force Fmax");
     fm.heat_map = plot::HeatMap{e.grid.masses_kg, e.grid.frequencies_hz,
-                                envelope_map(e, [](const EnvelopePointCheck& x) { return x.max_impact_force_n; },
-                                             [](double a, double b) { return a > b; }),
+                                envelope_map(
+                                    e, [](const EnvelopePointCheck& x) { return x.max_impact_force_n; },
+                                    [](double a, double b) { return a > b; }),
                                 plot::ColourBar{plot::axis("Fmax", plot::DisplayUnit::Kilonewton)}};
     plot::Figure f;
     f.name = "envelope_sigma";
@@ -519,19 +530,25 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
   const EnvelopeCheck& e = check.envelope;
   const EnvelopeGrid& g = e.grid;
   s += fmt::format("Design check: {}\n", current.name);
-  line("envelope", fmt::format("m2 {} ({}) x nu {} ({}) x contact {}: {} points, {} regime runs",
-                               range_text(g.masses_kg.front(), g.masses_kg.back(), "kg"), g.masses_kg.size(),
-                               range_text(g.frequencies_hz.front(), g.frequencies_hz.back(), "Hz"),
-                               g.frequencies_hz.size(), g.stiffness_factors.size() * g.damping_factors.size(),
-                               g.points.size(), e.regime_runs));
+  line("envelope",
+       fmt::format("m2 {} ({}) x nu {} ({}) x contact {}: {} points, {} regime runs",
+                   range_text(g.masses_kg.front(), g.masses_kg.back(), "kg"), g.masses_kg.size(),
+                   range_text(g.frequencies_hz.front(), g.frequencies_hz.back(), "Hz"), g.frequencies_hz.size(),
+                   g.stiffness_factors.size() * g.damping_factors.size(), g.points.size(), e.regime_runs));
   line("verdict", check.verdict.summary);
   // Failing points grouped by what fails, with the mass and frequency ranges.
-  struct Group { int count = 0; double m_lo = 1e300, m_hi = -1e300, f_lo = 1e300, f_hi = -1e300; double worst = 0.0; std::string example; };
+  struct Group {
+    int count = 0;
+    double m_lo = 1e300, m_hi = -1e300, f_lo = 1e300, f_hi = -1e300;
+    double worst = 0.0;
+    std::string example;
+  };
   std::map<std::string, Group> groups;
   std::vector<std::string> order;
   for (const auto& f : check.verdict.findings) {
     std::string label = to_string(f.kind);
-    if (f.kind == FindingKind::Regime) label = "regime " + (f.value > 1.0 ? fmt::format("k = {:g}", f.value) : std::string("quasi-periodic/chaotic"));
+    if (f.kind == FindingKind::Regime)
+      label = "regime " + (f.value > 1.0 ? fmt::format("k = {:g}", f.value) : std::string("quasi-periodic/chaotic"));
     auto [it, inserted] = groups.try_emplace(label);
     if (inserted) order.push_back(label);
     Group& gr = it->second;
@@ -543,7 +560,10 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
       gr.f_lo = std::min(gr.f_lo, p.frequency_hz);
       gr.f_hi = std::max(gr.f_hi, p.frequency_hz);
     }
-    if (std::isfinite(f.value) && f.value > gr.worst) { gr.worst = f.value; gr.example = f.where + ": " + f.what; }
+    if (std::isfinite(f.value) && f.value > gr.worst) {
+      gr.worst = f.value;
+      gr.example = f.where + ": " + f.what;
+    }
     if (gr.example.empty()) gr.example = f.where + ": " + f.what;
   }
   for (const auto& label : order) {
@@ -578,8 +598,9 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
   }
   if (check.loads) {
     const ShakeOutLoads& l = *check.loads;
-    line("loads", fmt::format("one {:.3g} s shake-out cycle ({:.0f} -> {:.0f} kg): {} impacts, Fmax {}", l.cycle_duration_s,
-                              l.initial_mass_kg, l.final_mass_kg, l.impacts, kn(l.max_impact_force_n)));
+    line("loads",
+         fmt::format("one {:.3g} s shake-out cycle ({:.0f} -> {:.0f} kg): {} impacts, Fmax {}", l.cycle_duration_s,
+                     l.initial_mass_kg, l.final_mass_kg, l.impacts, kn(l.max_impact_force_n)));
     for (const ComponentLoads* c : {&l.springs, &l.grid}) {
       std::string d = c->damage_per_hour ? fmt::format(", Miner damage {:.3g}/h (life {:.3g} h)", *c->damage_per_hour,
                                                        1.0 / *c->damage_per_hour)
@@ -589,22 +610,24 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
     }
   }
   if (rec) {
-    line("design grid", fmt::format("{} designs over {}, {} pass", rec->candidates.size(),
-                                    [&] {
-                                      std::string v;
-                                      for (const auto& x : rec->variables)
-                                        v += fmt::format("{}{} {}..{}", v.empty() ? "" : ", ", x.key,
-                                                         format_design_value(x.key, x.min),
-                                                         format_design_value(x.key, x.max));
-                                      return v;
-                                    }(),
-                                    rec->passing));
+    line("design grid", fmt::format(
+                            "{} designs over {}, {} pass", rec->candidates.size(),
+                            [&] {
+                              std::string v;
+                              for (const auto& x : rec->variables)
+                                v += fmt::format("{}{} {}..{}", v.empty() ? "" : ", ", x.key,
+                                                 format_design_value(x.key, x.min), format_design_value(x.key, x.max));
+                              return v;
+                            }(),
+                            rec->passing));
     if (rec->recommended) {
       const DesignCandidate& c = rec->candidates[*rec->recommended];
-      line("recommended", fmt::format("{} (margin {}, {})", values_text(rec->variables, c.values),
-                                      std::isfinite(c.margin) ? fmt::format("{:.3g}", c.margin) : std::string("no failing design in the grid"),
-                                      rec->verification && rec->verification->verdict.safe ? "verified safe on the full envelope"
-                                                                                           : "not verified"));
+      line("recommended",
+           fmt::format(
+               "{} (margin {}, {})", values_text(rec->variables, c.values),
+               std::isfinite(c.margin) ? fmt::format("{:.3g}", c.margin) : std::string("no failing design in the grid"),
+               rec->verification && rec->verification->verdict.safe ? "verified safe on the full envelope"
+                                                                    : "not verified"));
       if (const auto drop = fmax_drop(check, rec))
         line("", fmt::format("Fmax over the envelope {} -> {} ({:+.1f} %)", kn(drop->current), kn(drop->recommended),
                              -100.0 * drop->relative()));
@@ -614,19 +637,21 @@ std::string design_text_summary(const Case& current, const DesignCheck& check, c
       if (rec->verification && rec->verification->loads)
         for (const ComponentLoads* loads : {&rec->verification->loads->springs, &rec->verification->loads->grid})
           if (loads->damage_per_hour)
-            line("", fmt::format("{}: Miner damage {:.3g}/h (life {:.3g} h)", loads->component,
-                                 *loads->damage_per_hour, 1.0 / *loads->damage_per_hour));
+            line("", fmt::format("{}: Miner damage {:.3g}/h (life {:.3g} h)", loads->component, *loads->damage_per_hour,
+                                 1.0 / *loads->damage_per_hour));
     } else {
       line("recommended", "none: " + rec->message);
     }
     for (const auto& x : rec->rejected_by_verification)
-      line("rejected", fmt::format("{}: {}", values_text(rec->variables, rec->candidates[x.candidate].values), x.reason));
+      line("rejected",
+           fmt::format("{}: {}", values_text(rec->variables, rec->candidates[x.candidate].values), x.reason));
   }
   return s;
 }
 
-WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFile& current_file, const DesignCheck& check,
-                                 const DesignRecommendation* rec, const DesignOutputOptions& options) {
+WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFile& current_file,
+                                  const DesignCheck& check, const DesignRecommendation* rec,
+                                  const DesignOutputOptions& options) {
   const Case& current = current_file.machine;
   WrittenOutput out;
   std::error_code ec;
@@ -636,9 +661,10 @@ WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFi
   out.files.push_back(dir / "design.json");
   if (rec && rec->recommended_case) {
     const DesignCandidate& c = rec->candidates[*rec->recommended];
-    write_file_atomically(dir / "recommended_case.toml",
-                          fmt::format("# Recommended by `vibroimpact design`: {}\n{}", values_text(rec->variables, c.values),
-                                      case_to_toml(CaseFile{*rec->recommended_case, current_file.solver, current_file.output})));
+    write_file_atomically(
+        dir / "recommended_case.toml",
+        fmt::format("# Recommended by `vibroimpact design`: {}\n{}", values_text(rec->variables, c.values),
+                    case_to_toml(CaseFile{*rec->recommended_case, current_file.solver, current_file.output})));
     out.files.push_back(dir / "recommended_case.toml");
   }
   if (!options.plots) return out;
@@ -649,7 +675,8 @@ WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFi
   std::size_t shown = 0;
   for (const auto& f : check.verdict.findings) {
     if (++shown > 12) {
-      report.summary.emplace_back("…", fmt::format("{} more findings in design.json", check.verdict.findings.size() - 12));
+      report.summary.emplace_back("…",
+                                  fmt::format("{} more findings in design.json", check.verdict.findings.size() - 12));
       break;
     }
     report.summary.emplace_back(to_string(f.kind), f.where + ": " + f.what);

@@ -20,9 +20,7 @@ Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 const char* to_string(FiniteDifference d) { return d == FiniteDifference::Central ? "central" : "forward"; }
 const char* to_string(SamplingMethod m) { return m == SamplingMethod::Restart ? "restart" : "dense_output"; }
-const char* to_string(VelocityEstimate v) {
-  return v == VelocityEstimate::SavitzkyGolay ? "savitzky_golay" : "none";
-}
+const char* to_string(VelocityEstimate v) { return v == VelocityEstimate::SavitzkyGolay ? "savitzky_golay" : "none"; }
 
 Json values_by_key(const IdentificationResult& r, const std::vector<double>& values) {
   Json j = Json::object();
@@ -113,7 +111,8 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
   j["residual_variance"] = number(r.residual_variance);
   j["impacts_in_window"] = r.impacts_in_window;
   Json warnings = Json::array();
-  for (const auto& w : r.warnings) warnings.push_back({{"issue", to_string(w.issue)}, {"keys", w.keys}, {"message", w.message}});
+  for (const auto& w : r.warnings)
+    warnings.push_back({{"issue", to_string(w.issue)}, {"keys", w.keys}, {"message", w.message}});
   j["warnings"] = std::move(warnings);
   Json starts = Json::array();
   for (const auto& s : r.starts)
@@ -158,8 +157,8 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
     top.title = "measured and fitted";
     top.x = plot::time_axis();
     top.y = plot::axis(quantity_name(ch), display_unit(ch));
-    plot::Series measured_series = plot::line(c.estimated ? "estimated from the displacement (Savitzky-Golay)" : "measured",
-                                              t, meas, plot::colours::grey);
+    plot::Series measured_series = plot::line(
+        c.estimated ? "estimated from the displacement (Savitzky-Golay)" : "measured", t, meas, plot::colours::grey);
     measured_series.line_width = 1.0;
     top.series.push_back(std::move(measured_series));
     top.series.push_back(plot::line("fitted model", t, fit, plot::colours::blue));
@@ -169,11 +168,18 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
     const double zoom_start = std::max(t.front(), t.back() - 4.0 * (period > 0.0 ? period : 0.0625));
     std::vector<double> tz, mz, fz;
     for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= zoom_start) { tz.push_back(t[i]); mz.push_back(meas[i]); fz.push_back(fit[i]); }
+      if (t[i] >= zoom_start) {
+        tz.push_back(t[i]);
+        mz.push_back(meas[i]);
+        fz.push_back(fit[i]);
+      }
     plot::Panel zoom;
     zoom.title = "last 4 excitation periods";
     zoom.x = plot::time_axis();
-    if (!tz.empty()) { zoom.x.min = tz.front(); zoom.x.max = tz.back(); }
+    if (!tz.empty()) {
+      zoom.x.min = tz.front();
+      zoom.x.max = tz.back();
+    }
     zoom.y = top.y;
     plot::Series zoom_measured = plot::points(c.estimated ? "estimated" : "measured", tz, mz, plot::colours::grey);
     zoom_measured.point_size = 0.4;
@@ -186,7 +192,8 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
     bottom.x = plot::time_axis();
     bottom.y = plot::axis("residual", display_unit(ch));
     bottom.series.push_back(plot::line("residual", t, residual, plot::colours::red));
-    plot::Series band_hi = plot::line("±1 noise std", {t.front(), t.back()}, {c.noise_std, c.noise_std}, plot::colours::black);
+    plot::Series band_hi =
+        plot::line("±1 noise std", {t.front(), t.back()}, {c.noise_std, c.noise_std}, plot::colours::black);
     band_hi.dashed = true;
     band_hi.decimate = false;
     plot::Series band_lo = plot::line("", {t.front(), t.back()}, {-c.noise_std, -c.noise_std}, plot::colours::black);
@@ -198,9 +205,11 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
     plot::Figure f;
     f.name = fmt::format("identify_{}", channel_name(ch));
     f.title = fmt::format("{} — {}: measured vs fitted", r.fitted_case.name, channel_name(ch));
-    f.caption = fmt::format("{}: measured ({} samples) and the fitted model; residual RMS {:.4g} {} against a noise "
-                            "std of {:.4g} {}{}.", quantity_name(ch), c.samples, c.rms_residual, channel_si_unit(ch),
-                            c.noise_std, channel_si_unit(ch), c.noise_estimated ? " (estimated from the data)" : "");
+    f.caption = fmt::format(
+        "{}: measured ({} samples) and the fitted model; residual RMS {:.4g} {} against a noise "
+        "std of {:.4g} {}{}.",
+        quantity_name(ch), c.samples, c.rms_residual, channel_si_unit(ch), c.noise_std, channel_si_unit(ch),
+        c.noise_estimated ? " (estimated from the data)" : "");
     f.panels = {std::move(top), std::move(zoom), std::move(bottom)};
     f.columns = 2;
     figures.push_back(std::move(f));
@@ -209,8 +218,8 @@ std::vector<plot::Figure> identification_figures(const IdentificationResult& r) 
 }
 
 WrittenOutput write_identification_result(const std::filesystem::path& dir, const IdentificationProblem& problem,
-                                                 const IdentificationResult& r, const CaseFile& base_file,
-                                                 const IdentificationOutputOptions& options) {
+                                          const IdentificationResult& r, const CaseFile& base_file,
+                                          const IdentificationOutputOptions& options) {
   WrittenOutput out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -221,14 +230,15 @@ WrittenOutput write_identification_result(const std::filesystem::path& dir, cons
 
   const std::string toml = case_to_toml(CaseFile{r.fitted_case, base_file.solver, base_file.output});
   write_file_atomically(dir / "fitted_case.toml",
-                        fmt::format("# Fitted by `vibroimpact identify` ({}): {}\n{}", to_string(r.status),
-                                    [&] {
-                                      std::string s;
-                                      for (const auto& p : r.parameters)
-                                        s += fmt::format("{}{} = {:.9g} {}", s.empty() ? "" : ", ", p.key, p.value, p.unit);
-                                      return s;
-                                    }(),
-                                    toml));
+                        fmt::format(
+                            "# Fitted by `vibroimpact identify` ({}): {}\n{}", to_string(r.status),
+                            [&] {
+                              std::string s;
+                              for (const auto& p : r.parameters)
+                                s += fmt::format("{}{} = {:.9g} {}", s.empty() ? "" : ", ", p.key, p.value, p.unit);
+                              return s;
+                            }(),
+                            toml));
   out.files.push_back(dir / "fitted_case.toml");
 
   fmt::memory_buffer csv;
@@ -257,16 +267,17 @@ WrittenOutput write_identification_result(const std::filesystem::path& dir, cons
   report.title = fmt::format("Identification — {}", problem.base_case.name);
   report.case_toml_text = toml;
   report.summary.emplace_back("status", fmt::format("{}: {}", to_string(r.status), r.message));
-  report.summary.emplace_back("measured", fmt::format("{} ({} samples, {:.6g} to {:.6g} s)", problem.measured.source,
-                                                      problem.measured.size(), problem.measured.t_s.front(),
-                                                      problem.measured.t_s.back()));
+  report.summary.emplace_back(
+      "measured", fmt::format("{} ({} samples, {:.6g} to {:.6g} s)", problem.measured.source, problem.measured.size(),
+                              problem.measured.t_s.front(), problem.measured.t_s.back()));
   for (const auto& p : r.parameters)
-    report.summary.emplace_back(p.key, fmt::format("{:.7g} ± {:.3g} {} (start {:.6g})", p.value, p.standard_error,
-                                                   p.unit, p.start));
+    report.summary.emplace_back(
+        p.key, fmt::format("{:.7g} ± {:.3g} {} (start {:.6g})", p.value, p.standard_error, p.unit, p.start));
   for (const auto& c : r.channels)
-    report.summary.emplace_back(fmt::format("RMS residual {}", channel_name(c.channel)),
-                                fmt::format("{:.4g} {} (noise std {:.4g}{})", c.rms_residual, channel_si_unit(c.channel),
-                                            c.noise_std, c.noise_estimated ? ", estimated" : ""));
+    report.summary.emplace_back(
+        fmt::format("RMS residual {}", channel_name(c.channel)),
+        fmt::format("{:.4g} {} (noise std {:.4g}{})", c.rms_residual, channel_si_unit(c.channel), c.noise_std,
+                    c.noise_estimated ? ", estimated" : ""));
   report.summary.emplace_back("reduced chi-square", fmt::format("{:.4g}", r.residual_variance));
   report.summary.emplace_back("impacts in the window", fmt::format("{}", r.impacts_in_window));
   report.summary.emplace_back("simulations", fmt::format("{} ({} iterations, {} starts, {:.3g} s)", r.simulations,

@@ -29,7 +29,9 @@ void write_buffer(const std::filesystem::path& file, const fmt::memory_buffer& b
   write_file_atomically(file, std::string_view(buf.data(), buf.size()));
 }
 
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+nlohmann::ordered_json number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
 // TOML document -> JSON, keeping integers as integers.
 nlohmann::ordered_json to_json(const toml::node& n) {
@@ -97,9 +99,12 @@ std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r
                  {"events", r.stats.events}};
   j["wall_time_s"] = number(r.wall_time_s);
   const MachineState& f = r.final_state;
-  j["final_state"] = {{"t_s", number(f.t_s)},       {"w1_m", number(f.x[kW1])},
-                      {"v1_mps", number(f.x[kV1])}, {"w2_m", number(f.x[kW2])},
-                      {"v2_mps", number(f.x[kV2])}, {"m2_kg", number(f.x[kMass])},
+  j["final_state"] = {{"t_s", number(f.t_s)},
+                      {"w1_m", number(f.x[kW1])},
+                      {"v1_mps", number(f.x[kV1])},
+                      {"w2_m", number(f.x[kW2])},
+                      {"v2_mps", number(f.x[kV2])},
+                      {"m2_kg", number(f.x[kMass])},
                       {"dissipated_energy_j", number(f.x[kEnergy])}};
   j["timeseries_rows"] = r.series.size();
   j["case_toml"] = case_toml;

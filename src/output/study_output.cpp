@@ -40,7 +40,8 @@ void write_text(const fs::path& file, const std::string& text, WrittenOutput& w)
 }
 
 std::string regime_name(const RegimeReport& r) {
-  return r.regime == RegimeClass::Periodic ? fmt::format("period {}", r.multiplicity) : std::string(to_string(r.regime));
+  return r.regime == RegimeClass::Periodic ? fmt::format("period {}", r.multiplicity)
+                                           : std::string(to_string(r.regime));
 }
 
 std::string short_number(double v, const char* fmtspec = "{:.4g}") {
@@ -121,7 +122,7 @@ std::string regime_json(const CaseFile& file, const AttractorSearch& search, con
 }
 
 WrittenOutput write_regime_outputs(const fs::path& dir, const CaseFile& file, const AttractorSearch& search,
-                                  const AttractorSearchOptions& options, const StudyOutputOptions& out) {
+                                   const AttractorSearchOptions& options, const StudyOutputOptions& out) {
   WrittenOutput w;
   const Case& c = file.machine;
   write_text(dir / "regime.json", regime_json(file, search, options), w);
@@ -212,11 +213,12 @@ std::string branch_csv(const SweepDefinition& def, const SweepResults& results, 
 }  // namespace
 
 std::string bifurcation_csv(const SweepDefinition& def, const SweepResults& results) {
-  return branch_csv(def, results, "regime,k,sample,w1_m", [](fmt::memory_buffer& b, const std::string& pre, const BifurcationStep& s) {
-    for (std::size_t i = 0; i < s.stroboscope_w1_m.size(); ++i)
-      fmt::format_to(std::back_inserter(b), "{},{},{},{},{}\n", pre, to_string(s.regime), s.multiplicity, i,
-                     num(s.stroboscope_w1_m[i]));
-  });
+  return branch_csv(def, results, "regime,k,sample,w1_m",
+                    [](fmt::memory_buffer& b, const std::string& pre, const BifurcationStep& s) {
+                      for (std::size_t i = 0; i < s.stroboscope_w1_m.size(); ++i)
+                        fmt::format_to(std::back_inserter(b), "{},{},{},{},{}\n", pre, to_string(s.regime),
+                                       s.multiplicity, i, num(s.stroboscope_w1_m[i]));
+                    });
 }
 
 std::string bifurcation_impacts_csv(const SweepDefinition& def, const SweepResults& results) {
@@ -238,7 +240,7 @@ std::string bifurcation_steps_csv(const SweepDefinition& def, const SweepResults
 }
 
 WrittenOutput write_sweep_outputs(const fs::path& dir, const CaseFile& base, const SweepDefinition& def,
-                                 const SweepResults& results, const StudyOutputOptions& out) {
+                                  const SweepResults& results, const StudyOutputOptions& out) {
   WrittenOutput w;
   write_text(dir / "sweep.csv", sweep_csv(def, results), w);
   write_text(dir / "case.toml", case_to_toml(base), w);
@@ -268,13 +270,15 @@ WrittenOutput write_sweep_outputs(const fs::path& dir, const CaseFile& base, con
       if (std::isfinite(sigma[p][i].sigma) && !(sigma[p][i].sigma <= sigma_max)) {
         sigma_max = sigma[p][i].sigma;
         std::string at;
-        for (std::size_t k = 0; k < def.axes.size(); ++k) at += fmt::format("{}{} = {:.6g}", k ? ", " : "", def.axes[k].key, pt.values[k]);
+        for (std::size_t k = 0; k < def.axes.size(); ++k)
+          at += fmt::format("{}{} = {:.6g}", k ? ", " : "", def.axes[k].key, pt.values[k]);
         sigma_where = fmt::format("point {} ({}), attractor {}: {}", p, at, i + 1, sigma[p][i].reference);
       }
   }
   for (const auto& [name, count] : classes)
     report.summary.push_back({"dominant regime: " + name, fmt::format("{} points", count)});
-  if (std::isfinite(sigma_max)) report.summary.push_back({"largest sigma", fmt::format("{:.4f} at {}", sigma_max, sigma_where)});
+  if (std::isfinite(sigma_max))
+    report.summary.push_back({"largest sigma", fmt::format("{:.4f} at {}", sigma_max, sigma_where)});
   report.warnings = w.warnings;
   write_figures_and_report(dir, plot::sweep_figures(base.machine, def, results, sigma), out.plot, std::move(report), w);
   return w;

@@ -7,8 +7,8 @@
 #include <sys/file.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -238,7 +238,7 @@ struct FileContent {
   std::optional<Header> header;
   std::vector<std::string> record_lines;  // complete lines after the header (with '\n')
   bool torn_tail = false;
-  std::uintmax_t valid_bytes = 0;         // offset just after the last complete line
+  std::uintmax_t valid_bytes = 0;  // offset just after the last complete line
 };
 
 FileContent read_file_content(const fs::path& file) {
@@ -396,8 +396,8 @@ int open_for_append(const fs::path& file) {
   if (fd < 0) throw OutputError(fmt::format("cannot open the sweep store {}: {}", file.string(), std::strerror(errno)));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd);
-    throw InputError(fmt::format("{} is being written by another running study; wait for it or use another output folder",
-                                 file.string()));
+    throw InputError(fmt::format(
+        "{} is being written by another running study; wait for it or use another output folder", file.string()));
   }
   return fd;
 }
@@ -493,25 +493,28 @@ SweepStore SweepStore::create(const fs::path& file, const CaseFile& base, const 
 SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const SweepDefinition& def,
                               Durability durability) {
   std::error_code ec;
-  if (!fs::exists(file, ec)) throw InputError("sweep_store.resume", fmt::format("there is no sweep store {} to resume", file.string()));
+  if (!fs::exists(file, ec))
+    throw InputError("sweep_store.resume", fmt::format("there is no sweep store {} to resume", file.string()));
   // Lock first: another study still writing this store must not be read, cut or continued.
   SweepStore store(file, open_for_append(file), durability);
   const FileContent fc = read_file_content(file);
   if (!fc.header)
-    throw InputError("sweep_store.resume",
-                     fmt::format("{} has no valid sweep-store header; start the study again, overwriting it",
-                                 file.string()));
+    throw InputError(
+        "sweep_store.resume",
+        fmt::format("{} has no valid sweep-store header; start the study again, overwriting it", file.string()));
   const Header now = header_for(base, def);
   if (!same_case(*fc.header, now))
-    throw InputError("sweep_store.resume", fmt::format(
-        "refused: {} was started with a different case (the case file or an override changed): {}. Resume "
-        "with the case it was started with, or start a new study (another folder, or overwrite this one)",
-        file.string(), describe_differences(fc.header->case_lines, now.case_lines)));
+    throw InputError(
+        "sweep_store.resume",
+        fmt::format("refused: {} was started with a different case (the case file or an override changed): {}. Resume "
+                    "with the case it was started with, or start a new study (another folder, or overwrite this one)",
+                    file.string(), describe_differences(fc.header->case_lines, now.case_lines)));
   if (fc.header->study_hash != now.study_hash)
-    throw InputError("sweep_store.resume", fmt::format(
-        "refused: {} was started with a different study definition (the axes or analysis options "
-        "changed): {}. Resume with the options it was started with, or start a new study",
-        file.string(), describe_differences(fc.header->study_lines, now.study_lines)));
+    throw InputError(
+        "sweep_store.resume",
+        fmt::format("refused: {} was started with a different study definition (the axes or analysis options "
+                    "changed): {}. Resume with the options it was started with, or start a new study",
+                    file.string(), describe_differences(fc.header->study_lines, now.study_lines)));
   SweepStoreReadReport report;
   SweepResults loaded = parse_records(fc, def, report);
   // Cut off a torn last line so that new records start on a line of their own.

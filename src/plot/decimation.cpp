@@ -13,8 +13,8 @@ bool is_non_decreasing(std::span<const double> x) {
   return true;
 }
 
-DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const double> y,
-                                 double x_min, double x_max, int columns) {
+DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const double> y, double x_min, double x_max,
+                                 int columns) {
   if (x.size() != y.size()) throw std::invalid_argument("decimate_min_max: x and y differ in length");
   if (columns < 1) throw std::invalid_argument("decimate_min_max: columns must be >= 1");
   DecimatedSeries out;
@@ -25,7 +25,10 @@ DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const doub
   // Keep one sample beyond each end so the line runs to the frame.
   const std::size_t lo = first > 0 ? first - 1 : 0;
   const std::size_t hi = last < n ? last + 1 : n;
-  auto keep = [&](std::size_t i) { out.x.push_back(x[i]); out.y.push_back(y[i]); };
+  auto keep = [&](std::size_t i) {
+    out.x.push_back(x[i]);
+    out.y.push_back(y[i]);
+  };
 
   const double span = x_max - x_min;
   if (last <= first || last - first <= 2 * static_cast<std::size_t>(columns) || !(span > 0.0)) {
@@ -48,7 +51,10 @@ DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const doub
     bool had_nan = false;
     std::size_t k = i;
     for (; k < last && column(k) == bucket; ++k) {
-      if (std::isnan(y[k])) { had_nan = true; continue; }
+      if (std::isnan(y[k])) {
+        had_nan = true;
+        continue;
+      }
       if (i_min == n || y[k] < y[i_min]) i_min = k;
       if (i_max == n || y[k] > y[i_max]) i_max = k;
     }
@@ -70,7 +76,10 @@ DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const doub
       out.x.push_back(edge ? x[chosen[c]] : centre);
       out.y.push_back(y[chosen[c]]);
     }
-    if (had_nan) { out.x.push_back(x[k - 1]); out.y.push_back(std::nan("")); }
+    if (had_nan) {
+      out.x.push_back(x[k - 1]);
+      out.y.push_back(std::nan(""));
+    }
     i = k;
   }
   if (hi > last) keep(last);

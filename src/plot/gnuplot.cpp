@@ -5,9 +5,9 @@
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -43,7 +43,8 @@ class SigpipeBlock {
     sigpending(&pending);
     if (sigismember(&pending, SIGPIPE) == 1) {
       const timespec zero{0, 0};
-      while (sigtimedwait(&pipe_set_, nullptr, &zero) == SIGPIPE) {}
+      while (sigtimedwait(&pipe_set_, nullptr, &zero) == SIGPIPE) {
+      }
     }
     pthread_sigmask(SIG_SETMASK, &old_, nullptr);
   }
@@ -82,7 +83,8 @@ GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot_path, std::string_vi
   int in_pipe[2] = {-1, -1}, out_pipe[2] = {-1, -1};
   if (::pipe2(in_pipe, O_CLOEXEC) != 0 || ::pipe2(out_pipe, O_CLOEXEC) != 0) {
     run.error_output = std::string("pipe: ") + std::strerror(errno);
-    close_fd(in_pipe[0]); close_fd(in_pipe[1]);
+    close_fd(in_pipe[0]);
+    close_fd(in_pipe[1]);
     return run;
   }
   // Everything the child needs is prepared before fork: after it, only async-signal-safe calls.
@@ -118,9 +120,12 @@ GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot_path, std::string_vi
     // Interleave writing the script and reading gnuplot's output, so neither side blocks.
     while (out_pipe[0] >= 0) {
       const auto now = std::chrono::steady_clock::now();
-      if (now >= deadline) { run.timed_out = true; break; }
-      const int wait_ms = static_cast<int>(
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) + 1;
+      if (now >= deadline) {
+        run.timed_out = true;
+        break;
+      }
+      const int wait_ms =
+          static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) + 1;
       pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {in_pipe[1], POLLOUT, 0}};
       const nfds_t nfds = in_pipe[1] >= 0 ? 2 : 1;
       const int ready = ::poll(fds, nfds, wait_ms);
@@ -131,15 +136,13 @@ GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot_path, std::string_vi
       if (nfds == 2 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
         const ssize_t w = ::write(in_pipe[1], script.data() + written, script.size() - written);
         if (w > 0) written += static_cast<std::size_t>(w);
-        if ((w < 0 && errno != EAGAIN && errno != EINTR) || written == script.size())
-          close_fd(in_pipe[1]);
+        if ((w < 0 && errno != EAGAIN && errno != EINTR) || written == script.size()) close_fd(in_pipe[1]);
       }
       if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
         char buffer[4096];
         const ssize_t r = ::read(out_pipe[0], buffer, sizeof buffer);
         if (r > 0) {
-          if (run.error_output.size() < output_cap)
-            run.error_output.append(buffer, static_cast<std::size_t>(r));
+          if (run.error_output.size() < output_cap) run.error_output.append(buffer, static_cast<std::size_t>(r));
         } else if (r == 0 || (errno != EAGAIN && errno != EINTR)) {
           close_fd(out_pipe[0]);
         }
@@ -151,7 +154,8 @@ GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot_path, std::string_vi
 
   if (run.timed_out) ::kill(pid, SIGKILL);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
   if (WIFEXITED(status)) {
     run.exit_code = WEXITSTATUS(status);
     if (run.exit_code == 127) run.error_output += "could not execute " + program;

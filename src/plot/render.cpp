@@ -21,7 +21,8 @@ constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
 bool is_colour(const std::string& c) {
   if (c.size() != 7 || c[0] != '#') return false;
-  return std::all_of(c.begin() + 1, c.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; });
+  return std::all_of(c.begin() + 1, c.end(),
+                     [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; });
 }
 
 bool is_file_stem(const std::string& name) {
@@ -52,8 +53,7 @@ void validate_figure(const Figure& f) {
       if (axis->min && axis->max && !(*axis->min < *axis->max))
         throw InvalidFigure(pw + ": axis '" + axis->quantity + "' has min >= max");
     for (const Series& s : panel.series) {
-      if (s.x.size() != s.y.size())
-        throw InvalidFigure(pw + " series '" + s.label + "': x and y differ in length");
+      if (s.x.size() != s.y.size()) throw InvalidFigure(pw + " series '" + s.label + "': x and y differ in length");
       if (!s.colour.empty() && !is_colour(s.colour))
         throw InvalidFigure(pw + " series '" + s.label + "': colour '" + s.colour + "' is not #rrggbb");
       if (!(s.line_width > 0.0) || !(s.point_size > 0.0) || s.point_type < 0 || s.point_type > 15)
@@ -105,7 +105,7 @@ void colour_rgb(const std::string& c, int& r, int& g, int& b) {
 struct PanelBox {
   double x = 0, y = 0, w = 1, h = 1;  // screen fractions
   int width_px = 0;
-  double figure_key_y = 1.0;          // screen fraction of the top of a KeyPlacement::AboveFigure key
+  double figure_key_y = 1.0;  // screen fraction of the top of a KeyPlacement::AboveFigure key
 };
 
 std::vector<PanelBox> layout(const Figure& f, int width_px, int height_px, int font_pt) {
@@ -113,8 +113,8 @@ std::vector<PanelBox> layout(const Figure& f, int width_px, int height_px, int f
   const std::size_t columns = f.columns > 0 ? static_cast<std::size_t>(f.columns) : n;
   const std::size_t rows = (n + columns - 1) / columns;
   const double title_px = f.title.empty() ? 0.4 * font_pt : 2.8 * font_pt;
-  const bool figure_key = std::any_of(f.panels.begin(), f.panels.end(),
-                                      [](const Panel& p) { return p.key == KeyPlacement::AboveFigure; });
+  const bool figure_key =
+      std::any_of(f.panels.begin(), f.panels.end(), [](const Panel& p) { return p.key == KeyPlacement::AboveFigure; });
   const double key_px = figure_key ? 1.9 * font_pt : 0.0;
   const double top = 1.0 - (title_px + key_px) / height_px;
   const double row_h = top / static_cast<double>(rows);
@@ -126,8 +126,8 @@ std::vector<PanelBox> layout(const Figure& f, int width_px, int height_px, int f
     double x = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
       const double w = f.panels[i].width_weight / total;
-      boxes[i] = {x, top - static_cast<double>(r + 1) * row_h, w, row_h,
-                  static_cast<int>(w * width_px), 1.0 - (title_px - 0.3 * font_pt) / height_px};
+      boxes[i] = {x,     top - static_cast<double>(r + 1) * row_h, w,
+                  row_h, static_cast<int>(w * width_px),           1.0 - (title_px - 0.3 * font_pt) / height_px};
       x += w;
     }
   }
@@ -269,8 +269,9 @@ PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& 
         }
         if (image) image_rows << number(cx[ix]) << " " << number(cy[iy]) << " " << image_value << "\n";
         if (!box_value.empty())
-          box_rows << number(cx[ix]) << " " << number(cy[iy]) << " " << number(widen(ex[ix], ex[ix + 1], panel.x.log, -1))
-                   << " " << number(widen(ex[ix], ex[ix + 1], panel.x.log, +1)) << " "
+          box_rows << number(cx[ix]) << " " << number(cy[iy]) << " "
+                   << number(widen(ex[ix], ex[ix + 1], panel.x.log, -1)) << " "
+                   << number(widen(ex[ix], ex[ix + 1], panel.x.log, +1)) << " "
                    << number(widen(ey[iy], ey[iy + 1], panel.y.log, -1)) << " "
                    << number(widen(ey[iy], ey[iy + 1], panel.y.log, +1)) << " " << box_value << "\n";
       }
@@ -279,12 +280,12 @@ PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& 
     if (image) data << image_block << " << EOD\n" << image_rows.str() << "EOD\n";
     const std::string box_text = box_rows.str();
     if (!vector_image && !box_text.empty()) data << box_block << " << EOD\n" << box_text << "EOD\n";
-    const std::string image_clause = image_block + (discrete ? " using 1:2:3:4:5 with rgbimage notitle"
-                                                             : " using 1:2:3 with image notitle");
-    const std::string box_clause =
-        box_text.empty() ? std::string()
-                         : box_block + " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder " +
-                               (discrete ? "lc rgb variable notitle" : "lc palette notitle");
+    const std::string image_clause =
+        image_block + (discrete ? " using 1:2:3:4:5 with rgbimage notitle" : " using 1:2:3 with image notitle");
+    const std::string box_clause = box_text.empty()
+                                       ? std::string()
+                                       : box_block + " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder " +
+                                             (discrete ? "lc rgb variable notitle" : "lc palette notitle");
     raster_heat_clause = image ? image_clause : box_clause;
     vector_heat_clause = vector_image ? image_clause : box_clause;
     clauses.push_back(heat_placeholder);
@@ -303,9 +304,8 @@ PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& 
     } else {
       body << "set palette defined (0 '#440154', 0.13 '#482878', 0.25 '#3e4989', 0.38 '#31688e', "
               "0.5 '#26828e', 0.63 '#1f9e89', 0.75 '#35b779', 0.88 '#6ece58', 1 '#fde725')\n";
-      body << "set colorbox vertical user origin screen " << number(box.x + box.w - 0.075 * box.w - 0.02)
-           << ", screen " << number(box.y + 0.15 * box.h) << " size screen 0.015, screen "
-           << number(0.7 * box.h) << "\n";
+      body << "set colorbox vertical user origin screen " << number(box.x + box.w - 0.075 * box.w - 0.02) << ", screen "
+           << number(box.y + 0.15 * box.h) << " size screen 0.015, screen " << number(0.7 * box.h) << "\n";
       body << "set rmargin at screen " << number(box.x + box.w - 0.075 * box.w - 0.045) << "\n";
       body << "set cblabel " << gnuplot_string_literal(axis_label(bar->axis.quantity, bar->axis.unit)) << "\n";
       if (bar->axis.log) body << "set logscale cb\n";
@@ -321,8 +321,8 @@ PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& 
   double lowest_y = std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
     const Series& series = panel.series[s];
-    const std::string colour = series.colour.empty()
-        ? std::string(colours::cycle[next_colour++ % std::size(colours::cycle)]) : series.colour;
+    const std::string colour =
+        series.colour.empty() ? std::string(colours::cycle[next_colour++ % std::size(colours::cycle)]) : series.colour;
     std::vector<double> x = series.x, y = series.y;
     const bool sorted = is_non_decreasing(x);
     if (series.style == SeriesStyle::Lines && series.decimate && sorted && !x.empty()) {
@@ -384,8 +384,8 @@ PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& 
     body << "set object " << object++ << " rect from " << number(a * fx) << ", graph 0 to " << number(b * fx)
          << ", graph 1 back fc rgb '#ececec' fs solid 1.0 noborder\n";
 
-  const bool has_key_entries = std::any_of(clauses.begin(), clauses.end(),
-                                           [](const std::string& c) { return c.find(" title '") != std::string::npos; });
+  const bool has_key_entries = std::any_of(
+      clauses.begin(), clauses.end(), [](const std::string& c) { return c.find(" title '") != std::string::npos; });
   if (discrete_key) body << key_command(KeyPlacement::OutsideRight, box.figure_key_y) << "\n";
   else if (has_key_entries) body << key_command(panel.key, box.figure_key_y) << "\n";
   else body << "unset key\n";
@@ -441,7 +441,8 @@ void PlotOptions::validate() const {
   if (gnuplot_executable.empty()) throw InvalidFigure("plot option gnuplot_executable must not be empty");
   if (!(gnuplot_timeout_s > 0)) throw InvalidFigure("plot option gnuplot_timeout_s must be > 0");
   if (!(zoom_periods > 0)) throw InvalidFigure("plot option zoom_periods must be > 0");
-  if (!(steady_fraction > 0 && steady_fraction <= 1)) throw InvalidFigure("plot option steady_fraction must be in (0, 1]");
+  if (!(steady_fraction > 0 && steady_fraction <= 1))
+    throw InvalidFigure("plot option steady_fraction must be in (0, 1]");
   if (!(mass_zoom_s > 0)) throw InvalidFigure("plot option mass_zoom_s must be > 0");
   if (!(comparison_zoom_s > 0)) throw InvalidFigure("plot option comparison_zoom_s must be > 0");
 }
@@ -489,8 +490,8 @@ std::string gnuplot_script(const Figure& figure, const PlotOptions& options) {
   const std::string font = gnuplot_string_literal(options.font + "," + std::to_string(options.font_size_pt));
   const std::string size = std::to_string(width) + "," + std::to_string(height);
   std::string script;
-  script += "# " + figure.name + ": written by vibroimpact; re-run with `gnuplot " + figure.name +
-            ".gp` in this folder.\n";
+  script +=
+      "# " + figure.name + ": written by vibroimpact; re-run with `gnuplot " + figure.name + ".gp` in this folder.\n";
   script += "set encoding utf8\n";
   script += data;
   if (options.png) {

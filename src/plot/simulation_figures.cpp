@@ -32,7 +32,6 @@ Figure make_figure(std::string name, std::string title, std::string caption, std
   return f;
 }
 
-
 struct Window {
   double begin = 0.0, end = 0.0;
 };
@@ -62,9 +61,7 @@ Series window_series(std::string label, const TimeSeries& ts, Column column, Win
   return line(std::move(label), std::move(xs), std::move(ys), std::move(colour));
 }
 
-bool has_column(const TimeSeries& ts, Column column) {
-  return !ts.t_s.empty() && (ts.*column).size() == ts.t_s.size();
-}
+bool has_column(const TimeSeries& ts, Column column) { return !ts.t_s.empty() && (ts.*column).size() == ts.t_s.size(); }
 
 // A whole-run panel and a zoom panel of the same curves, the zoom window shaded on the first.
 std::vector<Panel> whole_and_zoom(const Axis& y, const std::vector<Series>& whole_series,
@@ -73,7 +70,8 @@ std::vector<Panel> whole_and_zoom(const Axis& y, const std::vector<Series>& whol
   Panel left = make_panel("whole run, " + seconds_text(whole.end - whole.begin), time_axis(), y, whole_series);
   left.width_weight = 1.75;
   left.key = KeyPlacement::Hidden;
-  if (zoom.end - zoom.begin < 0.9 * (whole.end - whole.begin)) left.shaded_x_intervals.push_back({zoom.begin, zoom.end});
+  if (zoom.end - zoom.begin < 0.9 * (whole.end - whole.begin))
+    left.shaded_x_intervals.push_back({zoom.begin, zoom.end});
   Panel right = make_panel(std::move(zoom_title), time_axis(), y, zoom_series);
   right.key = KeyPlacement::AboveFigure;
   right.x.min = zoom.begin;
@@ -113,8 +111,8 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
   const double duration = whole.end - whole.begin;
   const double period = c.excitation.frequency_hz > 0 ? 1.0 / c.excitation.frequency_hz : duration;
   const Window zoom{std::max(whole.begin, whole.end - options.zoom_periods * period), whole.end};
-  const std::string zoom_title = "last " + number_text(options.zoom_periods) + " excitation periods (" +
-                                 seconds_text(zoom.end - zoom.begin) + ")";
+  const std::string zoom_title =
+      "last " + number_text(options.zoom_periods) + " excitation periods (" + seconds_text(zoom.end - zoom.begin) + ")";
   const std::string case_name = c.name;
 
   if (has_column(ts, &TimeSeries::w1_m) && has_column(ts, &TimeSeries::w2_m)) {
@@ -123,10 +121,11 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
       return std::vector<Series>{window_series("frame w₁", ts, &TimeSeries::w1_m, w, colours::blue),
                                  window_series("load w₂", ts, &TimeSeries::w2_m, w, colours::orange)};
     };
-    Figure f = make_figure("displacements", "Displacements of frame and load — " + case_name,
-             "Vertical displacements of the frame w₁ and of the load w₂ over the whole run, and the last " +
-                 number_text(options.zoom_periods) + " excitation periods (cf. the paper's figures 2-5).",
-             whole_and_zoom(y, make(whole), make(zoom), whole, zoom, zoom_title));
+    Figure f =
+        make_figure("displacements", "Displacements of frame and load — " + case_name,
+                    "Vertical displacements of the frame w₁ and of the load w₂ over the whole run, and the last " +
+                        number_text(options.zoom_periods) + " excitation periods (cf. the paper's figures 2-5).",
+                    whole_and_zoom(y, make(whole), make(zoom), whole, zoom, zoom_title));
     figures.push_back(std::move(f));
   }
 
@@ -134,22 +133,22 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
     const Axis y = axis("load mass m₂", DisplayUnit::Kilogram);
     const Window first{whole.begin, std::min(whole.end, whole.begin + options.mass_zoom_s)};
     Panel left = make_panel("whole run, " + seconds_text(duration), time_axis(), y,
-               {window_series("m₂", ts, &TimeSeries::m2_kg, whole, colours::green)});
+                            {window_series("m₂", ts, &TimeSeries::m2_kg, whole, colours::green)});
     left.key = KeyPlacement::Hidden;
     left.width_weight = 1.4;
     Panel right = make_panel("first " + seconds_text(first.end - first.begin), time_axis(), y,
-                {window_series("m₂", ts, &TimeSeries::m2_kg, first, colours::green)});
+                             {window_series("m₂", ts, &TimeSeries::m2_kg, first, colours::green)});
     right.key = KeyPlacement::Hidden;
     right.x.min = first.begin;
     right.x.max = first.end;
     figures.push_back(make_figure("load_mass", "Load mass m₂(t) — " + case_name,
-                             "Mass of the load over the whole run and over its first " +
-                                 seconds_text(first.end - first.begin) + " (cf. the paper's figures 6-7).",
-                             {std::move(left), std::move(right)}));
+                                  "Mass of the load over the whole run and over its first " +
+                                      seconds_text(first.end - first.begin) + " (cf. the paper's figures 6-7).",
+                                  {std::move(left), std::move(right)}));
   }
 
-  auto force_figure = [&](const char* name, Column column, const char* quantity, const char* label,
-                          const char* colour, const std::string& title, const std::string& caption) {
+  auto force_figure = [&](const char* name, Column column, const char* quantity, const char* label, const char* colour,
+                          const std::string& title, const std::string& caption) {
     if (!has_column(ts, column)) return;
     const Axis y = axis(quantity, DisplayUnit::Kilonewton);
     auto panels = whole_and_zoom(y, {window_series(label, ts, column, whole, colour)},
@@ -172,28 +171,28 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
     orbit.y = std::move(velocity.y);
     orbit.decimate = false;
     orbit.line_width = 1.0;
-    Panel p = make_panel("last " + number_text(options.steady_fraction * 100) + " % of the run (t ≥ " + seconds_text(from) + ")",
-            axis("frame displacement w₁", DisplayUnit::Millimetre),
-            axis("frame velocity dw₁/dt", DisplayUnit::MetrePerSecond),
-            {std::move(orbit)});
+    Panel p = make_panel(
+        "last " + number_text(options.steady_fraction * 100) + " % of the run (t ≥ " + seconds_text(from) + ")",
+        axis("frame displacement w₁", DisplayUnit::Millimetre),
+        axis("frame velocity dw₁/dt", DisplayUnit::MetrePerSecond), {std::move(orbit)});
     p.key = KeyPlacement::AboveFigure;
     Series strobe = stroboscopic_points(c, ts, from);
     if (!strobe.x.empty()) p.series.push_back(std::move(strobe));
     Figure f = make_figure("phase_portrait", "Phase portrait of the frame — " + case_name,
-             "Frame velocity against frame displacement over the steady part of the run; red dots: the "
-             "state once per excitation period (as many distinct dots as the multiplicity k).",
-             {std::move(p)});
+                           "Frame velocity against frame displacement over the steady part of the run; red dots: the "
+                           "state once per excitation period (as many distinct dots as the multiplicity k).",
+                           {std::move(p)});
     f.size.width_px = std::min(options.width_px, options.height_px * 8 / 7 + 100);
     figures.push_back(std::move(f));
   }
 
   if (has_column(ts, &TimeSeries::dissipated_energy_j)) {
     Panel p = make_panel("", time_axis(), axis("dissipated energy E", DisplayUnit::Kilojoule),
-            {window_series("E", ts, &TimeSeries::dissipated_energy_j, whole, colours::brown)});
+                         {window_series("E", ts, &TimeSeries::dissipated_energy_j, whole, colours::brown)});
     p.key = KeyPlacement::Hidden;
     figures.push_back(make_figure("dissipated_energy", "Energy dissipated in the contact — " + case_name,
-                             "Cumulative energy dissipated by the contact (impacts) since the start of the run.",
-                             {std::move(p)}));
+                                  "Cumulative energy dissipated by the contact (impacts) since the start of the run.",
+                                  {std::move(p)}));
   }
 
   if (!result.impacts.empty()) {
@@ -206,12 +205,12 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
     if (!peaks.x.empty()) {
       peaks.point_size = 0.5;
       Panel p = make_panel(std::to_string(result.impacts.size()) + " impacts", time_axis(),
-              axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
+                           axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
       p.key = KeyPlacement::Hidden;
       figures.push_back(make_figure("impact_peaks", "Peak force of every impact — " + case_name,
-                               "Peak contact force of each impact against its onset time (from the impact list, "
-                               "independent of the time-series sample rate).",
-                               {std::move(p)}));
+                                    "Peak contact force of each impact against its onset time (from the impact list, "
+                                    "independent of the time-series sample rate).",
+                                    {std::move(p)}));
     }
   }
   return figures;
@@ -238,16 +237,15 @@ PlotResult write_simulation_figures(const Case& c, const SimulationResult& resul
 TimeSeries read_timeseries_csv(const std::filesystem::path& csv_file) {
   std::ifstream in(csv_file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + csv_file.string());
-  const std::vector<std::pair<std::string, Column>> known = {
-      {"t_s", &TimeSeries::t_s},
-      {"w1_m", &TimeSeries::w1_m},
-      {"w2_m", &TimeSeries::w2_m},
-      {"v1_mps", &TimeSeries::v1_mps},
-      {"v2_mps", &TimeSeries::v2_mps},
-      {"m2_kg", &TimeSeries::m2_kg},
-      {"contact_force_n", &TimeSeries::contact_force_n},
-      {"support_force_n", &TimeSeries::support_force_n},
-      {"dissipated_energy_j", &TimeSeries::dissipated_energy_j}};
+  const std::vector<std::pair<std::string, Column>> known = {{"t_s", &TimeSeries::t_s},
+                                                             {"w1_m", &TimeSeries::w1_m},
+                                                             {"w2_m", &TimeSeries::w2_m},
+                                                             {"v1_mps", &TimeSeries::v1_mps},
+                                                             {"v2_mps", &TimeSeries::v2_mps},
+                                                             {"m2_kg", &TimeSeries::m2_kg},
+                                                             {"contact_force_n", &TimeSeries::contact_force_n},
+                                                             {"support_force_n", &TimeSeries::support_force_n},
+                                                             {"dissipated_energy_j", &TimeSeries::dissipated_energy_j}};
   TimeSeries ts;
   std::vector<Column> columns;  // per CSV column; nullptr: ignored
   std::string text;
@@ -291,8 +289,8 @@ TimeSeries read_timeseries_csv(const std::filesystem::path& csv_file) {
       if (ec != std::errc() || end != cell.data() + cell.size()) {
         if (cell == "nan" || cell == "NaN" || cell.empty()) value = std::nan("");
         else
-          throw std::runtime_error(csv_file.string() + ":" + std::to_string(line_number) + ": '" +
-                                   std::string(cell) + "' is not a number");
+          throw std::runtime_error(csv_file.string() + ":" + std::to_string(line_number) + ": '" + std::string(cell) +
+                                   "' is not a number");
       }
       (ts.*columns[i]).push_back(value);
     }
@@ -326,12 +324,17 @@ std::vector<Figure> comparison_figures(const std::vector<LabelledRun>& runs, con
     bool zoom_at_start;
   };
   const Quantity quantities[] = {
-      {"compare_w1", &TimeSeries::w1_m, "Frame displacement w₁", axis("frame displacement w₁", DisplayUnit::Millimetre), false},
-      {"compare_w2", &TimeSeries::w2_m, "Load displacement w₂", axis("load displacement w₂", DisplayUnit::Millimetre), false},
+      {"compare_w1", &TimeSeries::w1_m, "Frame displacement w₁", axis("frame displacement w₁", DisplayUnit::Millimetre),
+       false},
+      {"compare_w2", &TimeSeries::w2_m, "Load displacement w₂", axis("load displacement w₂", DisplayUnit::Millimetre),
+       false},
       {"compare_load_mass", &TimeSeries::m2_kg, "Load mass m₂", axis("load mass m₂", DisplayUnit::Kilogram), true},
-      {"compare_contact_force", &TimeSeries::contact_force_n, "Contact force", axis("contact force F", DisplayUnit::Kilonewton), false},
-      {"compare_support_force", &TimeSeries::support_force_n, "Support force", axis("support force R", DisplayUnit::Kilonewton), false},
-      {"compare_dissipated_energy", &TimeSeries::dissipated_energy_j, "Dissipated energy", axis("dissipated energy E", DisplayUnit::Kilojoule), false},
+      {"compare_contact_force", &TimeSeries::contact_force_n, "Contact force",
+       axis("contact force F", DisplayUnit::Kilonewton), false},
+      {"compare_support_force", &TimeSeries::support_force_n, "Support force",
+       axis("support force R", DisplayUnit::Kilonewton), false},
+      {"compare_dissipated_energy", &TimeSeries::dissipated_energy_j, "Dissipated energy",
+       axis("dissipated energy E", DisplayUnit::Kilojoule), false},
   };
   for (const Quantity& q : quantities) {
     std::vector<Series> whole_series, zoom_series;
@@ -359,9 +362,9 @@ std::vector<Figure> comparison_figures(const std::vector<LabelledRun>& runs, con
     const std::string zoom_title = (q.zoom_at_start ? "first " : "last ") + seconds_text(z.end - z.begin);
     auto panels = whole_and_zoom(q.y, whole_series, zoom_series, {begin, whole_end}, z, zoom_title);
     figures.push_back(make_figure(q.name, std::string(q.title) + " — comparison of " + runs_text,
-                             std::string(q.title) + " of the compared runs over the whole run and a zoom "
-                             "(cf. the paper's figures 4-5, constant vs variable mass).",
-                             std::move(panels)));
+                                  std::string(q.title) + " of the compared runs over the whole run and a zoom "
+                                                         "(cf. the paper's figures 4-5, constant vs variable mass).",
+                                  std::move(panels)));
   }
   return figures;
 }

@@ -34,8 +34,8 @@ Figure make_figure(std::string name, std::string title, std::string caption) {
 
 std::string attractor_label(std::size_t i, const Attractor& a) {
   const RegimeReport& r = a.report;
-  const std::string what = r.regime == RegimeClass::Periodic ? fmt::format("k = {}", r.multiplicity)
-                                                             : std::string(to_string(r.regime));
+  const std::string what =
+      r.regime == RegimeClass::Periodic ? fmt::format("k = {}", r.multiplicity) : std::string(to_string(r.regime));
   return fmt::format("A{}: {}, basin {:.0f} %", i + 1, what, 100.0 * a.basin_share);
 }
 
@@ -118,7 +118,8 @@ std::vector<Figure> regime_figures(const Case& c, const AttractorSearch& search)
     Figure f = make_figure("regime_stroboscope", "Stroboscopic points — " + name,
                            "The state once per excitation period at the stroboscopic phase: k points for a period-k "
                            "regime, a cloud for a regime without period.");
-    Panel p = make_panel("stroboscopic map", axis("w₁", DisplayUnit::Millimetre), axis("dw₁/dt", DisplayUnit::MetrePerSecond));
+    Panel p = make_panel("stroboscopic map", axis("w₁", DisplayUnit::Millimetre),
+                         axis("dw₁/dt", DisplayUnit::MetrePerSecond));
     for (std::size_t i = 0; i < search.attractors.size(); ++i) {
       const RegimeReport& r = search.attractors[i].report;
       if (r.stroboscope.empty()) continue;
@@ -164,9 +165,9 @@ std::vector<Figure> regime_figures(const Case& c, const AttractorSearch& search)
       const RegimeReport& r = search.attractors[i].report;
       std::vector<double> t(r.t_s.size());
       for (std::size_t m = 0; m < t.size(); ++m) t[m] = r.t_s[m] - r.t_s.front();
-      Panel p = make_panel(fmt::format("{}, Fmax {:.1f} kN", attractor_label(i, search.attractors[i]),
-                                       r.max_impact_force_n / 1e3),
-                           axis("time in the cycle", DisplayUnit::Second), axis("force", DisplayUnit::Kilonewton));
+      Panel p = make_panel(
+          fmt::format("{}, Fmax {:.1f} kN", attractor_label(i, search.attractors[i]), r.max_impact_force_n / 1e3),
+          axis("time in the cycle", DisplayUnit::Second), axis("force", DisplayUnit::Kilonewton));
       p.series.push_back(line("contact force F", t, r.contact_force_n, colours::red));
       p.series.push_back(line("support force", t, r.support_force_n, colours::grey));
       p.series.back().dashed = true;
@@ -258,8 +259,9 @@ std::vector<Figure> sweep_figures(const Case& base, const SweepDefinition& def, 
 
     if (def.bifurcation.enabled && (!results.up.empty() || !results.down.empty())) {
       Figure b = make_figure("bifurcation", "Bifurcation diagram by continuation — " + name,
-                             caption + ": stroboscopic w₁ and impact peak forces, each step started from the end "
-                                       "state of the previous one; sweep up (blue) and down (red).");
+                             caption +
+                                 ": stroboscopic w₁ and impact peak forces, each step started from the end "
+                                 "state of the previous one; sweep up (blue) and down (red).");
       Panel pw = make_panel("stroboscopic samples", x_axis, axis("w₁", DisplayUnit::Millimetre));
       Panel pi = make_panel("impact peak forces", x_axis, axis("peak contact force", DisplayUnit::Kilonewton));
       for (auto [branch, label, colour] : {std::tuple{&results.up, "sweep up", colours::blue},
@@ -350,7 +352,8 @@ std::vector<Figure> sweep_figures(const Case& base, const SweepDefinition& def, 
                                multiplicity_legend(std::min(max_k, 12))));
   figures.push_back(map_figure("map_sigma", "Load factor σ = Fmax(k) / Fmax(1), largest at each point",
                                "largest sigma of the attractors at each point (reference: the point's own harmonic "
-                               "regime, else the nearest harmonic point along " + ax.key + "; white: no reference)",
+                               "regime, else the nearest harmonic point along " +
+                                   ax.key + "; white: no reference)",
                                sigma_map, ColourBar{axis("σ", DisplayUnit::None)}));
   figures.push_back(map_figure("map_fmax", "Maximal impact force Fmax, largest at each point",
                                "largest maximal impact force of the attractors at each point", fmax_map,
@@ -358,11 +361,13 @@ std::vector<Figure> sweep_figures(const Case& base, const SweepDefinition& def, 
   DiscreteLegend counts;
   const char* count_colours[] = {"#f0f0f0", "#9ecae1", "#3182bd", "#08519c", "#08306b"};
   for (int n = 1; n <= 5; ++n)
-    counts.classes.push_back({static_cast<double>(n), n == 5 ? "5 or more" : fmt::format("{}", n), count_colours[n - 1]});
+    counts.classes.push_back(
+        {static_cast<double>(n), n == 5 ? "5 or more" : fmt::format("{}", n), count_colours[n - 1]});
   for (double& v : count_map)
     if (std::isfinite(v) && v > 5) v = 5;
   figures.push_back(map_figure("map_attractors", "Number of coexisting attractors",
-                               "distinct attractors found from the initial conditions at each point", count_map, counts));
+                               "distinct attractors found from the initial conditions at each point", count_map,
+                               counts));
   return figures;
 }
 

@@ -19,7 +19,10 @@ namespace vibroimpact::detail {
 template <class Dense, class F>
 double step_maximum(const Dense& dense, F&& f, double refine_above) {
   ContinuousState x;
-  auto value = [&](double t) { dense.evaluate(t, x); return f(t, x); };
+  auto value = [&](double t) {
+    dense.evaluate(t, x);
+    return f(t, x);
+  };
   const double t0 = dense.t0, h = dense.t1() - dense.t0;
   if (h <= 0.0) return value(t0);
   constexpr int kSamples = 3;
@@ -27,7 +30,10 @@ double step_maximum(const Dense& dense, F&& f, double refine_above) {
   int best_j = 0;
   for (int j = 0; j <= kSamples; ++j) {
     const double v = value(t0 + h * j / kSamples);
-    if (v > best) { best = v; best_j = j; }
+    if (v > best) {
+      best = v;
+      best_j = j;
+    }
   }
   if (best > refine_above) {
     const double a = t0 + h * std::max(0, best_j - 1) / kSamples;
@@ -50,9 +56,11 @@ struct DisplacementRange {
     hi = std::max({hi, xa[position], xb[position]});
     if ((xa[velocity] > 0.0) == (xb[velocity] > 0.0)) return;
     if (xa[velocity] > 0.0)
-      hi = std::max(hi, step_maximum(dense, [&](double, const ContinuousState& s) { return s[position]; }, hi));
+      hi = std::max(hi, step_maximum(
+                            dense, [&](double, const ContinuousState& s) { return s[position]; }, hi));
     else
-      lo = std::min(lo, -step_maximum(dense, [&](double, const ContinuousState& s) { return -s[position]; }, -lo));
+      lo = std::min(lo, -step_maximum(
+                            dense, [&](double, const ContinuousState& s) { return -s[position]; }, -lo));
   }
   double half_span() const { return hi >= lo ? 0.5 * (hi - lo) : 0.0; }
 };
@@ -61,8 +69,8 @@ template <class Law>
 class RunRecorder {
  public:
   using System = MachineSystem<Law>;
-  RunRecorder(const System& system, const Case& c, const SimulateOptions& options,
-              SimulationResult& result, double t_start, double t_end)
+  RunRecorder(const System& system, const Case& c, const SimulateOptions& options, SimulationResult& result,
+              double t_start, double t_end)
       : system_(system), case_(c), options_(options), result_(result), t_start_(t_start), t_end_(t_end) {
     output_dt_ = options.output.sample_rate_hz > 0.0 ? 1.0 / options.output.sample_rate_hz : 0.0;
     next_output_index_ = 0;
@@ -119,9 +127,9 @@ class RunRecorder {
     if (system_.mode() == ContactMode::Pressing) {
       note_contact_force(system_.contact_force(t1, xb));
     } else if (system_.mode() == ContactMode::Sticking) {
-      note_contact_force(step_maximum(dense, [&](double t, const ContinuousState& s) {
-        return system_.contact_force(t, s);
-      }, result_.max_contact_force_n));
+      note_contact_force(step_maximum(
+          dense, [&](double t, const ContinuousState& s) { return system_.contact_force(t, s); },
+          result_.max_contact_force_n));
     }
     if (in_impact_ && system_.mode() == ContactMode::Pressing) {
       // Impulse of the pulse by Simpson's rule on the dense output (4th order per step).
@@ -129,9 +137,9 @@ class RunRecorder {
       const double tm = dense.t0 + 0.5 * span;
       ContinuousState xm;
       dense.evaluate(tm, xm);
-      current_.impulse_n_s += span / 6.0 * (system_.contact_force(dense.t0, xa) +
-                                               4.0 * system_.contact_force(tm, xm) +
-                                               system_.contact_force(t1, xb));
+      current_.impulse_n_s +=
+          span / 6.0 *
+          (system_.contact_force(dense.t0, xa) + 4.0 * system_.contact_force(tm, xm) + system_.contact_force(t1, xb));
     }
     // Support force and amplitudes. Their extrema lie near turning points (velocity = 0):
     // only steps around one are searched inside; the others are bounded by their
@@ -140,9 +148,11 @@ class RunRecorder {
     const double support_a = std::abs(system_.support_force(xa)), support_b = std::abs(system_.support_force(xb));
     result_.max_support_force_n = std::max({result_.max_support_force_n, support_a, support_b});
     if (turning || previous_step_turning_) {
-      result_.max_support_force_n = std::max(result_.max_support_force_n, step_maximum(dense, [&](double, const ContinuousState& s) {
-        return std::abs(system_.support_force(s));
-      }, result_.max_support_force_n));
+      result_.max_support_force_n =
+          std::max(result_.max_support_force_n,
+                   step_maximum(
+                       dense, [&](double, const ContinuousState& s) { return std::abs(system_.support_force(s)); },
+                       result_.max_support_force_n));
     }
     previous_step_turning_ = turning;
     if (t1 >= steady_start_) {
@@ -153,7 +163,8 @@ class RunRecorder {
     bool keep_going = true;
     if (options_.stroboscope_period_s > 0.0) {
       for (;;) {
-        const double t = options_.stroboscope_offset_s + static_cast<double>(strobe_index_) * options_.stroboscope_period_s;
+        const double t =
+            options_.stroboscope_offset_s + static_cast<double>(strobe_index_) * options_.stroboscope_period_s;
         if (t > t1 || t > t_end_) break;
         dense.evaluate(t, x);
         keep_going = emit_stroboscope(t, x) && keep_going;
@@ -180,9 +191,7 @@ class RunRecorder {
         onset_energy_ = before[kEnergy];
         onset_mass_ = system_.load_mass(t, before);
         break;
-      case MachineEvent::ForcePeak:
-        note_contact_force(system_.contact_force(t, after));
-        break;
+      case MachineEvent::ForcePeak: note_contact_force(system_.contact_force(t, after)); break;
       case MachineEvent::ContactRelease:
         if (in_impact_) {
           current_.release_s = t;

@@ -26,8 +26,7 @@ struct InitialMode {
       return (delta >= 0.0 && std::abs(delta_dot) < law.sticking_velocity_mps) ? ContactMode::Sticking
                                                                                : ContactMode::Separated;
     } else {
-      return (delta >= 0.0 && law.force(delta, delta_dot) >= 0.0) ? ContactMode::Pressing
-                                                                  : ContactMode::Separated;
+      return (delta >= 0.0 && law.force(delta, delta_dot) >= 0.0) ? ContactMode::Pressing : ContactMode::Separated;
     }
   }
 };
@@ -39,8 +38,7 @@ HybridIntegratorOptions<N> integrator_options(const Case& c, const SolverOptions
   const double omega = 2.0 * std::numbers::pi * c.excitation.frequency_hz;
   o.relative_tolerance = s.relative_tolerance;
   const double aw = s.absolute_tolerance_m;
-  o.absolute_tolerance = {aw, aw * omega, aw, aw * omega,
-                          s.relative_tolerance * initial_mass(c.load_mass), aw * 1e5};
+  o.absolute_tolerance = {aw, aw * omega, aw, aw * omega, s.relative_tolerance * initial_mass(c.load_mass), aw * 1e5};
   o.max_step = s.max_step_s > 0.0 ? s.max_step_s : period / 5.0;
   o.fixed_step = s.rk4_step_s > 0.0 ? s.rk4_step_s : period / 2000.0;
   o.min_step = s.min_step_s;
@@ -65,7 +63,8 @@ std::string status_message(RunStatus status, double t) {
   return "unknown";
 }
 
-static_assert(SolverOptions::kMaxGuardSamples == kMaxGuardSamples, "solver.guard_samples is validated against the integrator's limit");
+static_assert(SolverOptions::kMaxGuardSamples == kMaxGuardSamples,
+              "solver.guard_samples is validated against the integrator's limit");
 
 // The contracts of the integrator, met by the machine and its recorder.
 static_assert(HybridSystem<MachineSystem<KelvinVoigtContact>>);
@@ -76,8 +75,8 @@ static_assert(HybridStepper<DormandPrince54<kStateSize>, kStateSize>);
 static_assert(HybridStepper<RungeKutta4<kStateSize>, kStateSize>);
 
 template <class Law>
-void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end,
-                 const SimulateOptions& options, SimulationResult& result) {
+void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end, const SimulateOptions& options,
+                 SimulationResult& result) {
   MachineSystem<Law> system(c, law, start, options.solver.divergence_bound_m);
   detail::RunRecorder<Law> recorder(system, c, options, result, start.t_s, t_end);
   ContinuousState x = start.x;
@@ -92,8 +91,7 @@ void run_machine(const Case& c, const Law& law, const MachineState& start, doubl
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   }
   result.status = run.status;
-  result.stats = {run.counters.steps, run.counters.rejected_steps, run.counters.rhs_evaluations,
-                  run.counters.events};
+  result.stats = {run.counters.steps, run.counters.rejected_steps, run.counters.rhs_evaluations, run.counters.events};
   result.final_state = {run.t, x, system.mode(), system.mass_at_floor()};
   result.final_mass_kg = system.load_mass(run.t, x);
   result.dissipated_energy_j = x[kEnergy];
@@ -118,14 +116,19 @@ MachineState initial_state(const Case& c) {
       break;
     }
     case InitialConditionKind::Given:
-      x[kW1] = c.initial.w1_m; x[kV1] = c.initial.v1_mps;
-      x[kW2] = c.initial.w2_m; x[kV2] = c.initial.v2_mps;
+      x[kW1] = c.initial.w1_m;
+      x[kV1] = c.initial.v1_mps;
+      x[kW2] = c.initial.w2_m;
+      x[kV2] = c.initial.v2_mps;
       break;
   }
   if (c.excitation.kind == ExcitationKind::PrescribedMotion) {
     // The frame follows its prescribed motion from the start.
     const double w1 = c.excitation.prescribed_position(0.0), v1 = c.excitation.prescribed_velocity(0.0);
-    if (c.initial.kind != InitialConditionKind::Given) { x[kW2] += w1 - x[kW1]; x[kV2] += v1 - x[kV1]; }
+    if (c.initial.kind != InitialConditionKind::Given) {
+      x[kW2] += w1 - x[kW1];
+      x[kV2] += v1 - x[kV1];
+    }
     x[kW1] = w1;
     x[kV1] = v1;
   }
@@ -147,8 +150,8 @@ SimulationResult simulate_from(const Case& c, const MachineState& start, double 
     if (rows > 0.0 && rows < 5e7) {
       const auto n = static_cast<std::size_t>(rows);
       TimeSeries& s = result.series;
-      for (auto* v : {&s.t_s, &s.w1_m, &s.w2_m, &s.v1_mps, &s.v2_mps, &s.m2_kg, &s.contact_force_n,
-                      &s.support_force_n, &s.dissipated_energy_j})
+      for (auto* v : {&s.t_s, &s.w1_m, &s.w2_m, &s.v1_mps, &s.v2_mps, &s.m2_kg, &s.contact_force_n, &s.support_force_n,
+                      &s.dissipated_energy_j})
         v->reserve(n);
     }
   }

@@ -46,6 +46,6 @@ amplitude = "293 kN"
 frequency = "16 Hz"
 )toml",
                                                                    "inline.toml")
-                                            .machine;
+                                          .machine;
   return runs_with_impacts(paper) && runs_with_impacts(from_text) ? 0 : 1;
 }

@@ -31,7 +31,12 @@ double bisect_root(F&& f, double a, double b, double tolerance = 1e-15) {
     const double m = 0.5 * (a + b);
     const double fm = f(m);
     if (fm == 0.0) return m;
-    if ((fm > 0.0) == (fa > 0.0)) { a = m; fa = fm; } else { b = m; }
+    if ((fm > 0.0) == (fa > 0.0)) {
+      a = m;
+      fa = fm;
+    } else {
+      b = m;
+    }
   }
   return 0.5 * (a + b);
 }
@@ -41,7 +46,8 @@ template <class F>
 double ternary_maximum(F&& f, double a, double b, int iterations = 300) {
   for (int i = 0; i < iterations; ++i) {
     const double m1 = a + (b - a) / 3.0, m2 = b - (b - a) / 3.0;
-    if (f(m1) < f(m2)) a = m1; else b = m2;
+    if (f(m1) < f(m2)) a = m1;
+    else b = m2;
   }
   return 0.5 * (a + b);
 }
@@ -56,8 +62,7 @@ inline double observed_order(double error_coarse, double error_fine, double rati
 inline std::vector<double> downward_zero_crossings(const std::vector<double>& t, const std::vector<double>& y) {
   std::vector<double> crossings;
   for (std::size_t i = 1; i < t.size() && i < y.size(); ++i)
-    if (y[i - 1] > 0.0 && y[i] <= 0.0)
-      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * y[i - 1] / (y[i - 1] - y[i]));
+    if (y[i - 1] > 0.0 && y[i] <= 0.0) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * y[i - 1] / (y[i - 1] - y[i]));
   return crossings;
 }
 
@@ -73,8 +78,8 @@ struct ForcedOscillatorSolution {
   double p_sin = 0.0, p_cos = 0.0, shift = 0.0;  // particular: shift + P sin(.) + Q cos(.)
   double sigma = 0.0, omega_d = 0.0, c1 = 0.0, c2 = 0.0;
 
-  ForcedOscillatorSolution(double omega0_, double zeta_, double b_, double f_, double forcing_omega_,
-                           double phi_, double x0, double v0)
+  ForcedOscillatorSolution(double omega0_, double zeta_, double b_, double f_, double forcing_omega_, double phi_,
+                           double x0, double v0)
       : omega0(omega0_), zeta(zeta_), b(b_), f(f_), forcing_omega(forcing_omega_), phi(phi_) {
     const double d = omega0 * omega0 - forcing_omega * forcing_omega;
     const double e = 2.0 * zeta * omega0 * forcing_omega;
@@ -121,8 +126,8 @@ inline double bilinear_oscillator_period(double m, double g, double c1, double c
                                          double speed_at_boundary) {
   const double omega1 = std::sqrt(c1 / m), omega2 = std::sqrt((c1 + c2) / m);
   const double centre1 = m * g / c1, centre2 = (m * g + c2 * offset) / (c1 + c2);
-  const double yb1 = offset - centre1;   // > 0: soft region's centre below the offset
-  const double yb2 = offset - centre2;   // > 0 when yb1 > 0: stiff region's centre inside the soft one
+  const double yb1 = offset - centre1;  // > 0: soft region's centre below the offset
+  const double yb2 = offset - centre2;  // > 0 when yb1 > 0: stiff region's centre inside the soft one
   const double a1 = std::hypot(yb1, speed_at_boundary / omega1);
   const double a2 = std::hypot(yb2, speed_at_boundary / omega2);
   const double soft_time = (std::numbers::pi + 2.0 * std::asin(yb1 / a1)) / omega1;
@@ -232,7 +237,9 @@ struct GrazingClock {
 /// Observer that does nothing and allocates nothing.
 struct NullObserver {
   template <class Dense>
-  ObserverAction on_step(const Dense&) { return ObserverAction::Continue; }
+  ObserverAction on_step(const Dense&) {
+    return ObserverAction::Continue;
+  }
   template <class State, class Record>
   void on_event(std::size_t, double, const State&, const State&, const Record&) {}
 };
@@ -249,7 +256,9 @@ struct CountingObserver {
     return ObserverAction::Continue;
   }
   template <class State, class Record>
-  void on_event(std::size_t, double, const State&, const State&, const Record&) { ++events; }
+  void on_event(std::size_t, double, const State&, const State&, const Record&) {
+    ++events;
+  }
 };
 
 /// Options that accept every step and let max_step set a uniform step length (for
@@ -310,13 +319,11 @@ inline Case with_given_state(Case c, double w1, double v1, double w2, double v2)
 /// Mechanical energy of the machine: kinetic + spring potential + gravity (datum w = 0,
 /// positive down) + elastic energy stored in the contact, J.
 template <class Law>
-double machine_mechanical_energy(const Case& c, const Law& law, double m2, double w1, double v1, double w2,
-                                 double v2) {
+double machine_mechanical_energy(const Case& c, const Law& law, double m2, double w1, double v1, double w2, double v2) {
   const double m1 = c.frame_mass_kg, g = c.gravity_mps2;
   const double delta = w2 - w1;
   const double contact = delta > 0.0 ? law.elastic_energy(delta) : 0.0;
-  return 0.5 * m1 * v1 * v1 + 0.5 * m2 * v2 * v2 + c.support.potential_energy(w1) - m1 * g * w1 - m2 * g * w2 +
-         contact;
+  return 0.5 * m1 * v1 * v1 + 0.5 * m2 * v2 * v2 + c.support.potential_energy(w1) - m1 * g * w1 - m2 * g * w2 + contact;
 }
 
 }  // namespace vibroimpact::testing

@@ -15,31 +15,28 @@ namespace vibroimpact::testing {
 
 /// Runs `statement`, expects it to throw `Exception`, and checks that what() contains every
 /// one of `fragments`. Reports the actual message on failure.
-#define VIBROIMPACT_EXPECT_THROW_WITH(statement, Exception, ...)                                  \
-  do {                                                                                            \
-    bool vibroimpact_thrown_ = false;                                                             \
-    try {                                                                                         \
-      statement;                                                                                  \
-    } catch (const Exception& vibroimpact_e_) {                                                   \
-      vibroimpact_thrown_ = true;                                                                 \
-      const std::string vibroimpact_msg_ = vibroimpact_e_.what();                                 \
-      for (const std::string_view vibroimpact_fragment_ : {__VA_ARGS__})                          \
-        EXPECT_NE(vibroimpact_msg_.find(vibroimpact_fragment_), std::string::npos)                \
-            << "message does not contain \"" << vibroimpact_fragment_ << "\":\n  "                \
-            << vibroimpact_msg_;                                                                  \
-    } catch (const std::exception& vibroimpact_other_) {                                          \
-      ADD_FAILURE() << #statement " threw the wrong exception type: " << vibroimpact_other_.what(); \
-      vibroimpact_thrown_ = true;                                                                 \
-    }                                                                                             \
-    if (!vibroimpact_thrown_) ADD_FAILURE() << #statement " did not throw " #Exception;           \
+#define VIBROIMPACT_EXPECT_THROW_WITH(statement, Exception, ...)                                        \
+  do {                                                                                                  \
+    bool vibroimpact_thrown_ = false;                                                                   \
+    try {                                                                                               \
+      statement;                                                                                        \
+    } catch (const Exception& vibroimpact_e_) {                                                         \
+      vibroimpact_thrown_ = true;                                                                       \
+      const std::string vibroimpact_msg_ = vibroimpact_e_.what();                                       \
+      for (const std::string_view vibroimpact_fragment_ : {__VA_ARGS__})                                \
+        EXPECT_NE(vibroimpact_msg_.find(vibroimpact_fragment_), std::string::npos)                      \
+            << "message does not contain \"" << vibroimpact_fragment_ << "\":\n  " << vibroimpact_msg_; \
+    } catch (const std::exception& vibroimpact_other_) {                                                \
+      ADD_FAILURE() << #statement " threw the wrong exception type: " << vibroimpact_other_.what();     \
+      vibroimpact_thrown_ = true;                                                                       \
+    }                                                                                                   \
+    if (!vibroimpact_thrown_) ADD_FAILURE() << #statement " did not throw " #Exception;                 \
   } while (false)
 
 /// Relative + absolute closeness: |a - b| <= abs_tol + rel_tol * max(|a|, |b|).
 inline ::testing::AssertionResult near_relative(double a, double b, double rel_tol, double abs_tol = 0.0) {
-  if (std::abs(a - b) <= abs_tol + rel_tol * std::max(std::abs(a), std::abs(b)))
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << a << " vs " << b << " (rel tol " << rel_tol << ", abs tol "
-                                       << abs_tol << ")";
+  if (std::abs(a - b) <= abs_tol + rel_tol * std::max(std::abs(a), std::abs(b))) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << a << " vs " << b << " (rel tol " << rel_tol << ", abs tol " << abs_tol << ")";
 }
 
 /// A fresh directory under the system temp dir, removed (recursively) on destruction.

@@ -12,8 +12,8 @@
 namespace vibroimpact {
 
 struct ZeroOneTestOptions {
-  int frequencies = 32;            // number of c values
-  std::uint64_t seed = 12345;      // c values are drawn deterministically from this seed
+  int frequencies = 32;        // number of c values
+  std::uint64_t seed = 12345;  // c values are drawn deterministically from this seed
 };
 
 /// K in [-1, 1] (typically [0, 1]); needs at least ~100 samples to be meaningful.

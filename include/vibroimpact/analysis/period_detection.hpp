@@ -45,9 +45,8 @@ inline std::size_t default_settle_window(int k) { return 2 * static_cast<std::si
 /// Smallest k in [1, max_k] for which the last `window` samples (0: default_settle_window(k))
 /// satisfy the test, or nullopt.
 /// Needs window + k (Repeat) or window + 2k (DriftCompensated) samples.
-std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k,
-                                       std::size_t window, double tolerance, PeriodTest test,
-                                       const PointScale& scale);
+std::optional<int> detect_multiplicity(const std::vector<StroboscopicPoint>& points, int max_k, std::size_t window,
+                                       double tolerance, PeriodTest test, const PointScale& scale);
 
 /// Smallest k in [1, residuals.size()] whose residual (residuals[k - 1]) is within tolerance.
 std::optional<int> smallest_lag_within(const std::vector<double>& residuals, double tolerance);
@@ -58,7 +57,7 @@ std::vector<double> period_residuals(const std::vector<StroboscopicPoint>& point
 
 /// The residual of the test at lag k over the last `window` samples (0: the default), or
 /// infinity when there are too few samples.
-double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window,
-                       PeriodTest test, const PointScale& scale);
+double period_residual(const std::vector<StroboscopicPoint>& points, int k, std::size_t window, PeriodTest test,
+                       const PointScale& scale);
 
 }  // namespace vibroimpact

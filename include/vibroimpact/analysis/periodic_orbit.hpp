@@ -24,7 +24,7 @@
 namespace vibroimpact {
 
 struct ShootingOptions {
-  SolverOptions solver{};               // the integrator's settings for every flow-map run
+  SolverOptions solver{};  // the integrator's settings for every flow-map run
   int max_iterations = 6;
   double tolerance = 1e-5;              // scaled distance |P^k(x) - x| accepted as a fixed point
   double relative_perturbation = 1e-3;  // difference step, times the point scale
@@ -34,15 +34,15 @@ struct ShootingOptions {
 
 struct PeriodicOrbit {
   bool converged = false;
-  int multiplicity = 0;                 // k
-  int iterations = 0;                   // Newton iterations taken
-  int periods_simulated = 0;            // cost, in excitation periods
-  double residual = 0.0;                // scaled |P^k(x) - x| at the returned state
-  MachineState state;                   // on the orbit, at a stroboscopic instant
-  std::vector<StroboscopicPoint> points;  // the k stroboscopic points, in time order
+  int multiplicity = 0;                                   // k
+  int iterations = 0;                                     // Newton iterations taken
+  int periods_simulated = 0;                              // cost, in excitation periods
+  double residual = 0.0;                                  // scaled |P^k(x) - x| at the returned state
+  MachineState state;                                     // on the orbit, at a stroboscopic instant
+  std::vector<StroboscopicPoint> points;                  // the k stroboscopic points, in time order
   std::vector<std::complex<double>> floquet_multipliers;  // eigenvalues of dP^k/dx
   double max_multiplier_modulus = 0.0;
-  bool stable = false;                  // converged and every |multiplier| < 1
+  bool stable = false;  // converged and every |multiplier| < 1
   std::string message;
 };
 

@@ -32,16 +32,16 @@ const char* to_string(RegimeClass c);
 enum class MassHandling { FrozenMass, DriftCompensated };
 
 struct RegimeOptions {
-  SolverOptions solver{};              // the integrator's settings for every run of the analysis
-  int max_multiplicity = 12;           // largest k looked for
-  int min_transient_periods = 20;      // never decide before this many periods
-  int max_transient_periods = 200;     // give up settling after this many periods
-  int settle_window = 0;               // samples that must repeat at lag k (0: 2 * max(k, 6))
-  double tolerance = 1e-5;             // scaled distance for "repeats"
+  SolverOptions solver{};           // the integrator's settings for every run of the analysis
+  int max_multiplicity = 12;        // largest k looked for
+  int min_transient_periods = 20;   // never decide before this many periods
+  int max_transient_periods = 200;  // give up settling after this many periods
+  int settle_window = 0;            // samples that must repeat at lag k (0: 2 * max(k, 6))
+  double tolerance = 1e-5;          // scaled distance for "repeats"
   /// At max_transient_periods without a repeat at `tolerance`, a repeat at this looser
   /// tolerance still counts as periodic (slowly converging, settled = false).
   double loose_tolerance = 1e-3;
-  int analysis_periods = 24;           // recorded steady window (rounded up to a multiple of k)
+  int analysis_periods = 24;  // recorded steady window (rounded up to a multiple of k)
   /// Extra periods for the 0-1 test when no period is found; 0: no extra periods, the test
   /// runs on the second half of the transient's samples (fast, for large maps).
   int chaos_test_periods = 1000;
@@ -74,31 +74,31 @@ struct RegimeOptions {
 /// One steady regime reached from one start.
 struct RegimeReport {
   RegimeClass regime = RegimeClass::Failed;
-  int multiplicity = 0;                // k for Periodic, 0 otherwise
+  int multiplicity = 0;                  // k for Periodic, 0 otherwise
   double excitation_frequency_hz = 0.0;  // of the analysed case (scales velocities)
-  std::string method;                  // which test decided (repeat / drift-compensated / 0-1 test / ...)
-  std::string detail;                  // human-readable explanation
-  int transient_periods = 0;           // periods simulated before the regime was settled
-  bool settled = false;                // the repeat test passed before max_transient_periods
-  double period_residual = 0.0;        // the test's residual at k
-  double zero_one_k = 0.0;             // 0-1 test statistic, when run
+  std::string method;                    // which test decided (repeat / drift-compensated / 0-1 test / ...)
+  std::string detail;                    // human-readable explanation
+  int transient_periods = 0;             // periods simulated before the regime was settled
+  bool settled = false;                  // the repeat test passed before max_transient_periods
+  double period_residual = 0.0;          // the test's residual at k
+  double zero_one_k = 0.0;               // 0-1 test statistic, when run
   // Steady window (analysis_periods), all SI:
   int window_periods = 0;
   int impacts_in_window = 0;
-  double impacts_per_cycle = 0.0;      // impacts per k periods
-  double max_impact_force_n = 0.0;     // Fmax
+  double impacts_per_cycle = 0.0;   // impacts per k periods
+  double max_impact_force_n = 0.0;  // Fmax
   double max_support_force_n = 0.0;
-  double frame_amplitude_m = 0.0;      // half peak-to-peak of w1
-  double load_amplitude_m = 0.0;       // half peak-to-peak of w2
+  double frame_amplitude_m = 0.0;  // half peak-to-peak of w1
+  double load_amplitude_m = 0.0;   // half peak-to-peak of w2
   double mean_impact_velocity_mps = 0.0;
   std::vector<StroboscopicPoint> stroboscope;  // the k (or window) points of the steady regime
   // Phase portrait and force history over one cycle of k periods (portrait_samples_per_period):
   std::vector<double> t_s, w1_m, v1_mps, w2_m, v2_mps, contact_force_n, support_force_n;
-  MachineState end_state;              // state at the end of the analysis (for continuation)
+  MachineState end_state;  // state at the end of the analysis (for continuation)
   /// Index into analyse_regime's `known` of the attractor this start was captured by (the
   /// report is then a copy of that attractor's, with this start's transient), or -1.
   int captured_by = -1;
-  int extrapolations = 0;              // jumps to an extrapolated limit during the transient
+  int extrapolations = 0;  // jumps to an extrapolated limit during the transient
 };
 
 /// First stroboscopic instant of the case at or after t, and after any frequency ramp:
@@ -120,8 +120,8 @@ struct InitialConditionSet {
   bool static_equilibrium = true;
   int random_starts = 2;
   std::uint64_t seed = 1;
-  double displacement_box_m = 5e-3;    // half-width for w1 and w2 (w2 kept at or above the grid)
-  double velocity_box_mps = 0.1;       // half-width for v1 and v2
+  double displacement_box_m = 5e-3;  // half-width for w1 and w2 (w2 kept at or above the grid)
+  double velocity_box_mps = 0.1;     // half-width for v1 and v2
 
   /// Throws InvalidOption naming the field ("starts.<field>"), also when the set is empty.
   void validate() const;
@@ -133,25 +133,25 @@ struct Attractor {
   /// The representative (first start that reached it). For an irregular attractor its force
   /// and amplitude maxima are the largest over all starts that reached it.
   RegimeReport report;
-  int starts_reached = 0;              // how many starts ended here
-  double basin_share = 0.0;            // starts_reached / number of starts
+  int starts_reached = 0;    // how many starts ended here
+  double basin_share = 0.0;  // starts_reached / number of starts
   std::vector<int> start_indices;
-  double sigma = 0.0;                  // Fmax(k) / Fmax(reference); NaN if no reference
-  std::string sigma_reference;         // what the reference was
+  double sigma = 0.0;           // Fmax(k) / Fmax(reference); NaN if no reference
+  std::string sigma_reference;  // what the reference was
 };
 
 struct AttractorSearch {
-  std::vector<Attractor> attractors;   // ordered by multiplicity, then Fmax
+  std::vector<Attractor> attractors;  // ordered by multiplicity, then Fmax
   int starts = 0;
   std::optional<double> harmonic_force_n;  // Fmax of the coexisting harmonic regime, if any
-  std::string note;                    // e.g. "no stable harmonic regime coexists"
+  std::string note;                        // e.g. "no stable harmonic regime coexists"
 };
 
 struct AttractorSearchOptions {
   RegimeOptions regime;
   InitialConditionSet starts;
-  unsigned threads = 0;                // 0: all cores
-  double identity_tolerance = 1e-3;    // scaled distance under which two attractors are one
+  unsigned threads = 0;                     // 0: all cores
+  double identity_tolerance = 1e-3;         // scaled distance under which two attractors are one
   std::optional<double> reference_force_n;  // sigma reference if no harmonic regime coexists
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it

@@ -34,7 +34,7 @@ namespace vibroimpact {
 /// Bifurcation diagram by continuation along the (only) axis.
 struct BifurcationOptions {
   bool enabled = false;
-  int sample_periods = 24;       // periods recorded per step after the regime settled
+  int sample_periods = 24;  // periods recorded per step after the regime settled
 
   /// Throws InvalidOption naming the field ("bifurcation.<field>").
   void validate() const;
@@ -42,7 +42,7 @@ struct BifurcationOptions {
 
 /// What a study computes. threads are not part of it (results do not depend on them).
 struct SweepDefinition {
-  std::vector<SweepAxis> axes;   // one or two
+  std::vector<SweepAxis> axes;  // one or two
   /// Per point; search.threads is ignored (one thread per point) and search.regime.solver is
   /// the point's case file's [solver] (point_case()), so that `solver.*` keys can be axes.
   AttractorSearchOptions search;
@@ -85,9 +85,9 @@ struct SweepAttractor {
   double frame_amplitude_m = 0.0;
   double load_amplitude_m = 0.0;
   double mean_impact_velocity_mps = 0.0;
-  double sigma = 0.0;                  // as find_attractors gave it (this point's reference)
+  double sigma = 0.0;  // as find_attractors gave it (this point's reference)
   std::string sigma_reference;
-  std::string method;                  // the test that decided
+  std::string method;  // the test that decided
   int transient_periods = 0;
   bool settled = false;
   std::vector<double> stroboscope_w1_m;  // the k stroboscopic w1 (window samples if no period)
@@ -95,7 +95,7 @@ struct SweepAttractor {
 
 struct SweepPointResult {
   std::size_t index = 0;
-  std::vector<double> values;          // axis values (SI)
+  std::vector<double> values;              // axis values (SI)
   std::vector<SweepAttractor> attractors;  // find_attractors() order
   std::optional<double> harmonic_force_n;  // Fmax of the coexisting harmonic regime
   std::string note;
@@ -110,18 +110,18 @@ const char* to_string(BranchDirection d);
 /// One step of a continuation branch.
 struct BifurcationStep {
   BranchDirection direction = BranchDirection::Up;
-  std::size_t step = 0;                // position along the branch
-  std::size_t value_index = 0;         // index into the axis values
-  double value = 0.0;                  // the axis value (SI)
+  std::size_t step = 0;         // position along the branch
+  std::size_t value_index = 0;  // index into the axis values
+  double value = 0.0;           // the axis value (SI)
   RegimeClass regime = RegimeClass::Failed;
   int multiplicity = 0;
   std::vector<double> stroboscope_w1_m;  // every stroboscopic w1 of the sample window
   std::vector<double> impact_peaks_n;    // peak force of every impact in the sample window
   std::vector<double> impact_velocities_mps;
   double max_impact_force_n = 0.0;
-  double frame_amplitude_m = 0.0;      // half peak-to-peak w1 over the sample window
+  double frame_amplitude_m = 0.0;  // half peak-to-peak w1 over the sample window
   int transient_periods = 0;
-  MachineState end_state;              // starts the next step
+  MachineState end_state;  // starts the next step
 };
 
 /// The order of the axis values along a branch: Up = ascending values, Down = descending.
@@ -152,7 +152,7 @@ struct SweepRecord {
 };
 
 struct SweepRunOptions {
-  unsigned threads = 0;                // 0: all cores
+  unsigned threads = 0;  // 0: all cores
   /// Called once per finished point or branch step, from the worker that finished it (so
   /// possibly concurrently: SweepStore::append is thread-safe). Throwing from it stops the
   /// study (rethrown by run_sweep).
@@ -170,7 +170,7 @@ SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepRe
 
 /// The sigma of one attractor once the whole study is known.
 struct ResolvedSigma {
-  double sigma = 0.0;                  // NaN when no reference exists
+  double sigma = 0.0;  // NaN when no reference exists
   std::string reference;
   std::optional<std::size_t> reference_point;  // the point whose harmonic regime was used
 };

@@ -26,10 +26,10 @@
 namespace vibroimpact {
 
 struct DesignVariable {
-  std::string key;        // numeric case key (formats/case_keys.hpp)
-  double min = 0.0;       // SI, < max
-  double max = 0.0;       // SI
-  int points = 5;         // grid points over [min, max], >= 2
+  std::string key;   // numeric case key (formats/case_keys.hpp)
+  double min = 0.0;  // SI, < max
+  double max = 0.0;  // SI
+  int points = 5;    // grid points over [min, max], >= 2
 
   /// Throws InvalidCase ("design.variable.<key>: ...") for an unknown key, one that does not
   /// apply to the case, or a bad range.
@@ -40,49 +40,49 @@ enum class RecommendationChoice { LargestMargin, NearestToCurrent };
 const char* to_string(RecommendationChoice c);
 
 struct DesignSearchOptions {
-  std::vector<DesignVariable> variables;     // 1 to 3
+  std::vector<DesignVariable> variables;  // 1 to 3
   RecommendationChoice choice = RecommendationChoice::LargestMargin;
   /// Envelope used while searching (a coarser one keeps the search affordable); the verification
   /// uses DesignCheckOptions::envelope.
   OperatingEnvelope envelope;
   /// Initial-condition set while searching (unset: the check's).
   std::optional<InitialConditionSet> starts;
-  bool check_startup = true;                 // check the start-up of every design (only with start-up limits)
-  int max_verifications = 3;                 // full checks tried before giving up (>= 1)
+  bool check_startup = true;  // check the start-up of every design (only with start-up limits)
+  int max_verifications = 3;  // full checks tried before giving up (>= 1)
 
   void validate(const Case& c) const;
 };
 
 struct DesignCandidate {
-  std::vector<double> values;                // one per variable, SI
+  std::vector<double> values;  // one per variable, SI
   bool passes = false;
-  double margin = 0.0;                       // normalised distance to the nearest failing design (passing designs)
-  double distance_to_current = 0.0;          // normalised
-  int failing_points = 0;                    // of the search envelope
+  double margin = 0.0;               // normalised distance to the nearest failing design (passing designs)
+  double distance_to_current = 0.0;  // normalised
+  int failing_points = 0;            // of the search envelope
   double max_impact_force_n = 0.0;
   double max_support_force_n = 0.0;
   double max_sigma = 0.0;
-  double worst_code = 1.0;                   // worst multiplicity_code over the envelope (k, or 0 / -1 / -2)
+  double worst_code = 1.0;  // worst multiplicity_code over the envelope (k, or 0 / -1 / -2)
   std::optional<double> startup_peak_support_force_n;
-  std::string first_failure;                 // first finding, "where: what" ("" when it passes)
+  std::string first_failure;  // first finding, "where: what" ("" when it passes)
 };
 
 struct DesignRecommendation {
   std::vector<DesignVariable> variables;
-  std::vector<DesignCandidate> candidates;   // grid order, first variable fastest
-  std::vector<std::size_t> grid_shape;       // points per variable
-  std::vector<double> current_values;        // of the current design
+  std::vector<DesignCandidate> candidates;  // grid order, first variable fastest
+  std::vector<std::size_t> grid_shape;      // points per variable
+  std::vector<double> current_values;       // of the current design
   int passing = 0;
-  std::optional<std::size_t> recommended;    // index into candidates
+  std::optional<std::size_t> recommended;  // index into candidates
   std::optional<Case> recommended_case;
-  std::optional<DesignCheck> verification;   // full check of the recommended design
+  std::optional<DesignCheck> verification;  // full check of the recommended design
   /// Passing designs of the search that failed the full check, in the order tried.
   struct Rejection {
-    std::size_t candidate = 0;           // index into candidates
-    std::string reason;                  // the verdict's summary and its first finding
+    std::size_t candidate = 0;  // index into candidates
+    std::string reason;         // the verdict's summary and its first finding
   };
   std::vector<Rejection> rejected_by_verification;
-  std::string message;                       // what happened, one line
+  std::string message;  // what happened, one line
   double wall_time_s = 0.0;
 };
 

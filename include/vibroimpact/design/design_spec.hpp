@@ -23,7 +23,7 @@ struct DesignSpec {
   std::string source;                              // file name, for messages
   std::optional<std::filesystem::path> case_file;  // `case`, resolved against the spec's folder
   DesignCheckOptions check;
-  std::optional<DesignSearchOptions> search;       // present when [[design.variable]] is given
+  std::optional<DesignSearchOptions> search;  // present when [[design.variable]] is given
 };
 
 /// The `case` entry of a spec file, resolved against its folder (empty when absent). Reads

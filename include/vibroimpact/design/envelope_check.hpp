@@ -27,8 +27,8 @@ struct EnvelopeCheckOptions {
   /// Regime options and the initial-condition set of every point (search.threads is ignored:
   /// the points, not the starts, are run in parallel).
   AttractorSearchOptions search = default_search();
-  unsigned threads = 0;                          // 0: all cores
-  bool single_spring_sigma_reference = true;     // see the header comment
+  unsigned threads = 0;                       // 0: all cores
+  bool single_spring_sigma_reference = true;  // see the header comment
 
   /// Shorter transients than the regime defaults, no phase portrait: a check runs hundreds
   /// of regime analyses.
@@ -43,15 +43,15 @@ struct EnvelopeCheckOptions {
 /// The outcome at one envelope point.
 struct EnvelopePointCheck {
   EnvelopePoint point;
-  AttractorSearch search;                 // every attractor with its basin and sigma
-  double sigma_reference_n = 0.0;         // Fmax(1) used for sigma (NaN: none)
-  std::string sigma_reference;            // where it comes from
-  int worst_multiplicity = 0;             // largest k of the periodic impacting attractors
-  double max_impact_force_n = 0.0;        // over the attractors
+  AttractorSearch search;           // every attractor with its basin and sigma
+  double sigma_reference_n = 0.0;   // Fmax(1) used for sigma (NaN: none)
+  std::string sigma_reference;      // where it comes from
+  int worst_multiplicity = 0;       // largest k of the periodic impacting attractors
+  double max_impact_force_n = 0.0;  // over the attractors
   double max_support_force_n = 0.0;
   double max_frame_amplitude_m = 0.0;
-  double max_sigma = 0.0;                 // NaN when undefined at a failing point
-  std::vector<Finding> findings;          // empty: the point passes
+  double max_sigma = 0.0;         // NaN when undefined at a failing point
+  std::vector<Finding> findings;  // empty: the point passes
   bool passes() const { return findings.empty(); }
 };
 
@@ -65,10 +65,10 @@ struct EnvelopeCheck {
   std::vector<EnvelopePointCheck> points;  // in grid.points order
   int failing_points = 0;
   bool passes = false;
-  double max_impact_force_n = 0.0;         // over the envelope
+  double max_impact_force_n = 0.0;  // over the envelope
   double max_support_force_n = 0.0;
-  double max_sigma = 0.0;                  // over the points where it is defined
-  int regime_runs = 0;                     // analyse_regime calls made
+  double max_sigma = 0.0;  // over the points where it is defined
+  int regime_runs = 0;     // analyse_regime calls made
 };
 
 /// Checks one design over its envelope.

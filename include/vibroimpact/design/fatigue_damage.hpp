@@ -19,13 +19,13 @@ namespace vibroimpact {
 
 struct BasquinCurve {
   std::string component = "component";  // what it belongs to ("springs", "grid"), for messages
-  double stress_per_load = 1.0;    // S = stress_per_load * load (1: S in the load's unit, N;
-                                   // e.g. Pa/N for a spring's shear stress per axial force)
-  double reference_range = 0.0;    // S_ref (> 0), in the unit of S
-  double reference_cycles = 2e6;   // N_ref (> 0), cycles to failure at S_ref
-  double exponent = 5.0;           // m (> 0), Basquin slope
-  double endurance_range = 0.0;    // S_e (>= 0): ranges below do no damage (0: no cut-off)
-  double ultimate_mean = 0.0;      // S_u (>= 0) of the Goodman correction (0: no correction)
+  double stress_per_load = 1.0;         // S = stress_per_load * load (1: S in the load's unit, N;
+                                        // e.g. Pa/N for a spring's shear stress per axial force)
+  double reference_range = 0.0;         // S_ref (> 0), in the unit of S
+  double reference_cycles = 2e6;        // N_ref (> 0), cycles to failure at S_ref
+  double exponent = 5.0;                // m (> 0), Basquin slope
+  double endurance_range = 0.0;         // S_e (>= 0): ranges below do no damage (0: no cut-off)
+  double ultimate_mean = 0.0;           // S_u (>= 0) of the Goodman correction (0: no correction)
 
   /// Throws InvalidCase naming the field ("fatigue.<component>.<field>").
   void validate() const;
@@ -35,10 +35,10 @@ struct BasquinCurve {
 
 struct FatigueDamage {
   std::string component;
-  double damage = 0.0;             // Miner sum D of the counted cycles
-  double cycles = 0.0;             // cycles counted (full + half / 2)
-  double damaging_cycles = 0.0;    // of which at or above the endurance range
-  double largest_range = 0.0;      // largest S (after scaling, before the mean correction)
+  double damage = 0.0;           // Miner sum D of the counted cycles
+  double cycles = 0.0;           // cycles counted (full + half / 2)
+  double damaging_cycles = 0.0;  // of which at or above the endurance range
+  double largest_range = 0.0;    // largest S (after scaling, before the mean correction)
 };
 
 /// Miner's damage of rainflow cycles of a load history (load unit; the curve scales it).

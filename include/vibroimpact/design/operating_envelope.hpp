@@ -19,15 +19,15 @@
 namespace vibroimpact {
 
 struct OperatingEnvelope {
-  std::optional<double> min_mass_kg;     // lightest load, kg (unset: the mass law's final mass)
-  std::optional<double> max_mass_kg;     // heaviest load, kg (unset: the mass law's initial mass)
-  int mass_points = 16;                  // masses sampled, evenly spaced (1 when min == max)
-  double frequency_tolerance_hz = 0.0;   // band: nominal excitation.frequency +- this, Hz
-  int frequency_points = 1;              // frequencies sampled over the band (1: nominal only)
-  double contact_stiffness_spread = 0.0; // relative: contact.stiffness * (1 +- spread), [0, 1)
-  int contact_stiffness_points = 1;      // samples of the stiffness spread (1: nominal only)
-  double contact_damping_spread = 0.0;   // relative: contact.damping * (1 +- spread), [0, 1)
-  int contact_damping_points = 1;        // samples of the damping spread (1: nominal only)
+  std::optional<double> min_mass_kg;      // lightest load, kg (unset: the mass law's final mass)
+  std::optional<double> max_mass_kg;      // heaviest load, kg (unset: the mass law's initial mass)
+  int mass_points = 16;                   // masses sampled, evenly spaced (1 when min == max)
+  double frequency_tolerance_hz = 0.0;    // band: nominal excitation.frequency +- this, Hz
+  int frequency_points = 1;               // frequencies sampled over the band (1: nominal only)
+  double contact_stiffness_spread = 0.0;  // relative: contact.stiffness * (1 +- spread), [0, 1)
+  int contact_stiffness_points = 1;       // samples of the stiffness spread (1: nominal only)
+  double contact_damping_spread = 0.0;    // relative: contact.damping * (1 +- spread), [0, 1)
+  int contact_damping_points = 1;         // samples of the damping spread (1: nominal only)
 
   /// Throws InvalidCase naming the field ("envelope.<field>") when inconsistent in itself or
   /// with the case (a mass range outside (0, inf), a frequency band reaching 0 Hz, a contact
@@ -37,7 +37,7 @@ struct OperatingEnvelope {
 
 /// One point of the envelope grid.
 struct EnvelopePoint {
-  std::size_t index = 0;                 // position in EnvelopeGrid::points
+  std::size_t index = 0;  // position in EnvelopeGrid::points
   std::size_t mass_index = 0, frequency_index = 0, stiffness_index = 0, damping_index = 0;
   double mass_kg = 0.0;
   double frequency_hz = 0.0;
@@ -46,16 +46,16 @@ struct EnvelopePoint {
 };
 
 struct EnvelopeGrid {
-  std::vector<double> masses_kg;         // increasing
-  std::vector<double> frequencies_hz;    // increasing
-  std::vector<double> stiffness_factors; // increasing
-  std::vector<double> damping_factors;   // increasing
+  std::vector<double> masses_kg;          // increasing
+  std::vector<double> frequencies_hz;     // increasing
+  std::vector<double> stiffness_factors;  // increasing
+  std::vector<double> damping_factors;    // increasing
   /// All combinations; the mass index runs fastest, then frequency, stiffness, damping.
   std::vector<EnvelopePoint> points;
   std::size_t index_of(std::size_t mass, std::size_t frequency, std::size_t stiffness = 0,
                        std::size_t damping = 0) const {
-    return ((damping * stiffness_factors.size() + stiffness) * frequencies_hz.size() + frequency) *
-               masses_kg.size() + mass;
+    return ((damping * stiffness_factors.size() + stiffness) * frequencies_hz.size() + frequency) * masses_kg.size() +
+           mass;
   }
 };
 

@@ -17,11 +17,11 @@
 namespace vibroimpact {
 
 struct RainflowCycle {
-  double range = 0.0;        // |a - b|
-  double mean = 0.0;         // (a + b) / 2
-  double count = 0.0;        // 1 (full cycle) or 0.5 (half cycle)
-  std::size_t start = 0;     // index into the history of the cycle's first turning point
-  std::size_t end = 0;       // index into the history of the cycle's second turning point
+  double range = 0.0;     // |a - b|
+  double mean = 0.0;      // (a + b) / 2
+  double count = 0.0;     // 1 (full cycle) or 0.5 (half cycle)
+  std::size_t start = 0;  // index into the history of the cycle's first turning point
+  std::size_t end = 0;    // index into the history of the cycle's second turning point
 };
 
 /// Indices of the turning points of `history`: the first sample, every extreme after which

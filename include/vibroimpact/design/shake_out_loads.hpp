@@ -22,7 +22,7 @@
 namespace vibroimpact {
 
 struct ShakeOutLoadOptions {
-  SolverOptions solver{};               // the integrator's settings for the cycle's run
+  SolverOptions solver{};  // the integrator's settings for the cycle's run
   /// Length of one shake-out cycle, s. Unset: the mass law's duration (tau) for the linear and
   /// piecewise laws, the last table time for a table, else the case's duration.
   std::optional<double> cycle_duration_s;
@@ -37,11 +37,11 @@ struct ShakeOutLoadOptions {
 };
 
 struct ComponentLoads {
-  std::string component;                // "springs" or "grid"
+  std::string component;  // "springs" or "grid"
   double max_force_n = 0.0;
   double min_force_n = 0.0;
-  std::vector<RainflowCycle> cycles;    // rainflow count of the force history, N
-  LoadHistogram range_histogram;        // of the cycles' ranges, N
+  std::vector<RainflowCycle> cycles;              // rainflow count of the force history, N
+  LoadHistogram range_histogram;                  // of the cycles' ranges, N
   std::optional<FatigueDamage> damage_per_cycle;  // with an S-N curve
   std::optional<double> damage_per_hour;
 };

@@ -34,11 +34,11 @@ namespace vibroimpact {
 struct StartupOptions {
   /// The integrator's settings; the runs bound the step by a fifth of the working period.
   SolverOptions solver{};
-  double start_hz = 0.0;             // run-up start frequency, Hz (>= 0, below the working one)
-  double rate_hz_per_s = 1.0;        // |df/dt| of both ramps, Hz/s (> 0)
-  double settle_s = 2.0;             // at the working frequency after the run-up / before the run-down, s
-  bool run_down = true;              // also simulate the run-down
-  double run_down_end_hz = 0.5;      // run-down target frequency, Hz (> 0, below the working one)
+  double start_hz = 0.0;                    // run-up start frequency, Hz (>= 0, below the working one)
+  double rate_hz_per_s = 1.0;               // |df/dt| of both ramps, Hz/s (> 0)
+  double settle_s = 2.0;                    // at the working frequency after the run-up / before the run-down, s
+  bool run_down = true;                     // also simulate the run-down
+  double run_down_end_hz = 0.5;             // run-down target frequency, Hz (> 0, below the working one)
   bool force_scales_with_frequency = true;  // see the header comment
   std::optional<double> run_up_mass_kg;     // default: initial mass of the mass law
   std::optional<double> run_down_mass_kg;   // default: final mass of the mass law
@@ -68,17 +68,17 @@ struct TransientPeak {
 
 /// One ramp (run-up or run-down).
 struct TransientPassage {
-  std::string name;                     // "run-up" or "run-down"
+  std::string name;  // "run-up" or "run-down"
   double load_mass_kg = 0.0;
   double from_hz = 0.0, to_hz = 0.0;
-  double ramp_duration_s = 0.0;         // |to - from| / rate
+  double ramp_duration_s = 0.0;              // |to - from| / rate
   double static_frame_displacement_m = 0.0;  // w1 of the static equilibrium
   double static_support_force_n = 0.0;       // (m1 + m2) g
-  TransientPeak peak_displacement;      // max |w1 - w1 static| over the ramp, m
-  TransientPeak peak_support_force;     // max support force over the ramp, N
-  TransientPeak resonance_displacement; // the same within the resonance window (f low enough)
+  TransientPeak peak_displacement;           // max |w1 - w1 static| over the ramp, m
+  TransientPeak peak_support_force;          // max support force over the ramp, N
+  TransientPeak resonance_displacement;      // the same within the resonance window (f low enough)
   TransientPeak resonance_support_force;
-  double max_impact_force_n = 0.0;      // over the ramp
+  double max_impact_force_n = 0.0;         // over the ramp
   double working_frame_amplitude_m = 0.0;  // half peak-to-peak of w1 over the last working period
   RunStatus status = RunStatus::Finished;
   std::string status_message;

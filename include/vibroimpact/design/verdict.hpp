@@ -17,8 +17,8 @@ namespace vibroimpact {
 
 struct Verdict {
   bool safe = false;
-  std::vector<Finding> findings;   // envelope findings first (in grid order), then transient, then fatigue
-  std::string summary;             // one line: "SAFE: ..." or "NOT SAFE: ..."
+  std::vector<Finding> findings;  // envelope findings first (in grid order), then transient, then fatigue
+  std::string summary;            // one line: "SAFE: ..." or "NOT SAFE: ..."
 };
 
 /// Findings of the start-up / run-down against the limits (also a run that did not finish).

@@ -2,8 +2,8 @@
 #pragma once
 // Case files (TOML, docs/case-file-schema.md): reading, `--set` overrides, and writing a
 // complete case back. A case file holds the machine (Case) and the settings to run it with
-// (tables [solver] and [output]): a CaseFile. Numeric keys go through the registry in formats/case_keys.hpp; values may be
-// plain SI numbers or quantity strings with units ("5280 kN/m"), checked by dimension.
+// (tables [solver] and [output]): a CaseFile. Numeric keys go through the registry in formats/case_keys.hpp; values may
+// be plain SI numbers or quantity strings with units ("5280 kN/m"), checked by dimension.
 #include <filesystem>
 #include <span>
 #include <string>
@@ -47,8 +47,8 @@ CaseFile parse_case_toml(std::string_view text, std::string source_name);
 /// Applies one override "key=value" (the CLI's `--set`) to a numeric key (value: an SI number or a
 /// quantity with unit, e.g. "contact.stiffness=2e7" or "support.offset=30 mm"). Does not
 /// validate (several overrides may only be consistent together). Throws InputError with key
-/// "case.overrides", given() = ASSIGNMENT and why() = "key 'KEY': why" for a malformed assignment, an unknown key (with the
-/// nearest key name), a key that does not apply to the case, or a bad value.
+/// "case.overrides", given() = ASSIGNMENT and why() = "key 'KEY': why" for a malformed assignment, an unknown key (with
+/// the nearest key name), a key that does not apply to the case, or a bad value.
 void apply_override(CaseFile& file, std::string_view assignment);
 
 /// Applies every override, then validates; an InvalidCase from validation is rethrown as

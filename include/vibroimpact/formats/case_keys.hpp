@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "vibroimpact/formats/units.hpp"
 #include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/formats/units.hpp"
 #include "vibroimpact/model/case.hpp"
 
 namespace vibroimpact {

@@ -75,18 +75,18 @@ inline FieldBounds in_half_open_range(double lo, double hi) {
 /// "LABEL = VALUE", a custom text, or not at all with the reason.
 template <class S>
 struct FieldIdentity {
-  std::string label;                              // the line's name; empty: see below
-  std::function<std::string(const S&)> text;      // custom value text (empty: the value)
-  std::string covered_by;                         // another field's line carries this one
-  std::string excluded_because;                   // not in the identity, and why
+  std::string label;                          // the line's name; empty: see below
+  std::function<std::string(const S&)> text;  // custom value text (empty: the value)
+  std::string covered_by;                     // another field's line carries this one
+  std::string excluded_because;               // not in the identity, and why
 };
 
 template <class S>
 struct OptionField {
-  std::string name;        // dotted field name, e.g. "regime.max_multiplicity"
+  std::string name;  // dotted field name, e.g. "regime.max_multiplicity"
   FieldKind kind = FieldKind::Real;
   Dimension dimension = dimensions::kDimensionless;
-  std::string doc;         // one line, with the unit
+  std::string doc;  // one line, with the unit
   FieldBounds bounds;
   std::vector<std::string> choices;  // names of an enum's values, in order (FieldKind::Choice)
   FieldIdentity<S> identity;
@@ -182,7 +182,8 @@ void append_nested(OptionFieldList<Outer>& out, Access access, const OptionField
 template <class Outer, class Inner>
 void append_nested(OptionFieldList<Outer>& out, Inner Outer::*m, const OptionFieldList<Inner>& inner,
                    const std::string& prefix = "") {
-  append_nested(out, [m](auto& o) -> auto& { return o.*m; }, inner, prefix);
+  append_nested(
+      out, [m](auto& o) -> auto& { return o.*m; }, inner, prefix);
 }
 
 /// The field of that name, or nullptr.

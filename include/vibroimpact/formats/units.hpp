@@ -21,12 +21,8 @@ struct Dimension {
   double m = 0.0;
   double s = 0.0;
 
-  friend Dimension operator*(const Dimension& a, const Dimension& b) {
-    return {a.kg + b.kg, a.m + b.m, a.s + b.s};
-  }
-  friend Dimension operator/(const Dimension& a, const Dimension& b) {
-    return {a.kg - b.kg, a.m - b.m, a.s - b.s};
-  }
+  friend Dimension operator*(const Dimension& a, const Dimension& b) { return {a.kg + b.kg, a.m + b.m, a.s + b.s}; }
+  friend Dimension operator/(const Dimension& a, const Dimension& b) { return {a.kg - b.kg, a.m - b.m, a.s - b.s}; }
   Dimension pow(double p) const { return {kg * p, m * p, s * p}; }
   /// Equal up to 1e-9 in every exponent.
   bool same_as(const Dimension& other) const;
@@ -37,18 +33,18 @@ inline constexpr Dimension kDimensionless{0, 0, 0};
 inline constexpr Dimension kMass{1, 0, 0};
 inline constexpr Dimension kLength{0, 1, 0};
 inline constexpr Dimension kTime{0, 0, 1};
-inline constexpr Dimension kFrequency{0, 0, -1};            // Hz
-inline constexpr Dimension kFrequencyRate{0, 0, -2};        // Hz/s
-inline constexpr Dimension kVelocity{0, 1, -1};             // m/s
-inline constexpr Dimension kAcceleration{0, 1, -2};         // m/s^2
-inline constexpr Dimension kForce{1, 1, -2};                // N
-inline constexpr Dimension kEnergy{1, 2, -2};               // J
-inline constexpr Dimension kPower{1, 2, -3};                // W
-inline constexpr Dimension kStiffness{1, 0, -2};            // N/m
-inline constexpr Dimension kDamping{1, 0, -1};              // N*s/m
-inline constexpr Dimension kMassPerEnergy{0, -2, 2};        // kg/J
-inline constexpr Dimension kMassLength{1, 1, 0};            // kg*m (unbalance)
-inline constexpr Dimension kSlowness{0, -1, 1};             // s/m (Hunt-Crossley lambda)
+inline constexpr Dimension kFrequency{0, 0, -1};      // Hz
+inline constexpr Dimension kFrequencyRate{0, 0, -2};  // Hz/s
+inline constexpr Dimension kVelocity{0, 1, -1};       // m/s
+inline constexpr Dimension kAcceleration{0, 1, -2};   // m/s^2
+inline constexpr Dimension kForce{1, 1, -2};          // N
+inline constexpr Dimension kEnergy{1, 2, -2};         // J
+inline constexpr Dimension kPower{1, 2, -3};          // W
+inline constexpr Dimension kStiffness{1, 0, -2};      // N/m
+inline constexpr Dimension kDamping{1, 0, -1};        // N*s/m
+inline constexpr Dimension kMassPerEnergy{0, -2, 2};  // kg/J
+inline constexpr Dimension kMassLength{1, 1, 0};      // kg*m (unbalance)
+inline constexpr Dimension kSlowness{0, -1, 1};       // s/m (Hunt-Crossley lambda)
 }  // namespace dimensions
 
 /// A value in SI units with its dimension.

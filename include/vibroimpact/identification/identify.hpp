@@ -36,8 +36,8 @@ namespace vibroimpact {
 
 /// One unknown: a numeric case key with its start value and bounds, all SI.
 struct FittedParameter {
-  std::string key;                    // e.g. "contact.alpha_10"
-  std::optional<double> start;        // unset: the case's current value
+  std::string key;              // e.g. "contact.alpha_10"
+  std::optional<double> start;  // unset: the case's current value
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   /// Typical magnitude, SI, used to scale the parameter to O(1) inside the solver
@@ -58,14 +58,14 @@ enum class FiniteDifference {
 };
 
 struct IdentificationOptions {
-  int starts = 3;                        // number of starts; the first is the given start values
-  std::uint32_t seed = 1;                // std::mt19937 seed of the further starts
+  int starts = 3;          // number of starts; the first is the given start values
+  std::uint32_t seed = 1;  // std::mt19937 seed of the further starts
   /// Further starts: each parameter is the first start times exp(u), u uniform in
   /// [-ln(1 + start_spread), ln(1 + start_spread)] (start 0: plus start_spread * scale * (2v - 1)),
   /// clamped to the bounds.
   double start_spread = 0.5;
-  bool starts_within_bounds = false;     // further starts uniform (log-uniform for positive
-                                         // bounds spanning > 10x) between finite bounds instead
+  bool starts_within_bounds = false;  // further starts uniform (log-uniform for positive
+                                      // bounds spanning > 10x) between finite bounds instead
   /// The integrator's settings of the simulations inside the fit (the case file's [solver]),
   /// except the tolerances, which are the two below.
   SolverOptions solver{};
@@ -79,25 +79,25 @@ struct IdentificationOptions {
   /// Step of the finite differences relative to the scaled parameter (O(1)), i.e.
   /// h_j = relative_step * max(|theta_j|, scale_j) in SI; one-sided inwards at a bound.
   double relative_step = 1e-6;
-  int max_iterations = 60;               // Levenberg-Marquardt iterations per start
+  int max_iterations = 60;  // Levenberg-Marquardt iterations per start
   /// Convergence in statistical units: stop when a step changes the cost by less than
   /// cost_tolerance * s^2, s^2 = 2 cost / (m - n) the residual variance (Ceres'
   /// function_tolerance set to 2 cost_tolerance / (m - n)). Moving k standard errors changes
   /// the cost by k^2 s^2 / 2, so 1e-4 stops ~0.014 standard errors from the optimum, above
   /// the cost's jitter from the simulation tolerance and far below the statistical error.
   double cost_tolerance = 1e-4;
-  double parameter_tolerance = 1e-10;    // Ceres: stop when |delta x| / (|x| + tol) < this
-  double gradient_tolerance = 1e-12;     // Ceres: stop when max |projected gradient| < this
+  double parameter_tolerance = 1e-10;  // Ceres: stop when |delta x| / (|x| + tol) < this
+  double gradient_tolerance = 1e-12;   // Ceres: stop when max |projected gradient| < this
   VelocityEstimate velocity_estimate = VelocityEstimate::None;
   SavitzkyGolayOptions savitzky_golay{};
   /// Channels that may be used (if measured); index channel_index(ch). Default: all.
   std::array<bool, kMeasuredChannelCount> use_channel{true, true, true, true, true};
   // Identifiability diagnostics:
-  double flat_direction_tolerance = 1e-7;   // singular value / largest one below this: flat
-  double max_relative_standard_error = 0.5; // std error / max(|value|, scale) above this: warn
-  double max_correlation = 0.995;           // |correlation| above this: warn
-  double bound_tolerance = 1e-6;            // |value - bound| / scale below this: at the bound
-  int threads = 0;                          // simulations run at once; 0: hardware threads
+  double flat_direction_tolerance = 1e-7;    // singular value / largest one below this: flat
+  double max_relative_standard_error = 0.5;  // std error / max(|value|, scale) above this: warn
+  double max_correlation = 0.995;            // |correlation| above this: warn
+  double bound_tolerance = 1e-6;             // |value - bound| / scale below this: at the bound
+  int threads = 0;                           // simulations run at once; 0: hardware threads
   /// Called with a line of progress (a start finished, ...). May be empty.
   std::function<void(const std::string&)> progress;
 
@@ -106,8 +106,8 @@ struct IdentificationOptions {
 };
 
 struct IdentificationProblem {
-  Case base_case;                        // the model; fitted keys start from its values
-  MeasuredData measured;                 // SI, already restricted to the time window
+  Case base_case;         // the model; fitted keys start from its values
+  MeasuredData measured;  // SI, already restricted to the time window
   std::vector<FittedParameter> parameters;
   /// Noise standard deviation of each channel, SI (index channel_index(ch)): the residual
   /// weights. 0: estimated from the data (estimate_noise_std). Only their ratios matter for
@@ -126,21 +126,21 @@ const char* to_string(IdentificationStatus s);
 
 struct ParameterEstimate {
   std::string key;
-  std::string unit;                 // SI unit of the key, e.g. "N/m"
-  double value = 0.0;               // fitted, SI
-  double standard_error = 0.0;      // SI; +inf when the data do not determine it
+  std::string unit;             // SI unit of the key, e.g. "N/m"
+  double value = 0.0;           // fitted, SI
+  double standard_error = 0.0;  // SI; +inf when the data do not determine it
   double start = 0.0, lower = 0.0, upper = 0.0, scale = 0.0;
   bool at_bound = false;
 };
 
 struct ChannelResidual {
   MeasuredChannel channel = MeasuredChannel::W1;
-  bool estimated = false;           // velocity derived from the displacement (Savitzky-Golay)
-  bool noise_estimated = false;     // noise_std estimated from the data, not given
+  bool estimated = false;        // velocity derived from the displacement (Savitzky-Golay)
+  bool noise_estimated = false;  // noise_std estimated from the data, not given
   std::size_t samples = 0;
-  double noise_std = 0.0;           // the weight used, SI
-  double rms_residual = 0.0;        // RMS of fitted - measured, SI
-  double rms_measured = 0.0;        // RMS of the measured values about their mean, SI
+  double noise_std = 0.0;     // the weight used, SI
+  double rms_residual = 0.0;  // RMS of fitted - measured, SI
+  double rms_measured = 0.0;  // RMS of the measured values about their mean, SI
 };
 
 enum class IdentifiabilityIssue {
@@ -159,39 +159,39 @@ struct IdentificationWarning {
 
 /// One start of the multi-start search.
 struct StartOutcome {
-  std::vector<double> start;        // SI
-  std::vector<double> end;          // SI
+  std::vector<double> start;                              // SI
+  std::vector<double> end;                                // SI
   double cost = std::numeric_limits<double>::infinity();  // 1/2 sum of weighted squared residuals
   int iterations = 0;
   bool converged = false;
-  bool usable = false;              // the solve produced a point whose simulation ran
-  std::string message;              // Ceres' termination message
+  bool usable = false;  // the solve produced a point whose simulation ran
+  std::string message;  // Ceres' termination message
 };
 
 struct IdentificationResult {
   IdentificationStatus status = IdentificationStatus::Failed;
   std::string message;
   std::vector<ParameterEstimate> parameters;
-  Eigen::MatrixXd covariance;       // SI, n x n; rows/columns of undetermined keys are +inf/NaN
-  Eigen::MatrixXd correlation;      // n x n; NaN where undefined
+  Eigen::MatrixXd covariance;   // SI, n x n; rows/columns of undetermined keys are +inf/NaN
+  Eigen::MatrixXd correlation;  // n x n; NaN where undefined
   /// Singular values of the weighted Jacobian in scaled parameters, largest first, divided by
   /// the largest (1, ..., small = nearly flat direction).
   std::vector<double> relative_singular_values;
   std::vector<ChannelResidual> channels;
-  double cost = 0.0;                // 1/2 sum of weighted squared residuals at the optimum
-  std::size_t residual_count = 0;   // m
-  double residual_variance = 0.0;   // 2 cost / (m - n): the reduced chi-square
-  std::size_t impacts_in_window = 0;// contact onsets between the first and the last measured time
+  double cost = 0.0;                  // 1/2 sum of weighted squared residuals at the optimum
+  std::size_t residual_count = 0;     // m
+  double residual_variance = 0.0;     // 2 cost / (m - n): the reduced chi-square
+  std::size_t impacts_in_window = 0;  // contact onsets between the first and the last measured time
   std::vector<IdentificationWarning> warnings;
-  long simulations = 0;             // model runs, all starts and the final covariance
+  long simulations = 0;  // model runs, all starts and the final covariance
   long failed_simulations = 0;
-  int iterations = 0;               // Levenberg-Marquardt iterations, all starts
+  int iterations = 0;  // Levenberg-Marquardt iterations, all starts
   double wall_time_s = 0.0;
   std::vector<StartOutcome> starts;
   int best_start = -1;
-  Case fitted_case;                 // the base case with the fitted values
-  MeasuredData measured;            // the data compared: the used channels (incl. estimated)
-  MeasuredData fitted;              // the fitted model at the same times and channels
+  Case fitted_case;       // the base case with the fitted values
+  MeasuredData measured;  // the data compared: the used channels (incl. estimated)
+  MeasuredData fitted;    // the fitted model at the same times and channels
 
   bool identifiable(std::string_view key) const;  // no warning other than StrongCorrelation names it
 };

@@ -18,8 +18,7 @@ namespace vibroimpact {
 enum class MeasuredChannel { W1, W2, V1, V2, M2 };
 inline constexpr std::size_t kMeasuredChannelCount = 5;
 inline constexpr std::array<MeasuredChannel, kMeasuredChannelCount> kMeasuredChannels{
-    MeasuredChannel::W1, MeasuredChannel::W2, MeasuredChannel::V1, MeasuredChannel::V2,
-    MeasuredChannel::M2};
+    MeasuredChannel::W1, MeasuredChannel::W2, MeasuredChannel::V1, MeasuredChannel::V2, MeasuredChannel::M2};
 
 constexpr std::size_t channel_index(MeasuredChannel ch) { return static_cast<std::size_t>(ch); }
 /// "w1", "w2", "v1", "v2", "m2".
@@ -34,8 +33,8 @@ std::string_view channel_si_unit(MeasuredChannel ch);
 std::optional<MeasuredChannel> displacement_of(MeasuredChannel velocity);
 
 struct MeasuredData {
-  std::string source;                  // where the data came from (file name), for messages
-  std::vector<double> t_s;             // sample times, s, strictly increasing
+  std::string source;       // where the data came from (file name), for messages
+  std::vector<double> t_s;  // sample times, s, strictly increasing
   /// values[channel_index(ch)][i] at t_s[i], SI; an empty vector: channel not measured.
   std::array<std::vector<double>, kMeasuredChannelCount> values;
 

@@ -54,8 +54,7 @@ MeasuredData parse_measurement_csv(std::string_view text, std::string_view sourc
                                    const MeasurementCsvOptions& options = {});
 
 /// Reads the file. Throws InputError when it cannot be read or is malformed (see above).
-MeasuredData read_measurement_csv(const std::filesystem::path& file,
-                                  const MeasurementCsvOptions& options = {});
+MeasuredData read_measurement_csv(const std::filesystem::path& file, const MeasurementCsvOptions& options = {});
 
 /// Writes the data as CSV with the header "t [s],w1 [m],...", full precision (the format
 /// read_measurement_csv reads). Throws InputError when the file cannot be written.

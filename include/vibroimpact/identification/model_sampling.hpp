@@ -34,9 +34,9 @@ struct SampledSimulation {
   /// All five channels (w1, w2, v1, v2, m2) at the requested times, SI. When the run ended
   /// early the samples after its end are NaN.
   MeasuredData motion;
-  long steps = 0;              // accepted integration steps
-  double output_rate_hz = 0.0; // DenseOutput: the simulation's output rate; Restart: 0
-  bool exact_grid = false;     // DenseOutput: the times were on the output grid (no interpolation)
+  long steps = 0;               // accepted integration steps
+  double output_rate_hz = 0.0;  // DenseOutput: the simulation's output rate; Restart: 0
+  bool exact_grid = false;      // DenseOutput: the times were on the output grid (no interpolation)
 };
 
 /// Simulates the case from its initial conditions at t = 0 (its duration is ignored) and

@@ -57,8 +57,8 @@ struct GuardSamples {
 template <class System, class Dense>
 void sample_guards(const System& system, const Dense& dense, const Vector<System::kDimension>& x0,
                    const Vector<System::kDimension>& f0, const Vector<System::kDimension>& x1,
-                   const Vector<System::kDimension>& f1, bool start_known,
-                   const GuardValues<System::kMaxGuards>& known, GuardSamples<System::kMaxGuards>& s) {
+                   const Vector<System::kDimension>& f1, bool start_known, const GuardValues<System::kMaxGuards>& known,
+                   GuardSamples<System::kMaxGuards>& s) {
   constexpr std::size_t N = System::kDimension;
   const std::size_t guards = system.guard_count();
   const int count = s.count;
@@ -125,8 +125,8 @@ std::optional<CrossingBracket> bracket_crossing(G&& g, const GuardSamples<kMaxGu
     if (direction != CrossingDirection::Falling && before < 0.0 && prev < 0.0 && cur < 0.0 && prev > before &&
         prev > cur)
       search_graze(time[j - 2], before, time[j], true);
-    if (!found && direction != CrossingDirection::Rising && before > 0.0 && prev > 0.0 && cur > 0.0 &&
-        prev < before && prev < cur)
+    if (!found && direction != CrossingDirection::Rising && before > 0.0 && prev > 0.0 && cur > 0.0 && prev < before &&
+        prev < cur)
       search_graze(time[j - 2], before, time[j], false);
   }
   if (found || !scanned) return found;

@@ -40,16 +40,19 @@ double locate_crossing(G&& g, double a, double ga, double b, double gb, double t
     if (!(c > a && c < b)) c = 0.5 * (a + b);
     const double gc = g(c);
     if ((gc > 0.0) == (gb > 0.0) && gc != 0.0) {
-      b = c; gb = gc;
+      b = c;
+      gb = gc;
       if (side == -1) ga *= 0.5;
       side = -1;
     } else if (gc == 0.0) {
       // Exactly on the surface: the crossing is complete just past c.
-      a = c; ga = gc;
+      a = c;
+      ga = gc;
       b = std::min(b, c + time_tolerance);
       break;
     } else {
-      a = c; ga = gc;
+      a = c;
+      ga = gc;
       if (side == +1) gb *= 0.5;
       side = +1;
     }
@@ -64,8 +67,19 @@ double golden_section_maximum(F&& f, double a, double b, double tolerance) {
   double x1 = b - inv_phi * (b - a), x2 = a + inv_phi * (b - a);
   double f1 = f(x1), f2 = f(x2);
   for (int i = 0; i < 200 && (b - a) > tolerance; ++i) {
-    if (f1 < f2) { a = x1; x1 = x2; f1 = f2; x2 = a + inv_phi * (b - a); f2 = f(x2); }
-    else { b = x2; x2 = x1; f2 = f1; x1 = b - inv_phi * (b - a); f1 = f(x1); }
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + inv_phi * (b - a);
+      f2 = f(x2);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - inv_phi * (b - a);
+      f1 = f(x1);
+    }
   }
   return f1 > f2 ? x1 : x2;
 }

@@ -42,18 +42,19 @@ concept RightHandSide = requires(const S& s, double t, const Vector<N>& x, Vecto
 ///                            fills rec, returns whether to go on
 ///   state_is_valid(x)        false: the run has diverged
 template <class S>
-concept HybridSystem =
-    requires { typename S::EventRecord; } && std::default_initializable<typename S::EventRecord> &&
-    RightHandSide<S, S::kDimension> &&
-    requires(S& s, const S& cs, std::size_t i, double t, Vector<S::kDimension>& x, typename S::EventRecord& record) {
-      { S::kMaxGuards } -> std::convertible_to<std::size_t>;
-      { cs.guard_count() } -> std::convertible_to<std::size_t>;
-      { cs.guard(i, t, x) } -> std::convertible_to<double>;
-      { cs.guard_direction(i) } -> std::same_as<CrossingDirection>;
-      { cs.guard_is_scanned(i) } -> std::convertible_to<bool>;
-      { s.on_guard(i, t, x, record) } -> std::same_as<EventResponse>;
-      { cs.state_is_valid(x) } -> std::convertible_to<bool>;
-    };
+concept HybridSystem = requires {
+  typename S::EventRecord;
+}
+&&std::default_initializable<typename S::EventRecord>&& RightHandSide<S, S::kDimension>&& requires(
+    S& s, const S& cs, std::size_t i, double t, Vector<S::kDimension>& x, typename S::EventRecord& record) {
+  { S::kMaxGuards } -> std::convertible_to<std::size_t>;
+  { cs.guard_count() } -> std::convertible_to<std::size_t>;
+  { cs.guard(i, t, x) } -> std::convertible_to<double>;
+  { cs.guard_direction(i) } -> std::same_as<CrossingDirection>;
+  { cs.guard_is_scanned(i) } -> std::convertible_to<bool>;
+  { s.on_guard(i, t, x, record) } -> std::same_as<EventResponse>;
+  { cs.state_is_valid(x) } -> std::convertible_to<bool>;
+};
 
 /// Dense output over one step [t0, t1()]: evaluate(t, x) for t in it; truncate(t) cuts the
 /// step at an event.
@@ -78,25 +79,23 @@ struct RightHandSideArchetype {
 /// embedded error estimate, 0 for fixed-step methods); dense(x, f, x_new, f_new, out) fills
 /// the dense output of the last step. kAdaptive: whether error estimates steer the step.
 template <class M, std::size_t N>
-concept HybridStepper =
-    DenseOutput<typename M::Dense, N> &&
-    requires(M& m, const M& cm, const detail::RightHandSideArchetype<N>& rhs, double t, double h,
-             const Vector<N>& x, Vector<N>& out, typename M::Dense& dense) {
-      { M::kAdaptive } -> std::convertible_to<bool>;
-      m.step(rhs, t, x, x, h, out, out, out);
-      cm.dense(x, x, x, x, dense);
-    };
+concept HybridStepper = DenseOutput<typename M::Dense, N> &&
+    requires(M& m, const M& cm, const detail::RightHandSideArchetype<N>& rhs, double t, double h, const Vector<N>& x,
+             Vector<N>& out, typename M::Dense& dense) {
+  { M::kAdaptive } -> std::convertible_to<bool>;
+  m.step(rhs, t, x, x, h, out, out, out);
+  cm.dense(x, x, x, x, dense);
+};
 
 /// An observer of a run of System with dense output Dense:
 ///   on_step(dense)      every accepted step (cut at the event on an event step); returns
 ///                       whether to go on
 ///   on_event(i, t, before, after, record)   every located event, after the reset
 template <class O, class System, class Dense>
-concept HybridObserver =
-    requires(O& o, const Dense& dense, std::size_t i, double t, const Vector<System::kDimension>& x,
-             const typename System::EventRecord& record) {
-      { o.on_step(dense) } -> std::same_as<ObserverAction>;
-      o.on_event(i, t, x, x, record);
-    };
+concept HybridObserver = requires(O& o, const Dense& dense, std::size_t i, double t,
+                                  const Vector<System::kDimension>& x, const typename System::EventRecord& record) {
+  { o.on_step(dense) } -> std::same_as<ObserverAction>;
+  o.on_event(i, t, x, x, record);
+};
 
 }  // namespace vibroimpact

@@ -39,14 +39,14 @@ inline std::string option_value_text(double v) {
 /// Options of integrate_hybrid(). validate() checks each field's range; nothing is clamped.
 template <std::size_t N>
 struct HybridIntegratorOptions {
-  double relative_tolerance = 1e-8;   // 1, > 0
-  Vector<N> absolute_tolerance{};     // per component, in the component's unit, >= 0
-  double initial_step = 0.0;          // s (time unit of the system); 0: automatic
+  double relative_tolerance = 1e-8;                           // 1, > 0
+  Vector<N> absolute_tolerance{};                             // per component, in the component's unit, >= 0
+  double initial_step = 0.0;                                  // s (time unit of the system); 0: automatic
   double max_step = std::numeric_limits<double>::infinity();  // s, > 0
-  double fixed_step = 0.0;            // s, for fixed-step methods (RK4), > 0 there
-  double min_step = 1e-14;            // s; a rejected step below it ends the run (underflow)
-  long max_steps = 100'000'000;       // step budget, accepted + rejected, > 0
-  int guard_samples = 8;              // interior samples of each guard per step, 1..kMaxGuardSamples
+  double fixed_step = 0.0;                                    // s, for fixed-step methods (RK4), > 0 there
+  double min_step = 1e-14;                                    // s; a rejected step below it ends the run (underflow)
+  long max_steps = 100'000'000;                               // step budget, accepted + rejected, > 0
+  int guard_samples = 8;                   // interior samples of each guard per step, 1..kMaxGuardSamples
   int max_events_without_progress = 1000;  // Zeno protection: events at one instant, >= 0
 
   /// Throws std::invalid_argument "FIELD: must be ..., got VALUE" for the first field out
@@ -70,7 +70,8 @@ struct HybridIntegratorOptions {
       fail("min_step", "must be finite and not negative, got " + option_value_text(min_step));
     if (max_steps <= 0) fail("max_steps", "must be positive, got " + std::to_string(max_steps));
     if (guard_samples < 1 || guard_samples > kMaxGuardSamples)
-      fail("guard_samples", "must be in 1.." + std::to_string(kMaxGuardSamples) + ", got " + std::to_string(guard_samples));
+      fail("guard_samples",
+           "must be in 1.." + std::to_string(kMaxGuardSamples) + ", got " + std::to_string(guard_samples));
     if (max_events_without_progress < 0)
       fail("max_events_without_progress", "must not be negative, got " + std::to_string(max_events_without_progress));
   }
@@ -152,8 +153,9 @@ constexpr RunStatus observer_end(ObserverAction action) {
 template <class System, class Stepper, class Counted, class Observer>
 std::optional<RunStatus> take_event(System& system, Stepper& stepper, Counted& counted, const GuardCrossing& crossing,
                                     const typename Stepper::Dense& dense, double& t, Vector<System::kDimension>& x,
-                                    Vector<System::kDimension>& f, const HybridIntegratorOptions<System::kDimension>& options,
-                                    Observer& observer, EventPileUpWatch& pile_up, IntegrationCounters& counters) {
+                                    Vector<System::kDimension>& f,
+                                    const HybridIntegratorOptions<System::kDimension>& options, Observer& observer,
+                                    EventPileUpWatch& pile_up, IntegrationCounters& counters) {
   constexpr std::size_t N = System::kDimension;
   Vector<N> before, f_event, error_event;
   if (crossing.t > t) {
@@ -194,11 +196,10 @@ std::optional<RunStatus> take_event(System& system, Stepper& stepper, Counted& c
 /// positive fixed_step for a fixed-step method); never on numerical trouble, which ends the
 /// run with a status.
 template <class Stepper, HybridSystem System, class Observer>
-  requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, System, typename Stepper::Dense>
-HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, double t0,
-                                         Vector<System::kDimension>& x, double t_end,
-                                         const HybridIntegratorOptions<System::kDimension>& options,
-                                         Observer& observer) {
+requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, System, typename Stepper::Dense>
+    HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, double t0, Vector<System::kDimension>& x,
+                                             double t_end, const HybridIntegratorOptions<System::kDimension>& options,
+                                             Observer& observer) {
   constexpr std::size_t N = System::kDimension;
   // A step that would leave less than this fraction of itself before t_end is stretched to
   // end there (no sliver of a last step).
@@ -219,7 +220,8 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
 
   double h;
   if constexpr (Stepper::kAdaptive) {
-    h = options.initial_step > 0.0 ? options.initial_step : PiStepSizeController::initial_step(t_end - t0, options.max_step);
+    h = options.initial_step > 0.0 ? options.initial_step
+                                   : PiStepSizeController::initial_step(t_end - t0, options.max_step);
   } else {
     h = options.fixed_step;  // the next step ends on the next grid point
   }
@@ -234,12 +236,14 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
     }
     double h_try = std::min(h, options.max_step);
     bool last = false;
-    if (t + h_try >= t_end || t + kLastStepStretch * h_try >= t_end) { h_try = t_end - t; last = true; }
+    if (t + h_try >= t_end || t + kLastStepStretch * h_try >= t_end) {
+      h_try = t_end - t;
+      last = true;
+    }
 
     stepper.step(counted, t, x, f, h_try, x_new, f_new, error);
     if constexpr (Stepper::kAdaptive) {
-      const double err = detail::error_norm(error, x, x_new, options.relative_tolerance,
-                                            options.absolute_tolerance);
+      const double err = detail::error_norm(error, x, x_new, options.relative_tolerance, options.absolute_tolerance);
       if (!(err <= 1.0)) {
         ++result.counters.rejected_steps;
         h = controller.after_rejection(h_try, err);
@@ -266,12 +270,14 @@ HybridIntegrationResult integrate_hybrid(System& system, Stepper& stepper, doubl
       continue;
     }
     if (!system.state_is_valid(x_new)) {
-      t = dense.t1(); x = x_new;
+      t = dense.t1();
+      x = x_new;
       result.status = RunStatus::Diverged;
       break;
     }
     if (const ObserverAction action = observer.on_step(dense); action != ObserverAction::Continue) {
-      t = dense.t1(); x = x_new;
+      t = dense.t1();
+      x = x_new;
       result.status = detail::observer_end(action);
       break;
     }

@@ -16,10 +16,8 @@ struct HermiteDense {
   void evaluate(double t, Vector<N>& x) const {
     const double s = h != 0.0 ? (t - t0) / h : 0.0;
     const double s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
-                 h11 = s3 - s2;
-    for (std::size_t i = 0; i < N; ++i)
-      x[i] = h00 * x0[i] + h10 * h * f0[i] + h01 * x1[i] + h11 * h * f1[i];
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    for (std::size_t i = 0; i < N; ++i) x[i] = h00 * x0[i] + h10 * h * f0[i] + h01 * x1[i] + h11 * h * f1[i];
   }
 };
 
@@ -31,8 +29,8 @@ class RungeKutta4 {
   using Dense = HermiteDense<N>;
 
   template <class System>
-  void step(const System& system, double t, const Vector<N>& x, const Vector<N>& dxdt, double h,
-            Vector<N>& x_new, Vector<N>& dxdt_new, Vector<N>& error) {
+  void step(const System& system, double t, const Vector<N>& x, const Vector<N>& dxdt, double h, Vector<N>& x_new,
+            Vector<N>& dxdt_new, Vector<N>& error) {
     Vector<N> y, k2, k3, k4;
     for (std::size_t i = 0; i < N; ++i) y[i] = x[i] + 0.5 * h * dxdt[i];
     system.derivative(t + 0.5 * h, y, k2);
@@ -49,8 +47,8 @@ class RungeKutta4 {
     last_h_ = h;
   }
 
-  void dense(const Vector<N>& x, const Vector<N>& dxdt, const Vector<N>& x_new,
-             const Vector<N>& dxdt_new, Dense& out) const {
+  void dense(const Vector<N>& x, const Vector<N>& dxdt, const Vector<N>& x_new, const Vector<N>& dxdt_new,
+             Dense& out) const {
     out.t0 = last_t_;
     out.h = last_h_;
     out.t_end = last_t_ + last_h_;

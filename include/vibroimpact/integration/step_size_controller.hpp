@@ -17,14 +17,14 @@ namespace vibroimpact {
 
 class PiStepSizeController {
  public:
-  static constexpr double kSafetyFactor = 0.9;       // margin below the predicted optimum
-  static constexpr double kMinFactor = 0.2;          // strongest shrink per step
-  static constexpr double kMaxFactor = 5.0;          // strongest growth per step
-  static constexpr double kErrorExponent = 0.17;     // alpha, on this step's error
+  static constexpr double kSafetyFactor = 0.9;            // margin below the predicted optimum
+  static constexpr double kMinFactor = 0.2;               // strongest shrink per step
+  static constexpr double kMaxFactor = 5.0;               // strongest growth per step
+  static constexpr double kErrorExponent = 0.17;          // alpha, on this step's error
   static constexpr double kPreviousErrorExponent = 0.04;  // beta, on the previous step's error
-  static constexpr double kRejectionExponent = 0.2;  // 1 / (q + 1), for a rejected step
-  static constexpr double kErrorFloor = 1e-10;       // an error below it counts as it (log of 0)
-  static constexpr double kPreviousErrorFloor = 1e-4;  // also the start value of err_prev
+  static constexpr double kRejectionExponent = 0.2;       // 1 / (q + 1), for a rejected step
+  static constexpr double kErrorFloor = 1e-10;            // an error below it counts as it (log of 0)
+  static constexpr double kPreviousErrorFloor = 1e-4;     // also the start value of err_prev
   /// First step when none is given: this fraction of the span, at most the maximum step.
   static constexpr double kInitialStepFraction = 1e-3;
 
@@ -36,17 +36,17 @@ class PiStepSizeController {
   /// Next step after a step of size h was rejected with scaled error err (> 1, or not finite).
   double after_rejection(double h, double err) {
     just_rejected_ = true;
-    const double factor = std::isfinite(err) ? std::max(kMinFactor, kSafetyFactor * std::pow(err, -kRejectionExponent))
-                                             : kMinFactor;
+    const double factor =
+        std::isfinite(err) ? std::max(kMinFactor, kSafetyFactor * std::pow(err, -kRejectionExponent)) : kMinFactor;
     return h * factor;
   }
 
   /// Next step after a step of size h was accepted with scaled error err (<= 1).
   double after_acceptance(double h, double err) {
     const double log_error = std::log(std::max(err, kErrorFloor));
-    const double factor = std::clamp(
-        kSafetyFactor * std::exp(-kErrorExponent * log_error + kPreviousErrorExponent * log_previous_error_),
-        kMinFactor, kMaxFactor);
+    const double factor =
+        std::clamp(kSafetyFactor * std::exp(-kErrorExponent * log_error + kPreviousErrorExponent * log_previous_error_),
+                   kMinFactor, kMaxFactor);
     log_previous_error_ = std::max(log_error, std::log(kPreviousErrorFloor));
     const double next = h * (just_rejected_ ? std::min(factor, 1.0) : factor);
     just_rejected_ = false;

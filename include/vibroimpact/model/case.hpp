@@ -34,15 +34,15 @@ struct InitialConditions {
 
 struct Case {
   std::string name = "vibroimpact case";
-  double frame_mass_kg = 15960.0;          // m1
-  MassLaw load_mass = ConstantMass{5000.0};// m2(t)
-  double gravity_mps2 = 9.81;              // g, acts downward (positive)
+  double frame_mass_kg = 15960.0;            // m1
+  MassLaw load_mass = ConstantMass{5000.0};  // m2(t)
+  double gravity_mps2 = 9.81;                // g, acts downward (positive)
   MultiStageSpring support = linear_spring(5.28e6, 127680.0);
   ContactLaw contact = KelvinVoigtContact{2e7, 127680.0};
   Excitation excitation{};
   InitialConditions initial{};
   ReactiveTerm reactive_term = ReactiveTerm::None;
-  double fragment_velocity_mps = 0.0;      // u, for ReactiveTerm::Meshchersky
+  double fragment_velocity_mps = 0.0;  // u, for ReactiveTerm::Meshchersky
   double duration_s = 10.0;
 };
 
@@ -50,7 +50,9 @@ struct Case {
 void validate(const Case& c);
 
 /// Static equilibrium of the frame and the load resting on it (contact force = m2 g).
-struct StaticEquilibrium { double w1_m, w2_m; };
+struct StaticEquilibrium {
+  double w1_m, w2_m;
+};
 StaticEquilibrium static_equilibrium(const Case& c);
 
 }  // namespace vibroimpact

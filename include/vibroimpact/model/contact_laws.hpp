@@ -40,13 +40,19 @@ struct TaylorSeriesContact {
   }
   double elastic_force(double delta) const {
     double sum = 0.0, dp = 1.0;
-    for (int p = 0; p <= kMaxOrder; ++p) { sum += alpha[p][0] * dp; dp *= delta; }
+    for (int p = 0; p <= kMaxOrder; ++p) {
+      sum += alpha[p][0] * dp;
+      dp *= delta;
+    }
     return sum;
   }
   /// U(delta) = integral_0^delta of the elastic force, J.
   double elastic_energy(double delta) const {
     double sum = 0.0, dp = delta;
-    for (int p = 0; p <= kMaxOrder; ++p) { sum += alpha[p][0] * dp / (p + 1); dp *= delta; }
+    for (int p = 0; p <= kMaxOrder; ++p) {
+      sum += alpha[p][0] * dp / (p + 1);
+      dp *= delta;
+    }
     return sum;
   }
 };
@@ -70,9 +76,7 @@ struct HuntCrossleyContact {
   double force(double delta, double delta_dot) const {
     return elastic_force(delta) * (1.0 + lambda_s_per_m * delta_dot);
   }
-  double elastic_force(double delta) const {
-    return delta > 0.0 ? stiffness * std::pow(delta, exponent) : 0.0;
-  }
+  double elastic_force(double delta) const { return delta > 0.0 ? stiffness * std::pow(delta, exponent) : 0.0; }
   double elastic_energy(double delta) const {
     return delta > 0.0 ? stiffness * std::pow(delta, exponent + 1.0) / (exponent + 1.0) : 0.0;
   }
@@ -82,9 +86,7 @@ struct HuntCrossleyContact {
 struct HertzContact {
   double stiffness = 1e9;  // N / m^1.5
   double force(double delta, double /*delta_dot*/) const { return elastic_force(delta); }
-  double elastic_force(double delta) const {
-    return delta > 0.0 ? stiffness * delta * std::sqrt(delta) : 0.0;
-  }
+  double elastic_force(double delta) const { return delta > 0.0 ? stiffness * delta * std::sqrt(delta) : 0.0; }
   double elastic_energy(double delta) const {
     return delta > 0.0 ? 0.4 * stiffness * delta * delta * std::sqrt(delta) : 0.0;
   }
@@ -96,12 +98,12 @@ struct HertzContact {
 /// sticking_velocity (m/s) end in sticking: the load moves with the frame until the
 /// constraint force would turn negative. This also ends chattering sequences.
 struct NewtonRestitutionContact {
-  double restitution = 0.5;            // e in [0, 1]
-  double sticking_velocity_mps = 1e-4; // below this relative impact velocity the load sticks
+  double restitution = 0.5;             // e in [0, 1]
+  double sticking_velocity_mps = 1e-4;  // below this relative impact velocity the load sticks
 };
 
-using ContactLaw = std::variant<TaylorSeriesContact, KelvinVoigtContact, HuntCrossleyContact,
-                                HertzContact, NewtonRestitutionContact>;
+using ContactLaw =
+    std::variant<TaylorSeriesContact, KelvinVoigtContact, HuntCrossleyContact, HertzContact, NewtonRestitutionContact>;
 
 template <class Law>
 inline constexpr bool is_rigid_contact_v = std::is_same_v<Law, NewtonRestitutionContact>;

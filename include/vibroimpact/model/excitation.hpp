@@ -24,17 +24,15 @@ struct FrequencyRamp {
 
 struct Excitation {
   ExcitationKind kind = ExcitationKind::UnbalancedForce;
-  double force_amplitude_n = 293e3;    // A, for UnbalancedForce
-  double unbalance_kg_m = 0.0;         // m_e * e, for UnbalancedMass
-  double motion_amplitude_m = 0.0;     // a, for PrescribedMotion
-  double frequency_hz = 16.0;          // nu (working frequency)
-  double phase_rad = 0.0;              // phi
+  double force_amplitude_n = 293e3;  // A, for UnbalancedForce
+  double unbalance_kg_m = 0.0;       // m_e * e, for UnbalancedMass
+  double motion_amplitude_m = 0.0;   // a, for PrescribedMotion
+  double frequency_hz = 16.0;        // nu (working frequency)
+  double phase_rad = 0.0;            // phi
   FrequencyRamp ramp{};
 
   /// Time at which the ramp reaches the working frequency (0 without a ramp).
-  double ramp_end_s() const {
-    return ramp.enabled ? std::abs(frequency_hz - ramp.start_hz) / ramp.rate_hz_per_s : 0.0;
-  }
+  double ramp_end_s() const { return ramp.enabled ? std::abs(frequency_hz - ramp.start_hz) / ramp.rate_hz_per_s : 0.0; }
   double frequency_at(double t) const {
     if (!ramp.enabled || t >= ramp_end_s()) return frequency_hz;
     const double sign = frequency_hz >= ramp.start_hz ? 1.0 : -1.0;

@@ -27,10 +27,10 @@ struct LinearMassLoss {
 /// Eq. (4)-(5): linear from (0, m_initial) to (t*, m*), then linear to (tau, m_final).
 struct PiecewiseLinearMassLoss {
   double initial_mass_kg = 5000.0;
-  double break_time_s = 20.0;        // t*
-  double break_mass_kg = 3500.0;     // m2(t*)
-  double final_mass_kg = 2500.0;     // m2^k
-  double duration_s = 120.0;         // tau
+  double break_time_s = 20.0;     // t*
+  double break_mass_kg = 3500.0;  // m2(t*)
+  double final_mass_kg = 2500.0;  // m2^k
+  double duration_s = 120.0;      // tau
 };
 
 /// Eq. (6)-(7): dm/dt = -Ke N, N = power dissipated in the contact (W); m >= m_final.
@@ -46,8 +46,8 @@ struct TabulatedMass {
   std::vector<double> mass_kg;
 };
 
-using MassLaw = std::variant<ConstantMass, LinearMassLoss, PiecewiseLinearMassLoss,
-                             EnergyDissipationMassLaw, TabulatedMass>;
+using MassLaw =
+    std::variant<ConstantMass, LinearMassLoss, PiecewiseLinearMassLoss, EnergyDissipationMassLaw, TabulatedMass>;
 
 /// The mass at t = 0, kg.
 double initial_mass(const MassLaw& law);

@@ -12,15 +12,15 @@ enum class IntegrationMethod { DormandPrince54, RungeKutta4 };
 /// The integrator's settings (case-file table [solver]).
 struct SolverOptions {
   IntegrationMethod method = IntegrationMethod::DormandPrince54;
-  double relative_tolerance = 1e-8;        // 1
-  double absolute_tolerance_m = 1e-10;     // m, displacements; velocities use it times omega
-  double max_step_s = 0.0;                 // s; 0: period / 5
-  double rk4_step_s = 0.0;                 // s, fixed step for RK4; 0: period / 2000
-  double min_step_s = 1e-14;               // s
-  long max_steps = 200'000'000;            // step budget of the run
-  int guard_samples_per_step = 4;          // dense-output samples per step scanned for events, 1..kMaxGuardSamples
+  double relative_tolerance = 1e-8;            // 1
+  double absolute_tolerance_m = 1e-10;         // m, displacements; velocities use it times omega
+  double max_step_s = 0.0;                     // s; 0: period / 5
+  double rk4_step_s = 0.0;                     // s, fixed step for RK4; 0: period / 2000
+  double min_step_s = 1e-14;                   // s
+  long max_steps = 200'000'000;                // step budget of the run
+  int guard_samples_per_step = 4;              // dense-output samples per step scanned for events, 1..kMaxGuardSamples
   static constexpr int kMaxGuardSamples = 32;  // the integrator's limit (integration/earliest_crossing.hpp)
-  double divergence_bound_m = 10.0;        // m, |w| beyond this is "diverged"
+  double divergence_bound_m = 10.0;            // m, |w| beyond this is "diverged"
 };
 
 /// What a run records (case-file table [output]).

@@ -18,7 +18,7 @@ struct SpringStage {
 
 struct MultiStageSpring {
   static constexpr std::size_t kMaxStages = 8;
-  double base_stiffness_n_per_m = 5.28e6;           // C1, always engaged
+  double base_stiffness_n_per_m = 5.28e6;              // C1, always engaged
   std::array<SpringStage, kMaxStages> extra_stages{};  // stages 2..n, first `extra_count` used
   std::size_t extra_count = 0;
   double damping_n_s_per_m = 0.0;  // viscous support damping acting on dw1/dt
@@ -32,9 +32,7 @@ struct MultiStageSpring {
     return f;
   }
   /// Spring force plus damping: the total force the supports carry, N.
-  double support_force(double w1, double v1) const {
-    return spring_force(w1) + damping_n_s_per_m * v1;
-  }
+  double support_force(double w1, double v1) const { return spring_force(w1) + damping_n_s_per_m * v1; }
   double potential_energy(double w1) const {
     double u = 0.5 * base_stiffness_n_per_m * w1 * w1;
     for (std::size_t i = 0; i < extra_count; ++i) {

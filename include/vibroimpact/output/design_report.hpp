@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "vibroimpact/design/design_check.hpp"
-#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/design/design_recommendation.hpp"
-#include "vibroimpact/plot/figure.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "vibroimpact/plot/figure.hpp"
 #include "vibroimpact/plot/render.hpp"
 
 namespace vibroimpact {
@@ -49,6 +49,6 @@ using DesignOutputOptions = FigureOutputOptions;
 /// data file cannot be written; figure trouble ends up in the warnings. `current`: the case
 /// file of the checked design; recommended_case.toml keeps its [solver] and [output].
 WrittenOutput write_design_result(const std::filesystem::path& dir, const CaseFile& current, const DesignCheck& check,
-                                 const DesignRecommendation* recommendation, const DesignOutputOptions& options = {});
+                                  const DesignRecommendation* recommendation, const DesignOutputOptions& options = {});
 
 }  // namespace vibroimpact

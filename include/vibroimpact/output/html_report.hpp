@@ -14,14 +14,14 @@
 namespace vibroimpact {
 
 struct ReportFigure {
-  std::string file;     // PNG file name relative to the report's folder, e.g. "displacements.png"
+  std::string file;  // PNG file name relative to the report's folder, e.g. "displacements.png"
   std::string caption;
 };
 
 struct ReportContent {
-  std::string title;                                          // page title and heading
-  std::string case_toml_text;                                 // the case as run (after defaults)
-  std::vector<std::pair<std::string, std::string>> summary;   // key/value rows, in order
+  std::string title;                                         // page title and heading
+  std::string case_toml_text;                                // the case as run (after defaults)
+  std::vector<std::pair<std::string, std::string>> summary;  // key/value rows, in order
   std::vector<ReportFigure> figures;
   std::vector<std::string> warnings;
 };
@@ -30,8 +30,8 @@ struct ReportContent {
 std::vector<ReportFigure> report_figures(const plot::PlotResult& plots);
 
 struct WrittenReport {
-  std::filesystem::path file;           // <dir>/report.html
-  std::vector<std::string> warnings;    // e.g. a figure file that does not exist (not linked)
+  std::filesystem::path file;         // <dir>/report.html
+  std::vector<std::string> warnings;  // e.g. a figure file that does not exist (not linked)
 };
 
 /// What an output writer wrote, and what went wrong without stopping it (e.g. no gnuplot).
@@ -42,7 +42,7 @@ struct WrittenOutput {
 
 /// Options of every writer that can draw figures.
 struct FigureOutputOptions {
-  bool plots = true;                 // draw the figures and report.html
+  bool plots = true;  // draw the figures and report.html
   plot::PlotOptions plot{};
 };
 

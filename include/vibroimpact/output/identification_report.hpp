@@ -15,8 +15,8 @@
 
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/identification/identify.hpp"
-#include "vibroimpact/plot/figure.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "vibroimpact/plot/figure.hpp"
 #include "vibroimpact/plot/render.hpp"
 
 namespace vibroimpact {
@@ -36,9 +36,8 @@ using IdentificationOutputOptions = FigureOutputOptions;
 /// data file cannot be written; figure trouble (no gnuplot) ends up in the warnings.
 /// `base_file`: the case file of problem.base_case; fitted_case.toml keeps its [solver] and
 /// [output] settings.
-WrittenOutput write_identification_result(const std::filesystem::path& dir,
-                                                 const IdentificationProblem& problem,
-                                                 const IdentificationResult& result, const CaseFile& base_file,
-                                                 const IdentificationOutputOptions& options = {});
+WrittenOutput write_identification_result(const std::filesystem::path& dir, const IdentificationProblem& problem,
+                                          const IdentificationResult& result, const CaseFile& base_file,
+                                          const IdentificationOutputOptions& options = {});
 
 }  // namespace vibroimpact

@@ -38,8 +38,9 @@ using StudyOutputOptions = FigureOutputOptions;
 std::string regime_json(const CaseFile& file, const AttractorSearch& search, const AttractorSearchOptions& options);
 
 /// Writes the regime folder. Throws OutputError when a file cannot be written.
-WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const CaseFile& file, const AttractorSearch& search,
-                                  const AttractorSearchOptions& options, const StudyOutputOptions& out = {});
+WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const CaseFile& file,
+                                   const AttractorSearch& search, const AttractorSearchOptions& options,
+                                   const StudyOutputOptions& out = {});
 
 /// sweep.csv text, points in index order, attractors in find_attractors() order. Columns:
 ///   point,<key 1>[,<key 2>],attractor,regime,k,basin_share,impacts_per_cycle,
@@ -54,6 +55,6 @@ std::string bifurcation_steps_csv(const SweepDefinition& def, const SweepResults
 
 /// Writes the sweep folder's result files (not the store). Throws OutputError.
 WrittenOutput write_sweep_outputs(const std::filesystem::path& dir, const CaseFile& base, const SweepDefinition& def,
-                                 const SweepResults& results, const StudyOutputOptions& out = {});
+                                  const SweepResults& results, const StudyOutputOptions& out = {});
 
 }  // namespace vibroimpact

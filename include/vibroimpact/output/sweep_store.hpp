@@ -43,12 +43,12 @@ bool parse_sweep_record_line(std::string_view line, SweepRecord& record);
 
 /// What reading a store found.
 struct SweepStoreReadReport {
-  std::size_t records = 0;             // valid records used
-  std::size_t invalid_lines = 0;       // torn or corrupted lines ignored
-  std::size_t duplicates = 0;          // records for a unit already read (first one kept)
-  std::size_t out_of_study = 0;        // records that do not belong to the study (ignored)
-  bool torn_tail = false;              // the file did not end with a complete line
-  std::uintmax_t valid_bytes = 0;      // length up to the last complete line
+  std::size_t records = 0;         // valid records used
+  std::size_t invalid_lines = 0;   // torn or corrupted lines ignored
+  std::size_t duplicates = 0;      // records for a unit already read (first one kept)
+  std::size_t out_of_study = 0;    // records that do not belong to the study (ignored)
+  bool torn_tail = false;          // the file did not end with a complete line
+  std::uintmax_t valid_bytes = 0;  // length up to the last complete line
 };
 
 class SweepStore {

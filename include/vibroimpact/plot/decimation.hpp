@@ -26,8 +26,8 @@ struct DecimatedSeries {
 /// columns get x = the column's centre; y values are never changed. At most 2 * columns + 4 points
 /// are returned (plus one NaN per column that had NaNs). When the range holds no more than
 /// 2 * columns samples, they are returned unchanged.
-DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const double> y,
-                                 double x_min, double x_max, int columns);
+DecimatedSeries decimate_min_max(std::span<const double> x, std::span<const double> y, double x_min, double x_max,
+                                 int columns);
 
 /// True when x is non-decreasing (a time axis); only such series can be decimated.
 bool is_non_decreasing(std::span<const double> x);

@@ -64,10 +64,10 @@ inline constexpr const char* cycle[] = {blue, red, green, orange, purple, brown,
 /// One axis: the quantity's name, its display unit, scale and optional fixed range.
 /// min/max are in SI (the same unit as the data), converted like the data.
 struct Axis {
-  std::string quantity;                // e.g. "w₁", "time t", "contact force F"
+  std::string quantity;  // e.g. "w₁", "time t", "contact force F"
   DisplayUnit unit = DisplayUnit::None;
-  bool log = false;                    // logarithmic scale (data <= 0 is not drawn)
-  std::optional<double> min, max;      // SI; unset: autoscale (time-like x axes: tight)
+  bool log = false;                // logarithmic scale (data <= 0 is not drawn)
+  std::optional<double> min, max;  // SI; unset: autoscale (time-like x axes: tight)
 };
 
 /// An axis without a fixed range.
@@ -86,19 +86,18 @@ enum class SeriesStyle {
 };
 
 struct Series {
-  std::string label;                   // key entry; empty: no key entry
-  std::vector<double> x, y;            // SI, same length; NaN y breaks a line
+  std::string label;         // key entry; empty: no key entry
+  std::vector<double> x, y;  // SI, same length; NaN y breaks a line
   SeriesStyle style = SeriesStyle::Lines;
-  std::string colour;                  // "#rrggbb"; empty: next colour of colours::cycle
-  double line_width = 1.5;             // gnuplot line-width units (~1 px at 1200 px width)
-  double point_size = 0.6;             // gnuplot point-size units
-  int point_type = 7;                  // gnuplot point type: 7 filled circle, 5 square, 9 triangle
+  std::string colour;       // "#rrggbb"; empty: next colour of colours::cycle
+  double line_width = 1.5;  // gnuplot line-width units (~1 px at 1200 px width)
+  double point_size = 0.6;  // gnuplot point-size units
+  int point_type = 7;       // gnuplot point type: 7 filled circle, 5 square, 9 triangle
   bool dashed = false;
-  bool decimate = true;                // min/max per pixel column for Lines with sorted x
+  bool decimate = true;  // min/max per pixel column for Lines with sorted x
 };
 
-inline Series line(std::string label, std::vector<double> x, std::vector<double> y,
-                   std::string colour = {}) {
+inline Series line(std::string label, std::vector<double> x, std::vector<double> y, std::string colour = {}) {
   Series s;
   s.label = std::move(label);
   s.x = std::move(x);
@@ -106,8 +105,7 @@ inline Series line(std::string label, std::vector<double> x, std::vector<double>
   s.colour = std::move(colour);
   return s;
 }
-inline Series points(std::string label, std::vector<double> x, std::vector<double> y,
-                     std::string colour = {}) {
+inline Series points(std::string label, std::vector<double> x, std::vector<double> y, std::string colour = {}) {
   Series s = line(std::move(label), std::move(x), std::move(y), std::move(colour));
   s.style = SeriesStyle::Points;
   return s;
@@ -157,25 +155,28 @@ inline constexpr double diverged = -2.0;    // run ended with RunStatus::Diverge
 DiscreteLegend multiplicity_legend(int max_k = 12);
 
 enum class KeyPlacement {
-  TopRight, TopLeft, BottomRight, BottomLeft,  // inside the axes, on an opaque box
-  OutsideRight,                                // right of the axes (narrows this panel)
-  Below,                                       // under the axes (shortens this panel)
-  AboveFigure,  // one horizontal row under the figure title, for the whole figure: use it on
-                // one panel of panels that share their series (whole run | zoom)
+  TopRight,
+  TopLeft,
+  BottomRight,
+  BottomLeft,    // inside the axes, on an opaque box
+  OutsideRight,  // right of the axes (narrows this panel)
+  Below,         // under the axes (shortens this panel)
+  AboveFigure,   // one horizontal row under the figure title, for the whole figure: use it on
+                 // one panel of panels that share their series (whole run | zoom)
   Hidden,
 };
 
 /// One pair of axes.
 struct Panel {
-  std::string title;                  // panel title (figure title is Figure::title)
+  std::string title;  // panel title (figure title is Figure::title)
   Axis x, y;
-  std::vector<Series> series;         // drawn in order, over the heat map
-  std::optional<HeatMap> heat_map;    // drawn first; its legend/colour bar goes on the right
+  std::vector<Series> series;       // drawn in order, over the heat map
+  std::optional<HeatMap> heat_map;  // drawn first; its legend/colour bar goes on the right
   KeyPlacement key = KeyPlacement::TopRight;
   /// Intervals of x (SI) shaded light grey behind the data, e.g. the zoom window on the
   /// whole-run panel.
   std::vector<std::pair<double, double>> shaded_x_intervals;
-  double width_weight = 1.0;          // relative width of this panel within its row
+  double width_weight = 1.0;  // relative width of this panel within its row
 };
 
 /// Pixel size of the PNG (the SVG gets the same size in SVG pixels). 0: PlotOptions default.
@@ -186,10 +187,10 @@ struct ImageSize {
 struct Figure {
   /// File stem: <name>.png, <name>.svg. Letters, digits, '_', '-', '.' only; not empty.
   std::string name;
-  std::string title;                  // shown on top; should carry the case name
-  std::string caption;                // for the HTML report (not drawn)
-  std::vector<Panel> panels;          // at least one
-  int columns = 0;                    // panels per row; 0: all panels in one row
+  std::string title;          // shown on top; should carry the case name
+  std::string caption;        // for the HTML report (not drawn)
+  std::vector<Panel> panels;  // at least one
+  int columns = 0;            // panels per row; 0: all panels in one row
   ImageSize size;
 };
 

@@ -15,10 +15,10 @@ namespace vibroimpact::plot {
 std::optional<std::filesystem::path> find_executable(const std::string& executable);
 
 struct GnuplotRun {
-  bool started = false;          // false: fork/exec failed (error_output says why)
-  bool timed_out = false;        // killed after the timeout
-  int exit_code = -1;            // gnuplot's exit status (0 = success); -1 if killed by a signal
-  std::string error_output;      // what gnuplot printed (stdout and stderr), capped at 64 kB
+  bool started = false;      // false: fork/exec failed (error_output says why)
+  bool timed_out = false;    // killed after the timeout
+  int exit_code = -1;        // gnuplot's exit status (0 = success); -1 if killed by a signal
+  std::string error_output;  // what gnuplot printed (stdout and stderr), capped at 64 kB
   bool ok() const { return started && !timed_out && exit_code == 0; }
 };
 

@@ -28,22 +28,22 @@ class InvalidFigure : public std::invalid_argument {
 };
 
 struct PlotOptions {
-  int width_px = 1200;                   // default figure size, px (PNG) / SVG px
+  int width_px = 1200;  // default figure size, px (PNG) / SVG px
   int height_px = 700;
-  bool png = true;                       // write <name>.png (pngcairo)
-  bool svg = true;                       // write <name>.svg
-  std::string font = "DejaVu Sans";      // font family (cairo / SVG)
+  bool png = true;                   // write <name>.png (pngcairo)
+  bool svg = true;                   // write <name>.svg
+  std::string font = "DejaVu Sans";  // font family (cairo / SVG)
   int font_size_pt = 11;
   /// gnuplot program: a name looked up in PATH, or a path containing '/'.
   std::string gnuplot_executable = "gnuplot";
-  bool keep_scripts = false;             // also write <name>.gp (self-contained, re-runnable)
-  double gnuplot_timeout_s = 120.0;      // a gnuplot run longer than this is killed
+  bool keep_scripts = false;         // also write <name>.gp (self-contained, re-runnable)
+  double gnuplot_timeout_s = 120.0;  // a gnuplot run longer than this is killed
 
   // Simulation figures (simulation_figures.hpp):
-  double zoom_periods = 5.0;             // zoom panels show the last this many excitation periods
-  double steady_fraction = 0.2;          // phase portrait: the last this fraction of the run
-  double mass_zoom_s = 1.0;              // load mass: second panel shows [0, mass_zoom_s], s
-  double comparison_zoom_s = 0.5;        // comparison zoom: the last this many seconds, s
+  double zoom_periods = 5.0;       // zoom panels show the last this many excitation periods
+  double steady_fraction = 0.2;    // phase portrait: the last this fraction of the run
+  double mass_zoom_s = 1.0;        // load mass: second panel shows [0, mass_zoom_s], s
+  double comparison_zoom_s = 0.5;  // comparison zoom: the last this many seconds, s
 
   /// Throws InvalidFigure naming the offending field.
   void validate() const;
@@ -51,17 +51,17 @@ struct PlotOptions {
 
 /// What one figure became on disk.
 struct WrittenFigure {
-  std::string name;                      // Figure::name
+  std::string name;  // Figure::name
   std::string title;
-  std::string caption;                   // Figure::caption
-  std::filesystem::path png, svg;        // empty when not written
+  std::string caption;             // Figure::caption
+  std::filesystem::path png, svg;  // empty when not written
 };
 
 /// Outcome of writing a set of figures: what exists now, and what went wrong.
 struct PlotResult {
-  std::vector<WrittenFigure> figures;    // figures with at least one file written
+  std::vector<WrittenFigure> figures;        // figures with at least one file written
   std::vector<std::filesystem::path> files;  // every file written (png, svg, gp)
-  std::vector<std::string> warnings;     // e.g. "gnuplot not found: install it with ..."
+  std::vector<std::string> warnings;         // e.g. "gnuplot not found: install it with ..."
   bool gnuplot_found = true;
 
   /// Appends another result (figures, files, warnings; gnuplot_found is and-ed).
@@ -86,7 +86,6 @@ std::string gnuplot_script(const Figure& figure, const PlotOptions& options);
 /// be created; everything else ends up in PlotResult::warnings.
 PlotResult write_figures(std::span<const Figure> figures, const std::filesystem::path& dir,
                          const PlotOptions& options = {});
-PlotResult write_figure(const Figure& figure, const std::filesystem::path& dir,
-                        const PlotOptions& options = {});
+PlotResult write_figure(const Figure& figure, const std::filesystem::path& dir, const PlotOptions& options = {});
 
 }  // namespace vibroimpact::plot

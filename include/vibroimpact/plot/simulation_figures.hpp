@@ -25,12 +25,10 @@
 namespace vibroimpact::plot {
 
 /// The Figure values (not yet drawn), for callers that want to adjust them.
-std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result,
-                                       const PlotOptions& options = {});
+std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result, const PlotOptions& options = {});
 
 /// Builds simulation_figures() and draws them into `dir`.
-PlotResult write_simulation_figures(const Case& c, const SimulationResult& result,
-                                    const std::filesystem::path& dir,
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const std::filesystem::path& dir,
                                     const PlotOptions& options = {});
 
 /// One run to compare: its label in the key and its time series.
@@ -49,14 +47,12 @@ TimeSeries read_timeseries_csv(const std::filesystem::path& csv_file);
 /// (stems compare_w1, compare_w2, compare_load_mass, compare_contact_force,
 /// compare_support_force, compare_dissipated_energy), each whole run | last
 /// PlotOptions::comparison_zoom_s seconds (load mass: first PlotOptions::mass_zoom_s).
-std::vector<Figure> comparison_figures(const std::vector<LabelledRun>& runs,
-                                       const PlotOptions& options = {});
+std::vector<Figure> comparison_figures(const std::vector<LabelledRun>& runs, const PlotOptions& options = {});
 
 /// Reads <run_dir>/timeseries.csv of every folder (label: the folder's name) and draws
 /// comparison_figures() into `dir`. An unreadable folder is skipped with a warning; with fewer
 /// than one readable run nothing is drawn.
 PlotResult write_comparison_figures(const std::vector<std::filesystem::path>& run_dirs,
-                                    const std::filesystem::path& dir,
-                                    const PlotOptions& options = {});
+                                    const std::filesystem::path& dir, const PlotOptions& options = {});
 
 }  // namespace vibroimpact::plot

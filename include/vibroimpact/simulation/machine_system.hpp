@@ -46,8 +46,8 @@ enum class MachineEvent {
 /// integrator to the observer's on_event (the recorder reads impacts from it).
 struct MachineEventInfo {
   MachineEvent kind = MachineEvent::None;
-  double impulse_n_s = 0.0;          // rigid impact
-  double energy_jump_j = 0.0;        // dissipated at the event itself
+  double impulse_n_s = 0.0;    // rigid impact
+  double energy_jump_j = 0.0;  // dissipated at the event itself
 };
 
 template <class Law>
@@ -60,7 +60,10 @@ class MachineSystem {
 
   /// divergence_bound_m: |w1| or |w2| beyond it makes a state invalid (SolverOptions).
   MachineSystem(const Case& c, const Law& law, const MachineState& start, double divergence_bound_m)
-      : case_(c), law_(law), divergence_bound_m_(divergence_bound_m), mode_(start.mode),
+      : case_(c),
+        law_(law),
+        divergence_bound_m_(divergence_bound_m),
+        mode_(start.mode),
         mass_at_floor_(start.mass_at_floor) {
     kinematic_ = c.excitation.kind == ExcitationKind::PrescribedMotion;
     mass_state_ = mass_is_state(c.load_mass);
@@ -82,9 +85,7 @@ class MachineSystem {
     if (mass_state_) return mass_at_floor_ ? final_mass_ : std::max(x[kMass], final_mass_);
     return prescribed_mass(case_.load_mass, t);
   }
-  double support_force(const ContinuousState& x) const {
-    return case_.support.support_force(x[kW1], x[kV1]);
-  }
+  double support_force(const ContinuousState& x) const { return case_.support.support_force(x[kW1], x[kV1]); }
   /// Raw (unclamped) soft-law force at the state.
   double raw_contact_force(const ContinuousState& x) const {
     if constexpr (kRigid) return 0.0;
@@ -207,14 +208,23 @@ class MachineSystem {
   }
 
   bool state_is_valid(const ContinuousState& x) const {
-    for (double v : x) if (!std::isfinite(v)) return false;
+    for (double v : x)
+      if (!std::isfinite(v)) return false;
     const double bound = divergence_bound_m_;
     return std::abs(x[kW1]) < bound && std::abs(x[kW2]) < bound;
   }
 
  private:
-  enum class GuardKind { Penetration, RawForce, ForceRate, RecoveringContact, StickForce,
-                         SpringStage, MassFloor, Breakpoint };
+  enum class GuardKind {
+    Penetration,
+    RawForce,
+    ForceRate,
+    RecoveringContact,
+    StickForce,
+    SpringStage,
+    MassFloor,
+    Breakpoint
+  };
   struct Guard {
     GuardKind kind = GuardKind::Penetration;
     CrossingDirection direction = CrossingDirection::Rising;
@@ -239,9 +249,7 @@ class MachineSystem {
         // not off the interpolant: peak forces are then as accurate as the integration.
         add_guard(GuardKind::ForceRate, force_rate_direction_);
         break;
-      case ContactMode::Sticking:
-        add_guard(GuardKind::StickForce, CrossingDirection::Falling);
-        break;
+      case ContactMode::Sticking: add_guard(GuardKind::StickForce, CrossingDirection::Falling); break;
     }
     for (std::size_t s = 0; s < case_.support.extra_count; ++s)
       add_guard(GuardKind::SpringStage, CrossingDirection::Either, s);
@@ -260,8 +268,8 @@ class MachineSystem {
       const double delta = x[kW2] - x[kW1], rate = x[kV2] - x[kV1];
       const double accel = dxdt[kV2] - dxdt[kV1];
       constexpr double dt = 1e-7;  // s; the contact time scale is ~1e-2 s
-      return (law_.force(delta + dt * rate, rate + dt * accel) -
-              law_.force(delta - dt * rate, rate - dt * accel)) / (2.0 * dt);
+      return (law_.force(delta + dt * rate, rate + dt * accel) - law_.force(delta - dt * rate, rate - dt * accel)) /
+             (2.0 * dt);
     }
   }
 
@@ -294,7 +302,10 @@ class MachineSystem {
   void lose_mass(ContinuousState& x, double energy_j) {
     if (!mass_state_ || mass_at_floor_) return;
     x[kMass] -= ke_ * energy_j;
-    if (x[kMass] <= final_mass_) { x[kMass] = final_mass_; mass_at_floor_ = true; }
+    if (x[kMass] <= final_mass_) {
+      x[kMass] = final_mass_;
+      mass_at_floor_ = true;
+    }
   }
 
   /// Newton impact: relative velocity reverses with factor e; momentum is conserved (the

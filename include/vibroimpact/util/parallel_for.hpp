@@ -15,8 +15,7 @@
 namespace vibroimpact {
 
 /// threads == 0: std::thread::hardware_concurrency().
-inline void parallel_for(std::size_t count, unsigned threads,
-                         const std::function<void(std::size_t index)>& body) {
+inline void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t index)>& body) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   if (threads == 1 || count <= 1) {
     for (std::size_t i = 0; i < count; ++i) body(i);
@@ -34,7 +33,10 @@ inline void parallel_for(std::size_t count, unsigned threads,
         body(i);
       } catch (...) {
         std::lock_guard lock(error_mutex);
-        if (i < error_index) { error_index = i; error = std::current_exception(); }
+        if (i < error_index) {
+          error_index = i;
+          error = std::current_exception();
+        }
       }
     }
   };

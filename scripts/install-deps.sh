@@ -5,6 +5,7 @@
 set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
+  ccache                 # compiler cache: a second build on one machine recompiles only what changed
   libeigen3-dev          # dense linear algebra (identification covariance, shooting and Floquet multipliers, extrapolation)
   libceres-dev           # nonlinear least squares (identify)
   libtomlplusplus-dev    # case files

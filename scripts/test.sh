@@ -9,11 +9,21 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 jobs=$(nproc)
+# A compiler cache makes a second run on the same machine (CI after a session) rebuild only
+# what changed; paths are taken relative to the checkout, so any clone of it shares the cache.
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$PWD"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+SECONDS=0
 
-cmake --preset release -DVIBROIMPACT_WERROR=ON
+cmake --preset release -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset release -j"$jobs"
 ctest --preset release
+echo "test.sh: release build and tests in ${SECONDS} s"
 
-cmake --preset sanitize -DVIBROIMPACT_WERROR=ON
+cmake --preset sanitize -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset sanitize -j"$jobs"
 ctest --preset sanitize
+echo "test.sh: release and sanitizer builds and tests in ${SECONDS} s"

@@ -353,9 +353,8 @@ TEST(UserErrors, TodaysStudyFlagsAllExist) {
 namespace vibroimpact {
 namespace {
 
-// IdentificationOptions::validate() is written by hand (identify.cpp): its bounds and the
-// list's must agree. Every numeric field just outside its list bounds is rejected, naming
-// the field; just inside, accepted.
+// IdentificationOptions::validate() enforces the list's bounds: every numeric field just
+// outside them is rejected, naming the field.
 TEST(IdentificationOptionFields, ListBoundsAreThoseValidateEnforces) {
   EXPECT_NO_THROW(IdentificationOptions{}.validate());
   EXPECT_NO_THROW(validate_fields(identification_option_fields(), IdentificationOptions{}));

@@ -56,6 +56,7 @@ bool clouds_overlap(const std::vector<StroboscopicPoint>& a, const std::vector<S
 }
 
 std::vector<MachineState> initial_states(const Case& c, const InitialConditionSet& set) {
+  set.validate();
   std::vector<MachineState> states;
   Case cz = c;
   if (set.zero) {
@@ -185,6 +186,7 @@ void set_sigma(AttractorSearch& search, const std::optional<double>& reference_f
 }  // namespace
 
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
+  options.validate();
   const std::vector<MachineState> starts = initial_states(c, options.starts);
   AttractorSearch search;
   search.starts = static_cast<int>(starts.size());

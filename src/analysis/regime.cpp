@@ -67,6 +67,7 @@ RegimeReport captured_report(const RegimeSetup& setup, const SettledTransient& t
 
 RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, const RegimeOptions& o,
                             const std::vector<RegimeReport>& known) {
+  o.validate();  // a few comparisons against a run of hundreds of periods
   const RegimeSetup setup = prepare_regime(case_in, start_in, o);
   RegimeReport report;
   report.excitation_frequency_hz = case_in.excitation.frequency_hz;

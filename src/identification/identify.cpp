@@ -19,6 +19,7 @@
 #include "fit_starts.hpp"
 #include "fit_status.hpp"
 #include "vibroimpact/errors.hpp"
+#include "vibroimpact/identification/identification_option_fields.hpp"
 
 namespace vibroimpact {
 
@@ -50,34 +51,10 @@ bool IdentificationResult::identifiable(std::string_view key) const {
 }
 
 void IdentificationOptions::validate() const {
-  auto fail = [](std::string_view field, const std::string& why) {
-    throw InputError(fmt::format("identification option {}: {}", field, why));
-  };
-  if (starts < 1) fail("starts", fmt::format("must be >= 1, got {}", starts));
-  if (!(start_spread >= 0.0) || !std::isfinite(start_spread))
-    fail("start_spread", fmt::format("must be finite and >= 0, got {}", start_spread));
-  if (!(simulation_relative_tolerance > 0.0 && simulation_relative_tolerance < 1.0))
-    fail("simulation_relative_tolerance", fmt::format("must be in (0, 1), got {}", simulation_relative_tolerance));
-  if (!(simulation_absolute_tolerance_m > 0.0) || !std::isfinite(simulation_absolute_tolerance_m))
-    fail("simulation_absolute_tolerance_m", fmt::format("must be > 0, got {}", simulation_absolute_tolerance_m));
-  if (!(relative_step > 0.0 && relative_step < 0.1))
-    fail("relative_step", fmt::format("must be in (0, 0.1), got {}", relative_step));
-  if (max_iterations < 1) fail("max_iterations", fmt::format("must be >= 1, got {}", max_iterations));
-  if (!(cost_tolerance > 0.0) || !std::isfinite(cost_tolerance))
-    fail("cost_tolerance", fmt::format("must be finite and > 0, got {}", cost_tolerance));
-  if (!(parameter_tolerance >= 0.0)) fail("parameter_tolerance", "must be >= 0");
-  if (!(gradient_tolerance >= 0.0)) fail("gradient_tolerance", "must be >= 0");
-  if (!(flat_direction_tolerance > 0.0 && flat_direction_tolerance < 1.0))
-    fail("flat_direction_tolerance", fmt::format("must be in (0, 1), got {}", flat_direction_tolerance));
-  if (!(max_relative_standard_error > 0.0))
-    fail("max_relative_standard_error", fmt::format("must be > 0, got {}", max_relative_standard_error));
-  if (!(max_correlation > 0.0 && max_correlation <= 1.0))
-    fail("max_correlation", fmt::format("must be in (0, 1], got {}", max_correlation));
-  if (!(bound_tolerance >= 0.0)) fail("bound_tolerance", "must be >= 0");
-  if (threads < 0) fail("threads", fmt::format("must be >= 0, got {}", threads));
+  // The bounds are those of the field list (identification_option_fields.cpp): one list for
+  // validation, the docs table and the design of the flags.
+  validate_fields(identification_option_fields(), *this);
   if (velocity_estimate == VelocityEstimate::SavitzkyGolay) savitzky_golay.validate();
-  if (!(sampling.oversampling >= 1.0) || !std::isfinite(sampling.oversampling))
-    fail("sampling.oversampling", fmt::format("must be finite and >= 1, got {}", sampling.oversampling));
 }
 
 namespace {

@@ -109,7 +109,8 @@ double next_stroboscopic_instant(const Case& c, double t, double phase_rad);
 /// `known`: reports of attractors already found for the same case. With constant (or frozen)
 /// mass and options.capture_tolerance > 0, a start that comes to follow one of their periodic
 /// orbits stops there, and its report is that attractor's (captured_by says which): the
-/// remaining transient and the steady window are not simulated again.
+/// remaining transient and the steady window are not simulated again. Throws InvalidOption
+/// naming the field when the options are not valid (options.validate()).
 RegimeReport analyse_regime(const Case& c, const MachineState& start, const RegimeOptions& options = {},
                             const std::vector<RegimeReport>& known = {});
 
@@ -126,6 +127,7 @@ struct InitialConditionSet {
   /// Throws InvalidOption naming the field ("starts.<field>"), also when the set is empty.
   void validate() const;
 };
+/// Throws InvalidOption (set.validate()), e.g. for a set with no start.
 std::vector<MachineState> initial_states(const Case& c, const InitialConditionSet& set);
 
 /// An attractor found from one or more starts.
@@ -165,7 +167,8 @@ struct AttractorSearchOptions {
 /// Runs analyse_regime from every start (in parallel, deterministic), merges equal attractors,
 /// counts their basins and computes sigma = Fmax(k) / Fmax(1). Later starts know the
 /// attractors of earlier ones (capture, see sequential_starts); which ones they know is fixed
-/// by the options, so the result does not depend on the thread count.
+/// by the options, so the result does not depend on the thread count. Throws InvalidOption
+/// (options.validate()) before anything runs, e.g. for a set with no start.
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options = {});
 
 /// True when two samples of stroboscopic points (at least 8 each) look like samples of one

@@ -199,12 +199,19 @@ struct PanelScript {
   std::string vector_body;  // the same for the SVG (heat maps as vector boxes)
 };
 
-PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& box, const PlotOptions& o) {
-  PanelScript out;
-  std::ostringstream data, body;
-  const double fx = si_to_display_factor(panel.x.unit), fy = si_to_display_factor(panel.y.unit);
-  const std::string prefix = "$P" + std::to_string(index);
+// Stands in the clause list for the heat map, whose clause differs between PNG and SVG.
+constexpr const char* heat_placeholder = "<heat map>";
 
+// What the parts of a panel script add to as they are written, in plot order.
+struct PanelParts {
+  std::ostringstream data;           // data blocks
+  std::ostringstream body;           // settings before the plot command
+  std::vector<std::string> clauses;  // plot clauses, heat_placeholder for the heat map
+  std::string raster_heat_clause, vector_heat_clause;
+  bool discrete_key = false;  // a discrete heat-map legend: key entries outside right
+};
+
+void write_axes_settings(const Panel& panel, const PanelBox& box, std::ostream& body) {
   body << "reset\n";
   body << "set origin " << number(box.x) << "," << number(box.y) << "\n";
   body << "set size " << number(box.w) << "," << number(box.h) << "\n";
@@ -217,200 +224,315 @@ PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& 
   body << "set format x '%g'\nset format y '%g'\n";
   if (panel.x.log) body << "set logscale x\n";
   if (panel.y.log) body << "set logscale y\n";
+}
 
-  std::vector<std::string> clauses;
-  const std::string heat_placeholder = "<heat map>";
-  std::string raster_heat_clause, vector_heat_clause;
+// A heat map's cell centres and edges in display units, and whether it is drawn as an image.
+struct HeatGrid {
+  std::vector<double> cx, cy, ex, ey;
+  bool image = false;         // the PNG draws it as an image
+  bool vector_image = false;  // the SVG draws it as an image too
+};
 
-  // Heat map first, so that series are drawn over it.
-  bool discrete_key = false;
-  if (panel.heat_map) {
-    const HeatMap& h = *panel.heat_map;
-    std::vector<double> cx(h.x_centres), cy(h.y_centres);
-    for (double& v : cx) v *= fx;
-    for (double& v : cy) v *= fy;
-    // Regular grids on linear axes are drawn as an image in the PNG (compact, crisp); the SVG
-    // gets one vector box per cell (crisp in every viewer and at every zoom), except for very
-    // large maps, where the SVG embeds the image too. Uneven grids and log axes: boxes always.
-    const bool image = !panel.x.log && !panel.y.log && evenly_spaced(cx) && evenly_spaced(cy);
-    const auto ex = cell_edges(cx, panel.x.log), ey = cell_edges(cy, panel.y.log);
-    const std::size_t nx = cx.size(), ny = cy.size();
-    const bool vector_image = image && nx * ny > 20000;
-    const std::string image_block = prefix + "H", box_block = prefix + "B";
-    const auto* discrete = std::get_if<DiscreteLegend>(&h.legend);
-    const auto* bar = std::get_if<ColourBar>(&h.legend);
-    std::vector<const ColourClass*> present;
-    bool other_present = false;
-    const double fc = bar ? si_to_display_factor(bar->axis.unit) : 1.0;
-    std::ostringstream image_rows, box_rows;
-    for (std::size_t iy = 0; iy < ny; ++iy) {
-      for (std::size_t ix = 0; ix < nx; ++ix) {
-        const double v = h.values[iy * nx + ix];
-        std::string image_value, box_value;  // box_value empty: no box for this cell
-        if (discrete) {
-          int r = 255, g = 255, b = 255;
-          if (!std::isnan(v)) {
-            const ColourClass* c = find_class(*discrete, v);
-            if (c) {
-              colour_rgb(c->colour, r, g, b);
-              if (std::find(present.begin(), present.end(), c) == present.end()) present.push_back(c);
-            } else {
-              colour_rgb(other_class_colour, r, g, b);
-              other_present = true;
-            }
-            box_value = std::to_string((r << 16) | (g << 8) | b);
-          }
-          image_value = std::to_string(r) + " " + std::to_string(g) + " " + std::to_string(b);
-        } else {
-          const double d = v * fc;
-          const bool drawable = std::isfinite(d) && !(bar->axis.log && d <= 0);
-          image_value = number(drawable ? d : nan_value);
-          if (drawable) box_value = number(d);
-        }
-        if (image) image_rows << number(cx[ix]) << " " << number(cy[iy]) << " " << image_value << "\n";
-        if (!box_value.empty())
-          box_rows << number(cx[ix]) << " " << number(cy[iy]) << " "
-                   << number(widen(ex[ix], ex[ix + 1], panel.x.log, -1)) << " "
-                   << number(widen(ex[ix], ex[ix + 1], panel.x.log, +1)) << " "
-                   << number(widen(ey[iy], ey[iy + 1], panel.y.log, -1)) << " "
-                   << number(widen(ey[iy], ey[iy + 1], panel.y.log, +1)) << " " << box_value << "\n";
-      }
-      if (image) image_rows << "\n";
-    }
-    if (image) data << image_block << " << EOD\n" << image_rows.str() << "EOD\n";
-    const std::string box_text = box_rows.str();
-    if (!vector_image && !box_text.empty()) data << box_block << " << EOD\n" << box_text << "EOD\n";
-    const std::string image_clause =
-        image_block + (discrete ? " using 1:2:3:4:5 with rgbimage notitle" : " using 1:2:3 with image notitle");
-    const std::string box_clause = box_text.empty()
-                                       ? std::string()
-                                       : box_block + " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder " +
-                                             (discrete ? "lc rgb variable notitle" : "lc palette notitle");
-    raster_heat_clause = image ? image_clause : box_clause;
-    vector_heat_clause = vector_image ? image_clause : box_clause;
-    clauses.push_back(heat_placeholder);
-    if (!panel.x.min && !panel.x.max) body << "set xrange [" << number(ex.front()) << ":" << number(ex.back()) << "]\n";
-    if (!panel.y.min && !panel.y.max) body << "set yrange [" << number(ey.front()) << ":" << number(ey.back()) << "]\n";
-    if (discrete) {
-      discrete_key = true;
-      // Key entries in the order of the legend, only for classes that occur.
-      for (const ColourClass& c : discrete->classes)
-        if (std::find(present.begin(), present.end(), &c) != present.end())
-          clauses.push_back("keyentry with boxes fs solid 1.0 border lc rgb '#707070' fc rgb '" + c.colour +
-                            "' title " + gnuplot_string_literal(c.label));
-      if (other_present)
-        clauses.push_back(std::string("keyentry with boxes fs solid 1.0 border lc rgb '#707070' fc rgb '") +
-                          other_class_colour + "' title 'other'");
+HeatGrid heat_grid(const Panel& panel, double fx, double fy) {
+  HeatGrid g;
+  g.cx = panel.heat_map->x_centres;
+  g.cy = panel.heat_map->y_centres;
+  for (double& v : g.cx) v *= fx;
+  for (double& v : g.cy) v *= fy;
+  // Regular grids on linear axes are drawn as an image in the PNG (compact, crisp); the SVG
+  // gets one vector box per cell (crisp in every viewer and at every zoom), except for very
+  // large maps, where the SVG embeds the image too. Uneven grids and log axes: boxes always.
+  g.image = !panel.x.log && !panel.y.log && evenly_spaced(g.cx) && evenly_spaced(g.cy);
+  g.ex = cell_edges(g.cx, panel.x.log);
+  g.ey = cell_edges(g.cy, panel.y.log);
+  g.vector_image = g.image && g.cx.size() * g.cy.size() > 20000;
+  return g;
+}
+
+// The legend classes that occur in a discrete heat map, in order of first occurrence.
+struct ClassesPresent {
+  std::vector<const ColourClass*> classes;
+  bool other = false;  // a value that matches no class
+};
+
+// One cell's value as an image pixel and as a vector box; box_value empty: no box for this cell.
+struct CellText {
+  std::string image_value, box_value;
+};
+
+CellText discrete_cell(const DiscreteLegend& legend, double v, ClassesPresent& present) {
+  CellText cell;
+  int r = 255, g = 255, b = 255;
+  if (!std::isnan(v)) {
+    const ColourClass* c = find_class(legend, v);
+    if (c) {
+      colour_rgb(c->colour, r, g, b);
+      if (std::find(present.classes.begin(), present.classes.end(), c) == present.classes.end())
+        present.classes.push_back(c);
     } else {
-      body << "set palette defined (0 '#440154', 0.13 '#482878', 0.25 '#3e4989', 0.38 '#31688e', "
-              "0.5 '#26828e', 0.63 '#1f9e89', 0.75 '#35b779', 0.88 '#6ece58', 1 '#fde725')\n";
-      body << "set colorbox vertical user origin screen " << number(box.x + box.w - 0.075 * box.w - 0.02) << ", screen "
-           << number(box.y + 0.15 * box.h) << " size screen 0.015, screen " << number(0.7 * box.h) << "\n";
-      body << "set rmargin at screen " << number(box.x + box.w - 0.075 * box.w - 0.045) << "\n";
-      body << "set cblabel " << gnuplot_string_literal(axis_label(bar->axis.quantity, bar->axis.unit)) << "\n";
-      if (bar->axis.log) body << "set logscale cb\n";
-      if (bar->axis.min || bar->axis.max) body << "set cbrange " << range(bar->axis.min, bar->axis.max, fc) << "\n";
+      colour_rgb(other_class_colour, r, g, b);
+      present.other = true;
     }
+    cell.box_value = std::to_string((r << 16) | (g << 8) | b);
   }
+  cell.image_value = std::to_string(r) + " " + std::to_string(g) + " " + std::to_string(b);
+  return cell;
+}
 
-  // Series: display units, log-axis filtering, decimation of long sorted lines.
-  const int columns = std::max(100, box.width_px);
-  std::size_t next_colour = 0;
-  bool all_time_like = !panel.heat_map;
+CellText colour_bar_cell(const ColourBar& bar, double colour_factor, double v) {
+  CellText cell;
+  const double d = v * colour_factor;
+  const bool drawable = std::isfinite(d) && !(bar.axis.log && d <= 0);
+  cell.image_value = number(drawable ? d : nan_value);
+  if (drawable) cell.box_value = number(d);
+  return cell;
+}
+
+// The rows of a heat map's image block and box block.
+struct HeatRows {
+  std::string image, boxes;
+  ClassesPresent present;
+};
+
+HeatRows heat_rows(const Panel& panel, const HeatGrid& g, double colour_factor) {
+  const HeatMap& h = *panel.heat_map;
+  const auto* discrete = std::get_if<DiscreteLegend>(&h.legend);
+  const auto* bar = std::get_if<ColourBar>(&h.legend);
+  const std::size_t nx = g.cx.size(), ny = g.cy.size();
+  HeatRows out;
+  std::ostringstream image_rows, box_rows;
+  for (std::size_t iy = 0; iy < ny; ++iy) {
+    for (std::size_t ix = 0; ix < nx; ++ix) {
+      const double v = h.values[iy * nx + ix];
+      const CellText cell =
+          discrete ? discrete_cell(*discrete, v, out.present) : colour_bar_cell(*bar, colour_factor, v);
+      if (g.image) image_rows << number(g.cx[ix]) << " " << number(g.cy[iy]) << " " << cell.image_value << "\n";
+      if (!cell.box_value.empty())
+        box_rows << number(g.cx[ix]) << " " << number(g.cy[iy]) << " "
+                 << number(widen(g.ex[ix], g.ex[ix + 1], panel.x.log, -1)) << " "
+                 << number(widen(g.ex[ix], g.ex[ix + 1], panel.x.log, +1)) << " "
+                 << number(widen(g.ey[iy], g.ey[iy + 1], panel.y.log, -1)) << " "
+                 << number(widen(g.ey[iy], g.ey[iy + 1], panel.y.log, +1)) << " " << cell.box_value << "\n";
+    }
+    if (g.image) image_rows << "\n";
+  }
+  out.image = image_rows.str();
+  out.boxes = box_rows.str();
+  return out;
+}
+
+// Key entries in the order of the legend, only for classes that occur.
+void add_class_key_entries(const DiscreteLegend& legend, const ClassesPresent& present,
+                           std::vector<std::string>& clauses) {
+  for (const ColourClass& c : legend.classes)
+    if (std::find(present.classes.begin(), present.classes.end(), &c) != present.classes.end())
+      clauses.push_back("keyentry with boxes fs solid 1.0 border lc rgb '#707070' fc rgb '" + c.colour + "' title " +
+                        gnuplot_string_literal(c.label));
+  if (present.other)
+    clauses.push_back(std::string("keyentry with boxes fs solid 1.0 border lc rgb '#707070' fc rgb '") +
+                      other_class_colour + "' title 'other'");
+}
+
+void write_colour_bar_settings(const ColourBar& bar, double colour_factor, const PanelBox& box, std::ostream& body) {
+  body << "set palette defined (0 '#440154', 0.13 '#482878', 0.25 '#3e4989', 0.38 '#31688e', "
+          "0.5 '#26828e', 0.63 '#1f9e89', 0.75 '#35b779', 0.88 '#6ece58', 1 '#fde725')\n";
+  body << "set colorbox vertical user origin screen " << number(box.x + box.w - 0.075 * box.w - 0.02) << ", screen "
+       << number(box.y + 0.15 * box.h) << " size screen 0.015, screen " << number(0.7 * box.h) << "\n";
+  body << "set rmargin at screen " << number(box.x + box.w - 0.075 * box.w - 0.045) << "\n";
+  body << "set cblabel " << gnuplot_string_literal(axis_label(bar.axis.quantity, bar.axis.unit)) << "\n";
+  if (bar.axis.log) body << "set logscale cb\n";
+  if (bar.axis.min || bar.axis.max) body << "set cbrange " << range(bar.axis.min, bar.axis.max, colour_factor) << "\n";
+}
+
+// The heat map's data blocks, its clauses for PNG and SVG, its ranges and its legend.
+void add_heat_map(const Panel& panel, const std::string& prefix, const PanelBox& box, double fx, double fy,
+                  PanelParts& parts) {
+  const HeatMap& h = *panel.heat_map;
+  const auto* discrete = std::get_if<DiscreteLegend>(&h.legend);
+  const auto* bar = std::get_if<ColourBar>(&h.legend);
+  const double colour_factor = bar ? si_to_display_factor(bar->axis.unit) : 1.0;
+  const HeatGrid grid = heat_grid(panel, fx, fy);
+  const HeatRows rows = heat_rows(panel, grid, colour_factor);
+  const std::string image_block = prefix + "H", box_block = prefix + "B";
+  if (grid.image) parts.data << image_block << " << EOD\n" << rows.image << "EOD\n";
+  if (!grid.vector_image && !rows.boxes.empty()) parts.data << box_block << " << EOD\n" << rows.boxes << "EOD\n";
+  const std::string image_clause =
+      image_block + (discrete ? " using 1:2:3:4:5 with rgbimage notitle" : " using 1:2:3 with image notitle");
+  const std::string box_clause = rows.boxes.empty()
+                                     ? std::string()
+                                     : box_block + " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder " +
+                                           (discrete ? "lc rgb variable notitle" : "lc palette notitle");
+  parts.raster_heat_clause = grid.image ? image_clause : box_clause;
+  parts.vector_heat_clause = grid.vector_image ? image_clause : box_clause;
+  parts.clauses.push_back(heat_placeholder);
+  std::ostream& body = parts.body;
+  if (!panel.x.min && !panel.x.max)
+    body << "set xrange [" << number(grid.ex.front()) << ":" << number(grid.ex.back()) << "]\n";
+  if (!panel.y.min && !panel.y.max)
+    body << "set yrange [" << number(grid.ey.front()) << ":" << number(grid.ey.back()) << "]\n";
+  if (discrete) {
+    parts.discrete_key = true;
+    add_class_key_entries(*discrete, rows.present, parts.clauses);
+  } else {
+    write_colour_bar_settings(*bar, colour_factor, box, body);
+  }
+}
+
+// Long sorted lines thinned to the min and max of each pixel column over the visible x range.
+void decimate_long_line(const Series& series, const Panel& panel, int columns, std::vector<double>& x,
+                        std::vector<double>& y) {
+  if (series.style != SeriesStyle::Lines || !series.decimate || x.empty() || !is_non_decreasing(x)) return;
+  double lo = panel.x.min.value_or(x.front()), hi = panel.x.max.value_or(x.back());
+  if (hi < lo) std::swap(lo, hi);
+  auto d = decimate_min_max(x, y, lo, hi, columns);
+  x = std::move(d.x);
+  y = std::move(d.y);
+}
+
+// A series' rows in display units: points off a log axis dropped in x, undrawable y as NaN.
+struct SeriesRows {
+  std::string text;
+  std::size_t finite = 0;  // rows with a drawable y
+  double lowest_y = std::numeric_limits<double>::infinity();
+};
+
+SeriesRows series_rows(const Panel& panel, const std::vector<double>& x, const std::vector<double>& y, double fx,
+                       double fy) {
+  SeriesRows out;
+  std::ostringstream rows;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double dx = x[i] * fx, dy = y[i] * fy;
+    if (!std::isfinite(dx)) continue;
+    if (panel.x.log && dx <= 0) continue;
+    if (!std::isfinite(dy) || (panel.y.log && dy <= 0)) {
+      dy = nan_value;
+    } else {
+      ++out.finite;
+      out.lowest_y = std::min(out.lowest_y, dy);
+    }
+    rows << number(dx) << " " << number(dy) << "\n";
+  }
+  out.text = rows.str();
+  return out;
+}
+
+std::string series_clause(const Series& series, const std::string& block, const std::string& colour) {
+  std::string clause = block + " using 1:2 with ";
+  switch (series.style) {
+    case SeriesStyle::Lines: clause += "lines"; break;
+    case SeriesStyle::Points: clause += "points"; break;
+    case SeriesStyle::LinesPoints: clause += "linespoints"; break;
+    case SeriesStyle::Impulses: clause += "impulses"; break;
+    case SeriesStyle::Steps: clause += "steps"; break;
+  }
+  clause += " lw " + number(series.line_width) + " lc rgb '" + colour + "'";
+  if (series.style == SeriesStyle::Points || series.style == SeriesStyle::LinesPoints)
+    clause += " pt " + std::to_string(series.point_type) + " ps " + number(series.point_size);
+  if (series.dashed) clause += " dt 2";
+  clause += series.label.empty() ? " notitle" : " title " + gnuplot_string_literal(series.label);
+  return clause;
+}
+
+// What the drawn series tell the range settings.
+struct SeriesSummary {
+  bool all_time_like = false;  // every series a sorted line over x (and no heat map)
   bool any_series = false;
   double lowest_y = std::numeric_limits<double>::infinity();
+};
+
+// Series: display units, log-axis filtering, decimation of long sorted lines.
+SeriesSummary add_series(const Panel& panel, const std::string& prefix, const PanelBox& box, double fx, double fy,
+                         PanelParts& parts) {
+  const int columns = std::max(100, box.width_px);
+  std::size_t next_colour = 0;
+  SeriesSummary summary;
+  summary.all_time_like = !panel.heat_map;
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
     const Series& series = panel.series[s];
     const std::string colour =
         series.colour.empty() ? std::string(colours::cycle[next_colour++ % std::size(colours::cycle)]) : series.colour;
     std::vector<double> x = series.x, y = series.y;
     const bool sorted = is_non_decreasing(x);
-    if (series.style == SeriesStyle::Lines && series.decimate && sorted && !x.empty()) {
-      double lo = panel.x.min.value_or(x.front()), hi = panel.x.max.value_or(x.back());
-      if (hi < lo) std::swap(lo, hi);
-      auto d = decimate_min_max(x, y, lo, hi, columns);
-      x = std::move(d.x);
-      y = std::move(d.y);
-    }
-    std::size_t finite = 0;
-    std::ostringstream rows;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      double dx = x[i] * fx, dy = y[i] * fy;
-      if (!std::isfinite(dx)) continue;
-      if (panel.x.log && dx <= 0) continue;
-      if (!std::isfinite(dy) || (panel.y.log && dy <= 0)) {
-        dy = nan_value;
-      } else {
-        ++finite;
-        lowest_y = std::min(lowest_y, dy);
-      }
-      rows << number(dx) << " " << number(dy) << "\n";
-    }
-    if (finite == 0) continue;  // nothing drawable: gnuplot would stop with an error
-    any_series = true;
-    if (!sorted || series.style == SeriesStyle::Points) all_time_like = false;
+    decimate_long_line(series, panel, columns, x, y);
+    const SeriesRows rows = series_rows(panel, x, y, fx, fy);
+    summary.lowest_y = std::min(summary.lowest_y, rows.lowest_y);
+    if (rows.finite == 0) continue;  // nothing drawable: gnuplot would stop with an error
+    summary.any_series = true;
+    if (!sorted || series.style == SeriesStyle::Points) summary.all_time_like = false;
     const std::string block = prefix + "S" + std::to_string(s);
-    data << block << " << EOD\n" << rows.str() << "EOD\n";
-    std::string clause = block + " using 1:2 with ";
-    switch (series.style) {
-      case SeriesStyle::Lines: clause += "lines"; break;
-      case SeriesStyle::Points: clause += "points"; break;
-      case SeriesStyle::LinesPoints: clause += "linespoints"; break;
-      case SeriesStyle::Impulses: clause += "impulses"; break;
-      case SeriesStyle::Steps: clause += "steps"; break;
-    }
-    clause += " lw " + number(series.line_width) + " lc rgb '" + colour + "'";
-    if (series.style == SeriesStyle::Points || series.style == SeriesStyle::LinesPoints)
-      clause += " pt " + std::to_string(series.point_type) + " ps " + number(series.point_size);
-    if (series.dashed) clause += " dt 2";
-    clause += series.label.empty() ? " notitle" : " title " + gnuplot_string_literal(series.label);
-    clauses.push_back(clause);
+    parts.data << block << " << EOD\n" << rows.text << "EOD\n";
+    parts.clauses.push_back(series_clause(series, block, colour));
   }
+  return summary;
+}
 
+void write_range_settings(const Panel& panel, const SeriesSummary& series, double fx, double fy, std::ostream& body) {
   // Ranges: given ones; time-like x axes run tight to the data.
-  if (all_time_like && any_series) body << "set autoscale xfix\n";
+  if (series.all_time_like && series.any_series) body << "set autoscale xfix\n";
   // Autoscaled curves keep a little air to the frame (peaks do not vanish into the border).
   if (!panel.heat_map) {
-    const char* x_offset = all_time_like ? "0" : "graph 0.03";
+    const char* x_offset = series.all_time_like ? "0" : "graph 0.03";
     // A quantity that bottoms out at exactly zero (a force, an energy) keeps zero on the frame.
-    const char* bottom = lowest_y == 0.0 ? "0" : "graph 0.05";
+    const char* bottom = series.lowest_y == 0.0 ? "0" : "graph 0.05";
     body << "set offsets " << x_offset << ", " << x_offset << ", graph 0.05, " << bottom << "\n";
   }
   if (panel.x.min || panel.x.max) body << "set xrange " << range(panel.x.min, panel.x.max, fx) << "\n";
   if (panel.y.min || panel.y.max) body << "set yrange " << range(panel.y.min, panel.y.max, fy) << "\n";
+}
 
+void write_shaded_intervals(const Panel& panel, double fx, std::ostream& body) {
   int object = 1;
   for (const auto& [a, b] : panel.shaded_x_intervals)
     body << "set object " << object++ << " rect from " << number(a * fx) << ", graph 0 to " << number(b * fx)
          << ", graph 1 back fc rgb '#ececec' fs solid 1.0 noborder\n";
+}
 
-  const bool has_key_entries = std::any_of(
-      clauses.begin(), clauses.end(), [](const std::string& c) { return c.find(" title '") != std::string::npos; });
-  if (discrete_key) body << key_command(KeyPlacement::OutsideRight, box.figure_key_y) << "\n";
-  else if (has_key_entries) body << key_command(panel.key, box.figure_key_y) << "\n";
-  else body << "unset key\n";
+void write_key_setting(const Panel& panel, const PanelBox& box, PanelParts& parts) {
+  const bool has_key_entries = std::any_of(parts.clauses.begin(), parts.clauses.end(), [](const std::string& c) {
+    return c.find(" title '") != std::string::npos;
+  });
+  if (parts.discrete_key) parts.body << key_command(KeyPlacement::OutsideRight, box.figure_key_y) << "\n";
+  else if (has_key_entries) parts.body << key_command(panel.key, box.figure_key_y) << "\n";
+  else parts.body << "unset key\n";
+}
 
-  if (clauses.empty()) {
-    // An empty panel still shows its axes and says why it is empty.
-    if (!panel.x.min && !panel.x.max) body << (panel.x.log ? "set xrange [1:10]\n" : "set xrange [0:1]\n");
-    if (!panel.y.min && !panel.y.max) body << (panel.y.log ? "set yrange [1:10]\n" : "set yrange [0:1]\n");
-    body << "set label 1 'no data' at graph 0.5, graph 0.5 center textcolor rgb '#808080'\n";
-    clauses.push_back("NaN notitle");
+// An empty panel still shows its axes and says why it is empty.
+void write_empty_panel(const Panel& panel, PanelParts& parts) {
+  std::ostream& body = parts.body;
+  if (!panel.x.min && !panel.x.max) body << (panel.x.log ? "set xrange [1:10]\n" : "set xrange [0:1]\n");
+  if (!panel.y.min && !panel.y.max) body << (panel.y.log ? "set yrange [1:10]\n" : "set yrange [0:1]\n");
+  body << "set label 1 'no data' at graph 0.5, graph 0.5 center textcolor rgb '#808080'\n";
+  parts.clauses.push_back("NaN notitle");
+}
+
+std::string plot_command(const std::vector<std::string>& clauses, const std::string& heat_clause) {
+  std::string command = "plot ";
+  for (std::size_t i = 0; i < clauses.size(); ++i) {
+    std::string clause = clauses[i] == heat_placeholder ? heat_clause : clauses[i];
+    if (clause.empty()) clause = "NaN notitle";  // a heat map without a single drawable cell
+    command += (i ? ", \\\n     " : "") + clause;
   }
-  auto plot_command = [&](const std::string& heat_clause) {
-    std::string command = "plot ";
-    for (std::size_t i = 0; i < clauses.size(); ++i) {
-      std::string clause = clauses[i] == heat_placeholder ? heat_clause : clauses[i];
-      if (clause.empty()) clause = "NaN notitle";  // a heat map without a single drawable cell
-      command += (i ? ", \\\n     " : "") + clause;
-    }
-    return command + "\n";
-  };
+  return command + "\n";
+}
+
+PanelScript panel_script(const Panel& panel, std::size_t index, const PanelBox& box, const PlotOptions& o) {
+  const double fx = si_to_display_factor(panel.x.unit), fy = si_to_display_factor(panel.y.unit);
+  const std::string prefix = "$P" + std::to_string(index);
+  PanelParts parts;
+  write_axes_settings(panel, box, parts.body);
+  // Heat map first, so that series are drawn over it.
+  if (panel.heat_map) add_heat_map(panel, prefix, box, fx, fy, parts);
+  const SeriesSummary series = add_series(panel, prefix, box, fx, fy, parts);
+  write_range_settings(panel, series, fx, fy, parts.body);
+  write_shaded_intervals(panel, fx, parts.body);
+  write_key_setting(panel, box, parts);
+  if (parts.clauses.empty()) write_empty_panel(panel, parts);
   (void)o;
-  out.data = data.str();
-  const std::string settings = body.str();
-  out.raster_body = settings + plot_command(raster_heat_clause);
-  out.vector_body = settings + plot_command(vector_heat_clause);
+  PanelScript out;
+  out.data = parts.data.str();
+  const std::string settings = parts.body.str();
+  out.raster_body = settings + plot_command(parts.clauses, parts.raster_heat_clause);
+  out.vector_body = settings + plot_command(parts.clauses, parts.vector_heat_clause);
   return out;
 }
 

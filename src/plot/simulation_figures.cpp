@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -99,6 +100,147 @@ Series stroboscopic_points(const Case& c, const TimeSeries& ts, double t_from) {
   return s;
 }
 
+// The time windows every simulation figure draws, and the names they are titled with.
+struct RunWindows {
+  Window whole, zoom;
+  double duration = 0.0;
+  std::string zoom_title;
+  std::string case_name;
+};
+
+RunWindows run_windows(const Case& c, const TimeSeries& ts, const PlotOptions& options) {
+  RunWindows w;
+  w.whole = {ts.t_s.front(), ts.t_s.back()};
+  w.duration = w.whole.end - w.whole.begin;
+  const double period = c.excitation.frequency_hz > 0 ? 1.0 / c.excitation.frequency_hz : w.duration;
+  w.zoom = {std::max(w.whole.begin, w.whole.end - options.zoom_periods * period), w.whole.end};
+  w.zoom_title = "last " + number_text(options.zoom_periods) + " excitation periods (" +
+                 seconds_text(w.zoom.end - w.zoom.begin) + ")";
+  w.case_name = c.name;
+  return w;
+}
+
+std::optional<Figure> displacements_figure(const TimeSeries& ts, const RunWindows& w, const PlotOptions& options) {
+  if (!has_column(ts, &TimeSeries::w1_m) || !has_column(ts, &TimeSeries::w2_m)) return std::nullopt;
+  const Axis y = axis("displacement w (positive down)", DisplayUnit::Millimetre);
+  auto make = [&](Window window) {
+    return std::vector<Series>{window_series("frame w₁", ts, &TimeSeries::w1_m, window, colours::blue),
+                               window_series("load w₂", ts, &TimeSeries::w2_m, window, colours::orange)};
+  };
+  return make_figure("displacements", "Displacements of frame and load — " + w.case_name,
+                     "Vertical displacements of the frame w₁ and of the load w₂ over the whole run, and the last " +
+                         number_text(options.zoom_periods) + " excitation periods (cf. the paper's figures 2-5).",
+                     whole_and_zoom(y, make(w.whole), make(w.zoom), w.whole, w.zoom, w.zoom_title));
+}
+
+std::optional<Figure> load_mass_figure(const TimeSeries& ts, const RunWindows& w, const PlotOptions& options) {
+  if (!has_column(ts, &TimeSeries::m2_kg)) return std::nullopt;
+  const Axis y = axis("load mass m₂", DisplayUnit::Kilogram);
+  const Window first{w.whole.begin, std::min(w.whole.end, w.whole.begin + options.mass_zoom_s)};
+  Panel left = make_panel("whole run, " + seconds_text(w.duration), time_axis(), y,
+                          {window_series("m₂", ts, &TimeSeries::m2_kg, w.whole, colours::green)});
+  left.key = KeyPlacement::Hidden;
+  left.width_weight = 1.4;
+  Panel right = make_panel("first " + seconds_text(first.end - first.begin), time_axis(), y,
+                           {window_series("m₂", ts, &TimeSeries::m2_kg, first, colours::green)});
+  right.key = KeyPlacement::Hidden;
+  right.x.min = first.begin;
+  right.x.max = first.end;
+  return make_figure("load_mass", "Load mass m₂(t) — " + w.case_name,
+                     "Mass of the load over the whole run and over its first " + seconds_text(first.end - first.begin) +
+                         " (cf. the paper's figures 6-7).",
+                     {std::move(left), std::move(right)});
+}
+
+// What tells the contact-force figure from the support-force figure.
+struct ForceFigureText {
+  const char* name;
+  Column column;
+  const char* quantity;
+  const char* label;
+  const char* colour;
+  const char* title;
+  const char* caption;
+};
+
+std::optional<Figure> force_figure(const TimeSeries& ts, const RunWindows& w, const ForceFigureText& f) {
+  if (!has_column(ts, f.column)) return std::nullopt;
+  const Axis y = axis(f.quantity, DisplayUnit::Kilonewton);
+  auto panels = whole_and_zoom(y, {window_series(f.label, ts, f.column, w.whole, f.colour)},
+                               {window_series(f.label, ts, f.column, w.zoom, f.colour)}, w.whole, w.zoom, w.zoom_title);
+  panels[1].key = KeyPlacement::Hidden;
+  return make_figure(f.name, std::string(f.title) + " — " + w.case_name, f.caption, std::move(panels));
+}
+
+std::optional<Figure> contact_force_figure(const TimeSeries& ts, const RunWindows& w) {
+  return force_figure(ts, w,
+                      {"contact_force", &TimeSeries::contact_force_n, "contact force F", "F", colours::red,
+                       "Contact force between frame and load",
+                       "Impact (contact) force between the frame and the load over time, drawn with every "
+                       "peak kept (min/max per pixel column), and its last excitation periods (cf. the paper's figure "
+                       "10)."});
+}
+
+std::optional<Figure> support_force_figure(const TimeSeries& ts, const RunWindows& w) {
+  return force_figure(
+      ts, w,
+      {"support_force", &TimeSeries::support_force_n, "support force R", "R", colours::purple,
+       "Force of the supports on the frame", "Reaction force of the support springs and dampers on the frame."});
+}
+
+std::optional<Figure> phase_portrait_figure(const Case& c, const TimeSeries& ts, const RunWindows& w,
+                                            const PlotOptions& options) {
+  if (!has_column(ts, &TimeSeries::w1_m) || !has_column(ts, &TimeSeries::v1_mps)) return std::nullopt;
+  const double from = w.whole.end - options.steady_fraction * w.duration;
+  Series orbit = window_series("trajectory", ts, &TimeSeries::w1_m, {from, w.whole.end}, colours::blue);
+  Series velocity = window_series("", ts, &TimeSeries::v1_mps, {from, w.whole.end});
+  orbit.x = std::move(orbit.y);
+  orbit.y = std::move(velocity.y);
+  orbit.decimate = false;
+  orbit.line_width = 1.0;
+  Panel p = make_panel(
+      "last " + number_text(options.steady_fraction * 100) + " % of the run (t ≥ " + seconds_text(from) + ")",
+      axis("frame displacement w₁", DisplayUnit::Millimetre),
+      axis("frame velocity dw₁/dt", DisplayUnit::MetrePerSecond), {std::move(orbit)});
+  p.key = KeyPlacement::AboveFigure;
+  Series strobe = stroboscopic_points(c, ts, from);
+  if (!strobe.x.empty()) p.series.push_back(std::move(strobe));
+  Figure f = make_figure("phase_portrait", "Phase portrait of the frame — " + w.case_name,
+                         "Frame velocity against frame displacement over the steady part of the run; red dots: the "
+                         "state once per excitation period (as many distinct dots as the multiplicity k).",
+                         {std::move(p)});
+  f.size.width_px = std::min(options.width_px, options.height_px * 8 / 7 + 100);
+  return f;
+}
+
+std::optional<Figure> dissipated_energy_figure(const TimeSeries& ts, const RunWindows& w) {
+  if (!has_column(ts, &TimeSeries::dissipated_energy_j)) return std::nullopt;
+  Panel p = make_panel("", time_axis(), axis("dissipated energy E", DisplayUnit::Kilojoule),
+                       {window_series("E", ts, &TimeSeries::dissipated_energy_j, w.whole, colours::brown)});
+  p.key = KeyPlacement::Hidden;
+  return make_figure("dissipated_energy", "Energy dissipated in the contact — " + w.case_name,
+                     "Cumulative energy dissipated by the contact (impacts) since the start of the run.",
+                     {std::move(p)});
+}
+
+std::optional<Figure> impact_peaks_figure(const SimulationResult& result, const RunWindows& w) {
+  Series peaks = points("peak force of an impact", {}, {}, colours::red);
+  for (const ImpactRecord& impact : result.impacts) {
+    if (!std::isfinite(impact.peak_force_n)) continue;
+    peaks.x.push_back(impact.onset_s);
+    peaks.y.push_back(impact.peak_force_n);
+  }
+  if (peaks.x.empty()) return std::nullopt;
+  peaks.point_size = 0.5;
+  Panel p = make_panel(std::to_string(result.impacts.size()) + " impacts", time_axis(),
+                       axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
+  p.key = KeyPlacement::Hidden;
+  return make_figure("impact_peaks", "Peak force of every impact — " + w.case_name,
+                     "Peak contact force of each impact against its onset time (from the impact list, "
+                     "independent of the time-series sample rate).",
+                     {std::move(p)});
+}
+
 }  // namespace
 
 std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result, const PlotOptions& options) {
@@ -106,113 +248,18 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
   const TimeSeries& ts = result.series;
   std::vector<Figure> figures;
   if (ts.size() < 2) return figures;
-
-  const Window whole{ts.t_s.front(), ts.t_s.back()};
-  const double duration = whole.end - whole.begin;
-  const double period = c.excitation.frequency_hz > 0 ? 1.0 / c.excitation.frequency_hz : duration;
-  const Window zoom{std::max(whole.begin, whole.end - options.zoom_periods * period), whole.end};
-  const std::string zoom_title =
-      "last " + number_text(options.zoom_periods) + " excitation periods (" + seconds_text(zoom.end - zoom.begin) + ")";
-  const std::string case_name = c.name;
-
-  if (has_column(ts, &TimeSeries::w1_m) && has_column(ts, &TimeSeries::w2_m)) {
-    const Axis y = axis("displacement w (positive down)", DisplayUnit::Millimetre);
-    auto make = [&](Window w) {
-      return std::vector<Series>{window_series("frame w₁", ts, &TimeSeries::w1_m, w, colours::blue),
-                                 window_series("load w₂", ts, &TimeSeries::w2_m, w, colours::orange)};
-    };
-    Figure f =
-        make_figure("displacements", "Displacements of frame and load — " + case_name,
-                    "Vertical displacements of the frame w₁ and of the load w₂ over the whole run, and the last " +
-                        number_text(options.zoom_periods) + " excitation periods (cf. the paper's figures 2-5).",
-                    whole_and_zoom(y, make(whole), make(zoom), whole, zoom, zoom_title));
-    figures.push_back(std::move(f));
-  }
-
-  if (has_column(ts, &TimeSeries::m2_kg)) {
-    const Axis y = axis("load mass m₂", DisplayUnit::Kilogram);
-    const Window first{whole.begin, std::min(whole.end, whole.begin + options.mass_zoom_s)};
-    Panel left = make_panel("whole run, " + seconds_text(duration), time_axis(), y,
-                            {window_series("m₂", ts, &TimeSeries::m2_kg, whole, colours::green)});
-    left.key = KeyPlacement::Hidden;
-    left.width_weight = 1.4;
-    Panel right = make_panel("first " + seconds_text(first.end - first.begin), time_axis(), y,
-                             {window_series("m₂", ts, &TimeSeries::m2_kg, first, colours::green)});
-    right.key = KeyPlacement::Hidden;
-    right.x.min = first.begin;
-    right.x.max = first.end;
-    figures.push_back(make_figure("load_mass", "Load mass m₂(t) — " + case_name,
-                                  "Mass of the load over the whole run and over its first " +
-                                      seconds_text(first.end - first.begin) + " (cf. the paper's figures 6-7).",
-                                  {std::move(left), std::move(right)}));
-  }
-
-  auto force_figure = [&](const char* name, Column column, const char* quantity, const char* label, const char* colour,
-                          const std::string& title, const std::string& caption) {
-    if (!has_column(ts, column)) return;
-    const Axis y = axis(quantity, DisplayUnit::Kilonewton);
-    auto panels = whole_and_zoom(y, {window_series(label, ts, column, whole, colour)},
-                                 {window_series(label, ts, column, zoom, colour)}, whole, zoom, zoom_title);
-    panels[1].key = KeyPlacement::Hidden;
-    figures.push_back(make_figure(name, title + " — " + case_name, caption, std::move(panels)));
+  const RunWindows w = run_windows(c, ts, options);
+  // Each figure is drawn only when the run recorded what it shows.
+  auto add = [&figures](std::optional<Figure> f) {
+    if (f) figures.push_back(std::move(*f));
   };
-  force_figure("contact_force", &TimeSeries::contact_force_n, "contact force F", "F", colours::red,
-               "Contact force between frame and load",
-               "Impact (contact) force between the frame and the load over time, drawn with every "
-               "peak kept (min/max per pixel column), and its last excitation periods (cf. the paper's figure 10).");
-  force_figure("support_force", &TimeSeries::support_force_n, "support force R", "R", colours::purple,
-               "Force of the supports on the frame", "Reaction force of the support springs and dampers on the frame.");
-
-  if (has_column(ts, &TimeSeries::w1_m) && has_column(ts, &TimeSeries::v1_mps)) {
-    const double from = whole.end - options.steady_fraction * duration;
-    Series orbit = window_series("trajectory", ts, &TimeSeries::w1_m, {from, whole.end}, colours::blue);
-    Series velocity = window_series("", ts, &TimeSeries::v1_mps, {from, whole.end});
-    orbit.x = std::move(orbit.y);
-    orbit.y = std::move(velocity.y);
-    orbit.decimate = false;
-    orbit.line_width = 1.0;
-    Panel p = make_panel(
-        "last " + number_text(options.steady_fraction * 100) + " % of the run (t ≥ " + seconds_text(from) + ")",
-        axis("frame displacement w₁", DisplayUnit::Millimetre),
-        axis("frame velocity dw₁/dt", DisplayUnit::MetrePerSecond), {std::move(orbit)});
-    p.key = KeyPlacement::AboveFigure;
-    Series strobe = stroboscopic_points(c, ts, from);
-    if (!strobe.x.empty()) p.series.push_back(std::move(strobe));
-    Figure f = make_figure("phase_portrait", "Phase portrait of the frame — " + case_name,
-                           "Frame velocity against frame displacement over the steady part of the run; red dots: the "
-                           "state once per excitation period (as many distinct dots as the multiplicity k).",
-                           {std::move(p)});
-    f.size.width_px = std::min(options.width_px, options.height_px * 8 / 7 + 100);
-    figures.push_back(std::move(f));
-  }
-
-  if (has_column(ts, &TimeSeries::dissipated_energy_j)) {
-    Panel p = make_panel("", time_axis(), axis("dissipated energy E", DisplayUnit::Kilojoule),
-                         {window_series("E", ts, &TimeSeries::dissipated_energy_j, whole, colours::brown)});
-    p.key = KeyPlacement::Hidden;
-    figures.push_back(make_figure("dissipated_energy", "Energy dissipated in the contact — " + case_name,
-                                  "Cumulative energy dissipated by the contact (impacts) since the start of the run.",
-                                  {std::move(p)}));
-  }
-
-  if (!result.impacts.empty()) {
-    Series peaks = points("peak force of an impact", {}, {}, colours::red);
-    for (const ImpactRecord& impact : result.impacts) {
-      if (!std::isfinite(impact.peak_force_n)) continue;
-      peaks.x.push_back(impact.onset_s);
-      peaks.y.push_back(impact.peak_force_n);
-    }
-    if (!peaks.x.empty()) {
-      peaks.point_size = 0.5;
-      Panel p = make_panel(std::to_string(result.impacts.size()) + " impacts", time_axis(),
-                           axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
-      p.key = KeyPlacement::Hidden;
-      figures.push_back(make_figure("impact_peaks", "Peak force of every impact — " + case_name,
-                                    "Peak contact force of each impact against its onset time (from the impact list, "
-                                    "independent of the time-series sample rate).",
-                                    {std::move(p)}));
-    }
-  }
+  add(displacements_figure(ts, w, options));
+  add(load_mass_figure(ts, w, options));
+  add(contact_force_figure(ts, w));
+  add(support_force_figure(ts, w));
+  add(phase_portrait_figure(c, ts, w, options));
+  add(dissipated_energy_figure(ts, w));
+  add(impact_peaks_figure(result, w));
   return figures;
 }
 

@@ -57,6 +57,120 @@ std::string study_caption(const SweepDefinition& def) {
   return s;
 }
 
+// Indices of the attractors with a recorded cycle to draw.
+std::vector<std::size_t> attractors_with_portrait(const AttractorSearch& search) {
+  std::vector<std::size_t> drawn;
+  for (std::size_t i = 0; i < search.attractors.size(); ++i)
+    if (has_portrait(search.attractors[i])) drawn.push_back(i);
+  return drawn;
+}
+
+// Times of a cycle counted from its start.
+std::vector<double> time_in_cycle(const RegimeReport& r) {
+  std::vector<double> t(r.t_s.size());
+  for (std::size_t m = 0; m < t.size(); ++m) t[m] = r.t_s[m] - r.t_s.front();
+  return t;
+}
+
+Figure phase_portraits_figure(const std::string& name, const AttractorSearch& search,
+                              const std::vector<std::size_t>& drawn) {
+  Figure f = make_figure("regime_phase_portraits", "Phase portraits of the attractors — " + name,
+                         "Frame phase portrait (w1, dw1/dt) and relative motion of the load (w2 - w1, its rate) "
+                         "over the k excitation periods of each attractor.");
+  Panel frame = make_panel("frame", axis("w₁", DisplayUnit::Millimetre), axis("dw₁/dt", DisplayUnit::MetrePerSecond));
+  Panel rel = make_panel("load relative to the grid", axis("w₂ − w₁", DisplayUnit::Millimetre),
+                         axis("d(w₂ − w₁)/dt", DisplayUnit::MetrePerSecond));
+  for (std::size_t i : drawn) {
+    const RegimeReport& r = search.attractors[i].report;
+    const std::string label = attractor_label(i, search.attractors[i]);
+    frame.series.push_back(line(label, r.w1_m, r.v1_mps, colour_of(i)));
+    frame.series.back().decimate = false;
+    std::vector<double> dw(r.w1_m.size()), dv(r.w1_m.size());
+    for (std::size_t j = 0; j < r.w1_m.size(); ++j) {
+      dw[j] = r.w2_m[j] - r.w1_m[j];
+      dv[j] = r.v2_mps[j] - r.v1_mps[j];
+    }
+    rel.series.push_back(line(label, dw, dv, colour_of(i)));
+    rel.series.back().decimate = false;
+  }
+  frame.key = KeyPlacement::AboveFigure;
+  rel.key = KeyPlacement::Hidden;
+  f.panels = {frame, rel};
+  return f;
+}
+
+Figure stroboscope_figure(const std::string& name, const AttractorSearch& search) {
+  Figure f = make_figure("regime_stroboscope", "Stroboscopic points — " + name,
+                         "The state once per excitation period at the stroboscopic phase: k points for a period-k "
+                         "regime, a cloud for a regime without period.");
+  Panel p =
+      make_panel("stroboscopic map", axis("w₁", DisplayUnit::Millimetre), axis("dw₁/dt", DisplayUnit::MetrePerSecond));
+  for (std::size_t i = 0; i < search.attractors.size(); ++i) {
+    const RegimeReport& r = search.attractors[i].report;
+    if (r.stroboscope.empty()) continue;
+    std::vector<double> x, y;
+    for (const auto& s : r.stroboscope) {
+      x.push_back(s.w1);
+      y.push_back(s.v1);
+    }
+    Series s = points(attractor_label(i, search.attractors[i]), x, y, colour_of(i));
+    s.point_size = 1.5;
+    p.series.push_back(std::move(s));
+  }
+  p.key = KeyPlacement::OutsideRight;
+  f.panels = {p};
+  return f;
+}
+
+// One panel per attractor (the first kMaxPanels), stacked, the key above the first.
+void stack_panels(Figure& f, std::size_t n) {
+  for (std::size_t j = 0; j < f.panels.size(); ++j)
+    f.panels[j].key = j == 0 ? KeyPlacement::AboveFigure : KeyPlacement::Hidden;
+  f.columns = 1;
+  f.size.height_px = static_cast<int>(std::max<std::size_t>(520, 260 * n + 120));
+}
+
+Figure time_histories_figure(const std::string& name, const AttractorSearch& search,
+                             const std::vector<std::size_t>& drawn) {
+  Figure f = make_figure("regime_time_histories", "Displacements over one cycle of k periods — " + name,
+                         "Frame w1 and load w2 over the k excitation periods of each attractor (paper, figure 9).");
+  const std::size_t n = std::min(drawn.size(), kMaxPanels);
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = drawn[j];
+    const RegimeReport& r = search.attractors[i].report;
+    const std::vector<double> t = time_in_cycle(r);
+    Panel p = make_panel(attractor_label(i, search.attractors[i]), axis("time in the cycle", DisplayUnit::Second),
+                         axis("w", DisplayUnit::Millimetre));
+    p.series.push_back(line("frame w₁", t, r.w1_m, colours::blue));
+    p.series.push_back(line("load w₂", t, r.w2_m, colours::red));
+    f.panels.push_back(std::move(p));
+  }
+  stack_panels(f, n);
+  return f;
+}
+
+Figure impact_forces_figure(const std::string& name, const AttractorSearch& search,
+                            const std::vector<std::size_t>& drawn) {
+  Figure f = make_figure("regime_impact_forces", "Impact force over one cycle of k periods — " + name,
+                         "Contact force between grid and load over the k excitation periods of each attractor "
+                         "(paper, figure 10); the support force is the load on the foundation.");
+  const std::size_t n = std::min(drawn.size(), kMaxPanels);
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = drawn[j];
+    const RegimeReport& r = search.attractors[i].report;
+    const std::vector<double> t = time_in_cycle(r);
+    Panel p = make_panel(
+        fmt::format("{}, Fmax {:.1f} kN", attractor_label(i, search.attractors[i]), r.max_impact_force_n / 1e3),
+        axis("time in the cycle", DisplayUnit::Second), axis("force", DisplayUnit::Kilonewton));
+    p.series.push_back(line("contact force F", t, r.contact_force_n, colours::red));
+    p.series.push_back(line("support force", t, r.support_force_n, colours::grey));
+    p.series.back().dashed = true;
+    f.panels.push_back(std::move(p));
+  }
+  stack_panels(f, n);
+  return f;
+}
+
 }  // namespace
 
 DisplayUnit display_unit_for(const Dimension& d) {
@@ -82,102 +196,14 @@ Axis case_key_axis(const Case& c, const std::string& key) {
 }
 
 std::vector<Figure> regime_figures(const Case& c, const AttractorSearch& search) {
+  const std::vector<std::size_t> drawn = attractors_with_portrait(search);
+  if (drawn.empty()) return {};
+  const std::string& name = c.name;
   std::vector<Figure> figures;
-  std::vector<std::size_t> drawn;
-  for (std::size_t i = 0; i < search.attractors.size(); ++i)
-    if (has_portrait(search.attractors[i])) drawn.push_back(i);
-  if (drawn.empty()) return figures;
-  const std::string name = c.name;
-
-  {
-    Figure f = make_figure("regime_phase_portraits", "Phase portraits of the attractors — " + name,
-                           "Frame phase portrait (w1, dw1/dt) and relative motion of the load (w2 - w1, its rate) "
-                           "over the k excitation periods of each attractor.");
-    Panel frame = make_panel("frame", axis("w₁", DisplayUnit::Millimetre), axis("dw₁/dt", DisplayUnit::MetrePerSecond));
-    Panel rel = make_panel("load relative to the grid", axis("w₂ − w₁", DisplayUnit::Millimetre),
-                           axis("d(w₂ − w₁)/dt", DisplayUnit::MetrePerSecond));
-    for (std::size_t i : drawn) {
-      const RegimeReport& r = search.attractors[i].report;
-      const std::string label = attractor_label(i, search.attractors[i]);
-      frame.series.push_back(line(label, r.w1_m, r.v1_mps, colour_of(i)));
-      frame.series.back().decimate = false;
-      std::vector<double> dw(r.w1_m.size()), dv(r.w1_m.size());
-      for (std::size_t j = 0; j < r.w1_m.size(); ++j) {
-        dw[j] = r.w2_m[j] - r.w1_m[j];
-        dv[j] = r.v2_mps[j] - r.v1_mps[j];
-      }
-      rel.series.push_back(line(label, dw, dv, colour_of(i)));
-      rel.series.back().decimate = false;
-    }
-    frame.key = KeyPlacement::AboveFigure;
-    rel.key = KeyPlacement::Hidden;
-    f.panels = {frame, rel};
-    figures.push_back(std::move(f));
-  }
-  {
-    Figure f = make_figure("regime_stroboscope", "Stroboscopic points — " + name,
-                           "The state once per excitation period at the stroboscopic phase: k points for a period-k "
-                           "regime, a cloud for a regime without period.");
-    Panel p = make_panel("stroboscopic map", axis("w₁", DisplayUnit::Millimetre),
-                         axis("dw₁/dt", DisplayUnit::MetrePerSecond));
-    for (std::size_t i = 0; i < search.attractors.size(); ++i) {
-      const RegimeReport& r = search.attractors[i].report;
-      if (r.stroboscope.empty()) continue;
-      std::vector<double> x, y;
-      for (const auto& s : r.stroboscope) {
-        x.push_back(s.w1);
-        y.push_back(s.v1);
-      }
-      Series s = points(attractor_label(i, search.attractors[i]), x, y, colour_of(i));
-      s.point_size = 1.5;
-      p.series.push_back(std::move(s));
-    }
-    p.key = KeyPlacement::OutsideRight;
-    f.panels = {p};
-    figures.push_back(std::move(f));
-  }
-  const std::size_t n = std::min(drawn.size(), kMaxPanels);
-  {
-    Figure f = make_figure("regime_time_histories", "Displacements over one cycle of k periods — " + name,
-                           "Frame w1 and load w2 over the k excitation periods of each attractor (paper, figure 9).");
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t i = drawn[j];
-      const RegimeReport& r = search.attractors[i].report;
-      std::vector<double> t(r.t_s.size());
-      for (std::size_t m = 0; m < t.size(); ++m) t[m] = r.t_s[m] - r.t_s.front();
-      Panel p = make_panel(attractor_label(i, search.attractors[i]), axis("time in the cycle", DisplayUnit::Second),
-                           axis("w", DisplayUnit::Millimetre));
-      p.series.push_back(line("frame w₁", t, r.w1_m, colours::blue));
-      p.series.push_back(line("load w₂", t, r.w2_m, colours::red));
-      p.key = j == 0 ? KeyPlacement::AboveFigure : KeyPlacement::Hidden;
-      f.panels.push_back(std::move(p));
-    }
-    f.columns = 1;
-    f.size.height_px = static_cast<int>(std::max<std::size_t>(520, 260 * n + 120));
-    figures.push_back(std::move(f));
-  }
-  {
-    Figure f = make_figure("regime_impact_forces", "Impact force over one cycle of k periods — " + name,
-                           "Contact force between grid and load over the k excitation periods of each attractor "
-                           "(paper, figure 10); the support force is the load on the foundation.");
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t i = drawn[j];
-      const RegimeReport& r = search.attractors[i].report;
-      std::vector<double> t(r.t_s.size());
-      for (std::size_t m = 0; m < t.size(); ++m) t[m] = r.t_s[m] - r.t_s.front();
-      Panel p = make_panel(
-          fmt::format("{}, Fmax {:.1f} kN", attractor_label(i, search.attractors[i]), r.max_impact_force_n / 1e3),
-          axis("time in the cycle", DisplayUnit::Second), axis("force", DisplayUnit::Kilonewton));
-      p.series.push_back(line("contact force F", t, r.contact_force_n, colours::red));
-      p.series.push_back(line("support force", t, r.support_force_n, colours::grey));
-      p.series.back().dashed = true;
-      p.key = j == 0 ? KeyPlacement::AboveFigure : KeyPlacement::Hidden;
-      f.panels.push_back(std::move(p));
-    }
-    f.columns = 1;
-    f.size.height_px = static_cast<int>(std::max<std::size_t>(520, 260 * n + 120));
-    figures.push_back(std::move(f));
-  }
+  figures.push_back(phase_portraits_figure(name, search, drawn));
+  figures.push_back(stroboscope_figure(name, search));
+  figures.push_back(time_histories_figure(name, search, drawn));
+  figures.push_back(impact_forces_figure(name, search, drawn));
   return figures;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `vibroimpact identify CASE.toml --measured DATA.csv --fit KEY[,KEY...] [-o DIR] ...`
 // Parses, validates, calls identify() and write_identification_result(), prints a summary.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -86,50 +87,77 @@ FittedParameter& parameter(std::vector<FittedParameter>& ps, const std::string& 
   throw InputError(fmt::format("{}: key '{}' is not in --fit", option, key));
 }
 
-IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseFile& file) {
-  IdentificationProblem p;
-  p.base_case = file.machine;
-  const Case& c = p.base_case;
+/// The items of a comma-separated list, as written (untrimmed, empty items included).
+std::vector<std::string> comma_separated_items(const std::string& list) {
+  std::vector<std::string> items;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const auto comma = list.find(',', pos);
+    items.push_back(list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return items;
+}
 
-  // Unknowns: --fit a,b --fit c; then starts, bounds and scales by key.
-  for (const auto& entry : o.fit) {
-    std::size_t pos = 0;
-    while (pos <= entry.size()) {
-      const auto comma = entry.find(',', pos);
-      std::string key = entry.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+/// The unknowns named by --fit a,b --fit c, in order, each checked to be a key of the case.
+std::vector<FittedParameter> fitted_keys(const std::vector<std::string>& fit, const Case& c) {
+  std::vector<FittedParameter> parameters;
+  for (const auto& entry : fit)
+    for (std::string key : comma_separated_items(entry)) {
       while (!key.empty() && key.front() == ' ') key.erase(key.begin());
       while (!key.empty() && key.back() == ' ') key.pop_back();
-      if (!key.empty()) {
-        case_key_dimension(c, key);  // throws InvalidCase for an unknown key, with the nearest name
-        p.parameters.push_back(FittedParameter{key, std::nullopt});
-      }
-      if (comma == std::string::npos) break;
-      pos = comma + 1;
+      if (key.empty()) continue;
+      case_key_dimension(c, key);  // throws InvalidCase for an unknown key, with the nearest name
+      parameters.push_back(FittedParameter{key, std::nullopt});
     }
-  }
-  if (p.parameters.empty())
+  if (parameters.empty())
     throw InputError("--fit: give at least one case key, e.g. --fit contact.alpha_10,contact.alpha_01");
-  for (const auto& s : o.starts) {
-    const auto [key, value] = split_assignment(s, "--start");
-    parameter(p.parameters, key, "--start").start = value_of(value, case_key_dimension(c, key), "--start " + key);
-  }
-  for (const auto& s : o.scales) {
-    const auto [key, value] = split_assignment(s, "--scale");
-    parameter(p.parameters, key, "--scale").scale = value_of(value, case_key_dimension(c, key), "--scale " + key);
-  }
-  for (const auto& s : o.bounds) {
+  return parameters;
+}
+
+/// --bounds KEY=LOW:HIGH, either side may be empty.
+void apply_bounds(const std::vector<std::string>& bounds, const Case& c, std::vector<FittedParameter>& parameters) {
+  for (const auto& s : bounds) {
     const auto [key, range] = split_assignment(s, "--bounds");
     const auto colon = range.find(':');
     if (colon == std::string::npos)
       throw InputError(fmt::format("--bounds '{}': expected KEY=LOW:HIGH (either may be empty)", s));
-    FittedParameter& fp = parameter(p.parameters, key, "--bounds");
+    FittedParameter& fp = parameter(parameters, key, "--bounds");
     const Dimension d = case_key_dimension(c, key);
     const std::string low = range.substr(0, colon), high = range.substr(colon + 1);
     if (!low.empty()) fp.lower = value_of(low, d, "--bounds " + key + " (lower)");
     if (!high.empty()) fp.upper = value_of(high, d, "--bounds " + key + " (upper)");
   }
+}
 
-  // Measurements.
+/// The unknowns with their --start, --scale and --bounds, values in the key's unit.
+std::vector<FittedParameter> fit_parameters(const IdentifyCommandOptions& o, const Case& c) {
+  std::vector<FittedParameter> parameters = fitted_keys(o.fit, c);
+  for (const auto& s : o.starts) {
+    const auto [key, value] = split_assignment(s, "--start");
+    parameter(parameters, key, "--start").start = value_of(value, case_key_dimension(c, key), "--start " + key);
+  }
+  for (const auto& s : o.scales) {
+    const auto [key, value] = split_assignment(s, "--scale");
+    parameter(parameters, key, "--scale").scale = value_of(value, case_key_dimension(c, key), "--scale " + key);
+  }
+  apply_bounds(o.bounds, c, parameters);
+  return parameters;
+}
+
+/// --window T0:T1 into the reader's time limits; either side may be empty.
+void apply_window(const std::string& window, MeasurementCsvOptions& csv) {
+  if (window.empty()) return;
+  const auto colon = window.find(':');
+  if (colon == std::string::npos) throw InputError(fmt::format("--window '{}': expected T0:T1, e.g. 0.5:2.5", window));
+  const std::string a = window.substr(0, colon), b = window.substr(colon + 1);
+  if (!a.empty()) csv.t_begin_s = value_of(a, dimensions::kTime, "--window (begin)");
+  if (!b.empty()) csv.t_end_s = value_of(b, dimensions::kTime, "--window (end)");
+}
+
+/// How to read the measurement file: --time-column, --time-unit, --column, --unit, --window.
+MeasurementCsvOptions measurement_csv_options(const IdentifyCommandOptions& o) {
   MeasurementCsvOptions csv;
   csv.time_column = o.time_column;
   csv.time_unit = o.time_unit;
@@ -141,41 +169,46 @@ IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseF
     const auto [ch, unit] = split_assignment(s, "--unit");
     csv.channel_units[channel_index(channel_from(ch, "--unit"))] = unit;
   }
-  if (!o.window.empty()) {
-    const auto colon = o.window.find(':');
-    if (colon == std::string::npos)
-      throw InputError(fmt::format("--window '{}': expected T0:T1, e.g. 0.5:2.5", o.window));
-    const std::string a = o.window.substr(0, colon), b = o.window.substr(colon + 1);
-    if (!a.empty()) csv.t_begin_s = value_of(a, dimensions::kTime, "--window (begin)");
-    if (!b.empty()) csv.t_end_s = value_of(b, dimensions::kTime, "--window (end)");
-  }
-  p.measured = read_measurement_csv(o.measured, csv);
+  apply_window(o.window, csv);
+  return csv;
+}
 
-  for (const auto& s : o.noise) {
+/// --noise CH=VALUE into the per-channel noise standard deviations, SI.
+void apply_noise(const std::vector<std::string>& noise, std::array<double, kMeasuredChannelCount>& noise_std) {
+  for (const auto& s : noise) {
     const auto [name, value] = split_assignment(s, "--noise");
     const MeasuredChannel ch = channel_from(name, "--noise");
-    p.noise_std[channel_index(ch)] = value_of(value, channel_dimension(ch), "--noise " + name);
+    noise_std[channel_index(ch)] = value_of(value, channel_dimension(ch), "--noise " + name);
   }
+}
 
-  IdentificationOptions& io = p.options;
+/// --channels: only the listed channels are fitted; without it, all measured ones.
+void apply_channel_selection(const std::vector<std::string>& channels, IdentificationOptions& io) {
+  if (channels.empty()) return;
+  io.use_channel.fill(false);
+  for (const auto& list : channels)
+    for (const auto& name : comma_separated_items(list))
+      if (!name.empty()) io.use_channel[channel_index(channel_from(name, "--channels"))] = true;
+}
+
+VelocityEstimate velocity_estimate_from(const std::string& velocities) {
+  if (velocities == "none") return VelocityEstimate::None;
+  if (velocities == "savitzky-golay" || velocities == "sg") return VelocityEstimate::SavitzkyGolay;
+  throw InputError(fmt::format("--velocities '{}': expected none or savitzky-golay", velocities));
+}
+
+SamplingMethod sampling_method_from(const std::string& sampling) {
+  if (sampling == "dense") return SamplingMethod::DenseOutput;
+  if (sampling == "restart") return SamplingMethod::Restart;
+  throw InputError(fmt::format("--sampling '{}': expected dense or restart", sampling));
+}
+
+/// The fit's settings from the command line, validated; the simulations use the case file's solver.
+IdentificationOptions identification_options(const IdentifyCommandOptions& o, const CaseFile& file) {
+  IdentificationOptions io;
   io.solver = file.solver;
-  if (!o.channels.empty()) {
-    io.use_channel.fill(false);
-    for (const auto& list : o.channels) {
-      std::size_t pos = 0;
-      while (pos <= list.size()) {
-        const auto comma = list.find(',', pos);
-        const std::string name = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-        if (!name.empty()) io.use_channel[channel_index(channel_from(name, "--channels"))] = true;
-        if (comma == std::string::npos) break;
-        pos = comma + 1;
-      }
-    }
-  }
-  if (o.velocities == "none") io.velocity_estimate = VelocityEstimate::None;
-  else if (o.velocities == "savitzky-golay" || o.velocities == "sg")
-    io.velocity_estimate = VelocityEstimate::SavitzkyGolay;
-  else throw InputError(fmt::format("--velocities '{}': expected none or savitzky-golay", o.velocities));
+  apply_channel_selection(o.channels, io);
+  io.velocity_estimate = velocity_estimate_from(o.velocities);
   io.savitzky_golay = {o.sg_half_window, o.sg_order};
   io.starts = o.start_count;
   io.seed = o.seed;
@@ -184,12 +217,21 @@ IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseF
   io.simulation_relative_tolerance = o.rtol;
   io.relative_step = o.step;
   io.finite_difference = o.central ? FiniteDifference::Central : FiniteDifference::Forward;
-  if (o.sampling == "dense") io.sampling.method = SamplingMethod::DenseOutput;
-  else if (o.sampling == "restart") io.sampling.method = SamplingMethod::Restart;
-  else throw InputError(fmt::format("--sampling '{}': expected dense or restart", o.sampling));
+  io.sampling.method = sampling_method_from(o.sampling);
   io.max_iterations = o.max_iterations;
   io.threads = o.threads;
   io.validate();
+  return io;
+}
+
+IdentificationProblem build_problem(const IdentifyCommandOptions& o, const CaseFile& file) {
+  IdentificationProblem p;
+  p.base_case = file.machine;
+  // Checked in the order the user reads the command line: unknowns, measurement, fit settings.
+  p.parameters = fit_parameters(o, p.base_case);
+  p.measured = read_measurement_csv(o.measured, measurement_csv_options(o));
+  apply_noise(o.noise, p.noise_std);
+  p.options = identification_options(o, file);
   return p;
 }
 

@@ -357,93 +357,120 @@ double candidate_class(const DesignCandidate& c) {
   return c.worst_code != 1.0 ? 2.0 : 3.0;
 }
 
-plot::Figure safe_region_figure(const Case& current, const DesignRecommendation& r) {
-  plot::Figure f;
-  f.name = "design_safe_region";
-  f.title = "Design variables: safe region — " + current.name;
-  const auto& vars = r.variables;
-  const plot::Axis ax = plot::axis(vars[0].key, display_unit_of(vars[0].key));
-  if (vars.size() == 1) {
-    plot::Panel p;
-    p.title = "largest impact force over the envelope";
-    p.x = ax;
-    p.y = plot::axis("Fmax", plot::DisplayUnit::Kilonewton);
-    std::vector<double> px, py, fx, fy;
-    for (const auto& c : r.candidates) {
-      (c.passes ? px : fx).push_back(c.values[0]);
-      (c.passes ? py : fy).push_back(c.max_impact_force_n);
-    }
-    p.series.push_back(plot::points("passes", px, py, plot::colours::green));
-    p.series.push_back(plot::points("fails", fx, fy, plot::colours::red));
-    std::vector<double> cy = {kNaN};
-    for (const auto& c : r.candidates)
-      if (std::abs(c.values[0] - r.current_values[0]) < 1e-12 * std::max(1.0, std::abs(c.values[0])))
-        cy[0] = c.max_impact_force_n;
-    if (std::isnan(cy[0]) && !r.candidates.empty()) cy[0] = r.candidates.front().max_impact_force_n;
-    plot::Series cur = plot::points("current design", {r.current_values[0]}, cy, plot::colours::black);
-    cur.point_type = 5;
-    cur.point_size = 1.4;
-    p.series.push_back(cur);
-    if (r.recommended) {
-      const auto& c = r.candidates[*r.recommended];
-      plot::Series rec = plot::points("recommended", {c.values[0]}, {c.max_impact_force_n}, plot::colours::blue);
-      rec.point_type = 9;
-      rec.point_size = 1.8;
-      p.series.push_back(rec);
-    }
-    p.key = plot::KeyPlacement::OutsideRight;
-    f.panels = {p};
-    f.caption =
-        "Designs of the grid that pass (green) and fail (red) the check over the search envelope; "
-        "the current design (black square) and the recommended one (blue triangle).";
-    return f;
+/// A series drawn as markers of gnuplot `point_type` (5 square, 9 triangle) and `point_size`.
+plot::Series marker(plot::Series s, int point_type, double point_size) {
+  s.point_type = point_type;
+  s.point_size = point_size;
+  return s;
+}
+
+/// Fmax of the grid design at the current value of the single variable (else of the first design),
+/// so the current design sits on the force curve.
+double current_design_force(const DesignRecommendation& r) {
+  double force = kNaN;
+  for (const auto& c : r.candidates)
+    if (std::abs(c.values[0] - r.current_values[0]) < 1e-12 * std::max(1.0, std::abs(c.values[0])))
+      force = c.max_impact_force_n;
+  if (std::isnan(force) && !r.candidates.empty()) force = r.candidates.front().max_impact_force_n;
+  return force;
+}
+
+/// One variable: Fmax of each grid design against the variable, passing and failing apart.
+plot::Panel force_over_variable_panel(const DesignRecommendation& r, const plot::Axis& ax) {
+  plot::Panel p;
+  p.title = "largest impact force over the envelope";
+  p.x = ax;
+  p.y = plot::axis("Fmax", plot::DisplayUnit::Kilonewton);
+  std::vector<double> px, py, fx, fy;
+  for (const auto& c : r.candidates) {
+    (c.passes ? px : fx).push_back(c.values[0]);
+    (c.passes ? py : fy).push_back(c.max_impact_force_n);
   }
-  // Two (or more) variables: map over the first two at the recommended (else the first) value
-  // of the others.
+  p.series.push_back(plot::points("passes", px, py, plot::colours::green));
+  p.series.push_back(plot::points("fails", fx, fy, plot::colours::red));
+  p.series.push_back(marker(
+      plot::points("current design", {r.current_values[0]}, {current_design_force(r)}, plot::colours::black), 5, 1.4));
+  if (r.recommended) {
+    const auto& c = r.candidates[*r.recommended];
+    p.series.push_back(
+        marker(plot::points("recommended", {c.values[0]}, {c.max_impact_force_n}, plot::colours::blue), 9, 1.8));
+  }
+  p.key = plot::KeyPlacement::OutsideRight;
+  return p;
+}
+
+/// The first two variables' grid at one value of the others: axes, candidate classes and Fmax.
+struct DesignGridSlice {
+  std::vector<double> xs, ys, classes, fmax;
+};
+
+/// The slice at the recommended (else the first) value of the variables beyond the first two.
+DesignGridSlice design_grid_slice(const DesignRecommendation& r) {
   const std::size_t nx = r.grid_shape[0], ny = r.grid_shape[1];
   std::size_t slice = 0;  // linear offset of the higher variables
-  if (vars.size() > 2) {
+  if (r.variables.size() > 2) {
     const std::size_t ref = r.recommended.value_or(0);
     slice = ref - ref % (nx * ny);
   }
-  std::vector<double> xs(nx), ys(ny), classes(nx * ny), fmax(nx * ny);
+  DesignGridSlice g{std::vector<double>(nx), std::vector<double>(ny), std::vector<double>(nx * ny),
+                    std::vector<double>(nx * ny)};
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i) {
       const DesignCandidate& c = r.candidates[slice + j * nx + i];
-      xs[i] = c.values[0];
-      ys[j] = c.values[1];
-      classes[j * nx + i] = candidate_class(c);
-      fmax[j * nx + i] = c.max_impact_force_n > 0.0 ? c.max_impact_force_n : kNaN;
+      g.xs[i] = c.values[0];
+      g.ys[j] = c.values[1];
+      g.classes[j * nx + i] = candidate_class(c);
+      g.fmax[j * nx + i] = c.max_impact_force_n > 0.0 ? c.max_impact_force_n : kNaN;
     }
+  return g;
+}
+
+/// The current and recommended designs marked on a map over the first two variables.
+void add_design_markers(plot::Panel& p, const DesignRecommendation& r) {
+  p.series.push_back(marker(
+      plot::points("current design", {r.current_values[0]}, {r.current_values[1]}, plot::colours::black), 5, 1.6));
+  if (r.recommended) {
+    const auto& c = r.candidates[*r.recommended];
+    p.series.push_back(marker(plot::points("recommended", {c.values[0]}, {c.values[1]}, plot::colours::blue), 9, 2.0));
+  }
+  p.key = plot::KeyPlacement::Below;
+}
+
+/// Two (or more) variables: the pass/fail class map and the Fmax map over the first two.
+std::vector<plot::Panel> safe_region_map_panels(const DesignRecommendation& r, const plot::Axis& ax) {
+  const DesignGridSlice g = design_grid_slice(r);
   plot::Panel map;
   map.title = "check over the search envelope";
   map.x = ax;
-  map.y = plot::axis(vars[1].key, display_unit_of(vars[1].key));
-  map.heat_map = plot::HeatMap{xs, ys, classes,
+  map.y = plot::axis(r.variables[1].key, display_unit_of(r.variables[1].key));
+  map.heat_map = plot::HeatMap{g.xs, g.ys, g.classes,
                                plot::DiscreteLegend{{{1.0, "passes", plot::colours::green},
                                                      {2.0, "fails: subharmonic / irregular regime", plot::colours::red},
                                                      {3.0, "fails: loads or start-up", plot::colours::orange},
                                                      {4.0, "invalid design", plot::colours::grey}}}};
   plot::Panel force = map;
   force.title = "largest impact force Fmax";
-  force.heat_map = plot::HeatMap{xs, ys, fmax, plot::ColourBar{plot::axis("Fmax", plot::DisplayUnit::Kilonewton)}};
-  for (plot::Panel* p : {&map, &force}) {
-    plot::Series cur =
-        plot::points("current design", {r.current_values[0]}, {r.current_values[1]}, plot::colours::black);
-    cur.point_type = 5;
-    cur.point_size = 1.6;
-    p->series.push_back(cur);
-    if (r.recommended) {
-      const auto& c = r.candidates[*r.recommended];
-      plot::Series rec = plot::points("recommended", {c.values[0]}, {c.values[1]}, plot::colours::blue);
-      rec.point_type = 9;
-      rec.point_size = 2.0;
-      p->series.push_back(rec);
-    }
-    p->key = plot::KeyPlacement::Below;
-  }
+  force.heat_map =
+      plot::HeatMap{g.xs, g.ys, g.fmax, plot::ColourBar{plot::axis("Fmax", plot::DisplayUnit::Kilonewton)}};
+  add_design_markers(map, r);
+  add_design_markers(force, r);
   force.key = plot::KeyPlacement::Hidden;
-  f.panels = {map, force};
+  return {map, force};
+}
+
+plot::Figure safe_region_figure(const Case& current, const DesignRecommendation& r) {
+  plot::Figure f;
+  f.name = "design_safe_region";
+  f.title = "Design variables: safe region — " + current.name;
+  const plot::Axis ax = plot::axis(r.variables[0].key, display_unit_of(r.variables[0].key));
+  if (r.variables.size() == 1) {
+    f.panels = {force_over_variable_panel(r, ax)};
+    f.caption =
+        "Designs of the grid that pass (green) and fail (red) the check over the search envelope; "
+        "the current design (black square) and the recommended one (blue triangle).";
+    return f;
+  }
+  f.panels = safe_region_map_panels(r, ax);
   f.columns = 1;
   f.size = {1200, 1200};
   f.caption =
@@ -456,6 +483,184 @@ plot::Figure safe_region_figure(const Case& current, const DesignRecommendation&
 
 std::string range_text(double lo, double hi, const char* unit) {
   return lo == hi ? fmt::format("{:.6g} {}", lo, unit) : fmt::format("{:.6g}-{:.6g} {}", lo, hi, unit);
+}
+
+/// One line of the text summary: a label column, then the text.
+void add_line(std::string& s, const char* label, const std::string& text) {
+  s += fmt::format("  {:<13}{}\n", label, text);
+}
+
+/// The case, the envelope searched and the verdict.
+std::string envelope_and_verdict_text(const Case& current, const DesignCheck& check) {
+  const EnvelopeCheck& e = check.envelope;
+  const EnvelopeGrid& g = e.grid;
+  std::string s = fmt::format("Design check: {}\n", current.name);
+  add_line(s, "envelope",
+           fmt::format("m2 {} ({}) x nu {} ({}) x contact {}: {} points, {} regime runs",
+                       range_text(g.masses_kg.front(), g.masses_kg.back(), "kg"), g.masses_kg.size(),
+                       range_text(g.frequencies_hz.front(), g.frequencies_hz.back(), "Hz"), g.frequencies_hz.size(),
+                       g.stiffness_factors.size() * g.damping_factors.size(), g.points.size(), e.regime_runs));
+  add_line(s, "verdict", check.verdict.summary);
+  return s;
+}
+
+/// The findings of one kind: how many, the mass and frequency ranges they span, the worst one.
+struct FindingGroup {
+  std::string label;
+  int count = 0;
+  double m_lo = 1e300, m_hi = -1e300, f_lo = 1e300, f_hi = -1e300;
+  double worst = 0.0;
+  std::string example;
+};
+
+std::string finding_group_label(const Finding& f) {
+  if (f.kind != FindingKind::Regime) return to_string(f.kind);
+  return "regime " + (f.value > 1.0 ? fmt::format("k = {:g}", f.value) : std::string("quasi-periodic/chaotic"));
+}
+
+void add_to_group(FindingGroup& gr, const Finding& f, const EnvelopeGrid& g) {
+  ++gr.count;
+  if (f.envelope_point) {
+    const EnvelopePoint& p = g.points[*f.envelope_point];
+    gr.m_lo = std::min(gr.m_lo, p.mass_kg);
+    gr.m_hi = std::max(gr.m_hi, p.mass_kg);
+    gr.f_lo = std::min(gr.f_lo, p.frequency_hz);
+    gr.f_hi = std::max(gr.f_hi, p.frequency_hz);
+  }
+  if (std::isfinite(f.value) && f.value > gr.worst) {
+    gr.worst = f.value;
+    gr.example = f.where + ": " + f.what;
+  }
+  if (gr.example.empty()) gr.example = f.where + ": " + f.what;
+}
+
+/// The findings grouped by what fails, groups in the order their first finding appears.
+std::vector<FindingGroup> group_findings(const DesignCheck& check) {
+  std::vector<FindingGroup> groups;
+  std::map<std::string, std::size_t> index;
+  for (const auto& f : check.verdict.findings) {
+    const std::string label = finding_group_label(f);
+    auto [it, inserted] = index.try_emplace(label, groups.size());
+    if (inserted) {
+      groups.emplace_back();
+      groups.back().label = label;
+    }
+    add_to_group(groups[it->second], f, check.envelope.grid);
+  }
+  return groups;
+}
+
+/// Failing points grouped by what fails, with the mass and frequency ranges.
+std::string failures_text(const DesignCheck& check) {
+  std::string s;
+  for (const FindingGroup& gr : group_findings(check)) {
+    std::string where = gr.m_lo <= gr.m_hi ? fmt::format(" at m2 {}, nu {}", range_text(gr.m_lo, gr.m_hi, "kg"),
+                                                         range_text(gr.f_lo, gr.f_hi, "Hz"))
+                                           : std::string();
+    add_line(s, "fails", fmt::format("{} ({} finding{}){}", gr.label, gr.count, gr.count == 1 ? "" : "s", where));
+    add_line(s, "", "e.g. " + gr.example);
+  }
+  return s;
+}
+
+/// Extreme loads over the envelope.
+std::string extreme_loads_text(const EnvelopeCheck& e) {
+  const EnvelopePointCheck* worst = nullptr;
+  for (const auto& p : e.points)
+    if (!worst || p.max_impact_force_n > worst->max_impact_force_n) worst = &p;
+  std::string s;
+  if (worst)
+    add_line(s, "Fmax",
+             fmt::format("{} at {} ({}), max support force {}, max sigma {:.3f}", kn(worst->max_impact_force_n),
+                         describe(worst->point), code_name(multiplicity_code(*worst)), kn(e.max_support_force_n),
+                         e.max_sigma));
+  return s;
+}
+
+std::string passage_text(const TransientPassage& p) {
+  return fmt::format("{} (m2 {:.0f} kg, {:.3g} s): peak {:.2f} mm at {:.2f} Hz, support force {} at {:.2f} Hz{}",
+                     p.name, p.load_mass_kg, p.ramp_duration_s, p.peak_displacement.value * 1e3,
+                     p.peak_displacement.frequency_hz, kn(p.peak_support_force.value),
+                     p.peak_support_force.frequency_hz,
+                     p.status == RunStatus::Finished ? "" : std::string(" [") + to_string(p.status) + "]");
+}
+
+/// The passage through resonance at start-up (and run-down).
+std::string startup_text(const StartupTransient& st) {
+  std::string s;
+  add_line(s, "start-up",
+           fmt::format("natural frequencies {:.2f}-{:.2f} Hz", st.natural_frequencies.low_hz,
+                       st.natural_frequencies.high_hz));
+  add_line(s, "", passage_text(st.run_up));
+  if (st.run_down) add_line(s, "", passage_text(*st.run_down));
+  return s;
+}
+
+/// One shake-out cycle: impacts, force ranges and fatigue of the springs and the grid.
+std::string shake_out_loads_text(const ShakeOutLoads& l) {
+  std::string s;
+  add_line(s, "loads",
+           fmt::format("one {:.3g} s shake-out cycle ({:.0f} -> {:.0f} kg): {} impacts, Fmax {}", l.cycle_duration_s,
+                       l.initial_mass_kg, l.final_mass_kg, l.impacts, kn(l.max_impact_force_n)));
+  for (const ComponentLoads* c : {&l.springs, &l.grid}) {
+    std::string d = c->damage_per_hour ? fmt::format(", Miner damage {:.3g}/h (life {:.3g} h)", *c->damage_per_hour,
+                                                     1.0 / *c->damage_per_hour)
+                                       : std::string(", no S-N curve given");
+    add_line(s, "",
+             fmt::format("{}: force {} to {}, {:.0f} rainflow cycles{}", c->component, kn(c->min_force_n),
+                         kn(c->max_force_n), total_cycles(c->cycles), d));
+  }
+  return s;
+}
+
+/// "key min..max, key min..max" of the design variables.
+std::string variable_ranges_text(const std::vector<DesignVariable>& variables) {
+  std::string v;
+  for (const auto& x : variables)
+    v += fmt::format("{}{} {}..{}", v.empty() ? "" : ", ", x.key, format_design_value(x.key, x.min),
+                     format_design_value(x.key, x.max));
+  return v;
+}
+
+/// The recommended design with its margin, the Fmax drop and what its verification found.
+std::string recommended_design_text(const DesignCheck& check, const DesignRecommendation& rec) {
+  std::string s;
+  const DesignCandidate& c = rec.candidates[*rec.recommended];
+  add_line(
+      s, "recommended",
+      fmt::format(
+          "{} (margin {}, {})", values_text(rec.variables, c.values),
+          std::isfinite(c.margin) ? fmt::format("{:.3g}", c.margin) : std::string("no failing design in the grid"),
+          rec.verification && rec.verification->verdict.safe ? "verified safe on the full envelope" : "not verified"));
+  if (const auto drop = fmax_drop(check, &rec))
+    add_line(s, "",
+             fmt::format("Fmax over the envelope {} -> {} ({:+.1f} %)", kn(drop->current), kn(drop->recommended),
+                         -100.0 * drop->relative()));
+  if (rec.verification && rec.verification->startup)
+    add_line(s, "",
+             fmt::format("start-up peak support force {} (run-up)",
+                         kn(rec.verification->startup->run_up.peak_support_force.value)));
+  if (rec.verification && rec.verification->loads)
+    for (const ComponentLoads* loads : {&rec.verification->loads->springs, &rec.verification->loads->grid})
+      if (loads->damage_per_hour)
+        add_line(s, "",
+                 fmt::format("{}: Miner damage {:.3g}/h (life {:.3g} h)", loads->component, *loads->damage_per_hour,
+                             1.0 / *loads->damage_per_hour));
+  return s;
+}
+
+/// The design search: the grid, the recommendation (or why none) and the designs verification rejected.
+std::string recommendation_text(const DesignCheck& check, const DesignRecommendation& rec) {
+  std::string s;
+  add_line(s, "design grid",
+           fmt::format("{} designs over {}, {} pass", rec.candidates.size(), variable_ranges_text(rec.variables),
+                       rec.passing));
+  if (rec.recommended) s += recommended_design_text(check, rec);
+  else add_line(s, "recommended", "none: " + rec.message);
+  for (const auto& x : rec.rejected_by_verification)
+    add_line(s, "rejected",
+             fmt::format("{}: {}", values_text(rec.variables, rec.candidates[x.candidate].values), x.reason));
+  return s;
 }
 
 }  // namespace
@@ -525,127 +730,12 @@ std::vector<plot::Figure> design_figures(const Case& current, const DesignCheck&
 }
 
 std::string design_text_summary(const Case& current, const DesignCheck& check, const DesignRecommendation* rec) {
-  std::string s;
-  auto line = [&](const char* label, const std::string& text) { s += fmt::format("  {:<13}{}\n", label, text); };
-  const EnvelopeCheck& e = check.envelope;
-  const EnvelopeGrid& g = e.grid;
-  s += fmt::format("Design check: {}\n", current.name);
-  line("envelope",
-       fmt::format("m2 {} ({}) x nu {} ({}) x contact {}: {} points, {} regime runs",
-                   range_text(g.masses_kg.front(), g.masses_kg.back(), "kg"), g.masses_kg.size(),
-                   range_text(g.frequencies_hz.front(), g.frequencies_hz.back(), "Hz"), g.frequencies_hz.size(),
-                   g.stiffness_factors.size() * g.damping_factors.size(), g.points.size(), e.regime_runs));
-  line("verdict", check.verdict.summary);
-  // Failing points grouped by what fails, with the mass and frequency ranges.
-  struct Group {
-    int count = 0;
-    double m_lo = 1e300, m_hi = -1e300, f_lo = 1e300, f_hi = -1e300;
-    double worst = 0.0;
-    std::string example;
-  };
-  std::map<std::string, Group> groups;
-  std::vector<std::string> order;
-  for (const auto& f : check.verdict.findings) {
-    std::string label = to_string(f.kind);
-    if (f.kind == FindingKind::Regime)
-      label = "regime " + (f.value > 1.0 ? fmt::format("k = {:g}", f.value) : std::string("quasi-periodic/chaotic"));
-    auto [it, inserted] = groups.try_emplace(label);
-    if (inserted) order.push_back(label);
-    Group& gr = it->second;
-    ++gr.count;
-    if (f.envelope_point) {
-      const EnvelopePoint& p = g.points[*f.envelope_point];
-      gr.m_lo = std::min(gr.m_lo, p.mass_kg);
-      gr.m_hi = std::max(gr.m_hi, p.mass_kg);
-      gr.f_lo = std::min(gr.f_lo, p.frequency_hz);
-      gr.f_hi = std::max(gr.f_hi, p.frequency_hz);
-    }
-    if (std::isfinite(f.value) && f.value > gr.worst) {
-      gr.worst = f.value;
-      gr.example = f.where + ": " + f.what;
-    }
-    if (gr.example.empty()) gr.example = f.where + ": " + f.what;
-  }
-  for (const auto& label : order) {
-    const Group& gr = groups[label];
-    std::string where = gr.m_lo <= gr.m_hi ? fmt::format(" at m2 {}, nu {}", range_text(gr.m_lo, gr.m_hi, "kg"),
-                                                         range_text(gr.f_lo, gr.f_hi, "Hz"))
-                                           : std::string();
-    line("fails", fmt::format("{} ({} finding{}){}", label, gr.count, gr.count == 1 ? "" : "s", where));
-    line("", "e.g. " + gr.example);
-  }
-  // Extreme loads over the envelope.
-  const EnvelopePointCheck* worst = nullptr;
-  for (const auto& p : e.points)
-    if (!worst || p.max_impact_force_n > worst->max_impact_force_n) worst = &p;
-  if (worst)
-    line("Fmax", fmt::format("{} at {} ({}), max support force {}, max sigma {:.3f}", kn(worst->max_impact_force_n),
-                             describe(worst->point), code_name(multiplicity_code(*worst)), kn(e.max_support_force_n),
-                             e.max_sigma));
-  if (check.startup) {
-    const StartupTransient& st = *check.startup;
-    auto passage = [&](const TransientPassage& p) {
-      return fmt::format("{} (m2 {:.0f} kg, {:.3g} s): peak {:.2f} mm at {:.2f} Hz, support force {} at {:.2f} Hz{}",
-                         p.name, p.load_mass_kg, p.ramp_duration_s, p.peak_displacement.value * 1e3,
-                         p.peak_displacement.frequency_hz, kn(p.peak_support_force.value),
-                         p.peak_support_force.frequency_hz,
-                         p.status == RunStatus::Finished ? "" : std::string(" [") + to_string(p.status) + "]");
-    };
-    line("start-up", fmt::format("natural frequencies {:.2f}-{:.2f} Hz", st.natural_frequencies.low_hz,
-                                 st.natural_frequencies.high_hz));
-    line("", passage(st.run_up));
-    if (st.run_down) line("", passage(*st.run_down));
-  }
-  if (check.loads) {
-    const ShakeOutLoads& l = *check.loads;
-    line("loads",
-         fmt::format("one {:.3g} s shake-out cycle ({:.0f} -> {:.0f} kg): {} impacts, Fmax {}", l.cycle_duration_s,
-                     l.initial_mass_kg, l.final_mass_kg, l.impacts, kn(l.max_impact_force_n)));
-    for (const ComponentLoads* c : {&l.springs, &l.grid}) {
-      std::string d = c->damage_per_hour ? fmt::format(", Miner damage {:.3g}/h (life {:.3g} h)", *c->damage_per_hour,
-                                                       1.0 / *c->damage_per_hour)
-                                         : std::string(", no S-N curve given");
-      line("", fmt::format("{}: force {} to {}, {:.0f} rainflow cycles{}", c->component, kn(c->min_force_n),
-                           kn(c->max_force_n), total_cycles(c->cycles), d));
-    }
-  }
-  if (rec) {
-    line("design grid", fmt::format(
-                            "{} designs over {}, {} pass", rec->candidates.size(),
-                            [&] {
-                              std::string v;
-                              for (const auto& x : rec->variables)
-                                v += fmt::format("{}{} {}..{}", v.empty() ? "" : ", ", x.key,
-                                                 format_design_value(x.key, x.min), format_design_value(x.key, x.max));
-                              return v;
-                            }(),
-                            rec->passing));
-    if (rec->recommended) {
-      const DesignCandidate& c = rec->candidates[*rec->recommended];
-      line("recommended",
-           fmt::format(
-               "{} (margin {}, {})", values_text(rec->variables, c.values),
-               std::isfinite(c.margin) ? fmt::format("{:.3g}", c.margin) : std::string("no failing design in the grid"),
-               rec->verification && rec->verification->verdict.safe ? "verified safe on the full envelope"
-                                                                    : "not verified"));
-      if (const auto drop = fmax_drop(check, rec))
-        line("", fmt::format("Fmax over the envelope {} -> {} ({:+.1f} %)", kn(drop->current), kn(drop->recommended),
-                             -100.0 * drop->relative()));
-      if (rec->verification && rec->verification->startup)
-        line("", fmt::format("start-up peak support force {} (run-up)",
-                             kn(rec->verification->startup->run_up.peak_support_force.value)));
-      if (rec->verification && rec->verification->loads)
-        for (const ComponentLoads* loads : {&rec->verification->loads->springs, &rec->verification->loads->grid})
-          if (loads->damage_per_hour)
-            line("", fmt::format("{}: Miner damage {:.3g}/h (life {:.3g} h)", loads->component, *loads->damage_per_hour,
-                                 1.0 / *loads->damage_per_hour));
-    } else {
-      line("recommended", "none: " + rec->message);
-    }
-    for (const auto& x : rec->rejected_by_verification)
-      line("rejected",
-           fmt::format("{}: {}", values_text(rec->variables, rec->candidates[x.candidate].values), x.reason));
-  }
+  std::string s = envelope_and_verdict_text(current, check);
+  s += failures_text(check);
+  s += extreme_loads_text(check.envelope);
+  if (check.startup) s += startup_text(*check.startup);
+  if (check.loads) s += shake_out_loads_text(*check.loads);
+  if (rec) s += recommendation_text(check, *rec);
   return s;
 }
 

@@ -69,9 +69,9 @@ template <class Law>
 class RunRecorder {
  public:
   using System = MachineSystem<Law>;
-  RunRecorder(const System& system, const Case& c, const SimulateOptions& options, SimulationResult& result,
-              double t_start, double t_end)
-      : system_(system), case_(c), options_(options), result_(result), t_start_(t_start), t_end_(t_end) {
+  RunRecorder(const System& system, const SimulateOptions& options, SimulationResult& result, double t_start,
+              double t_end)
+      : system_(system), options_(options), result_(result), t_start_(t_start), t_end_(t_end) {
     output_dt_ = options.output.sample_rate_hz > 0.0 ? 1.0 / options.output.sample_rate_hz : 0.0;
     next_output_index_ = 0;
     steady_start_ = t_end - options.steady_fraction * (t_end - t_start);
@@ -266,7 +266,6 @@ class RunRecorder {
   }
 
   const System& system_;
-  const Case& case_;
   const SimulateOptions& options_;
   SimulationResult& result_;
   double t_start_, t_end_;

@@ -78,7 +78,7 @@ template <class Law>
 void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end, const SimulateOptions& options,
                  SimulationResult& result) {
   MachineSystem<Law> system(c, law, start, options.solver.divergence_bound_m);
-  detail::RunRecorder<Law> recorder(system, c, options, result, start.t_s, t_end);
+  detail::RunRecorder<Law> recorder(system, options, result, start.t_s, t_end);
   ContinuousState x = start.x;
   recorder.record_initial(x);
   const auto io = integrator_options<kStateSize>(c, options.solver);

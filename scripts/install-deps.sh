@@ -16,6 +16,7 @@ PACKAGES=(
   libbenchmark-dev       # benchmarks
   gnuplot-nox            # plots (pngcairo + svg terminals)
   python3 python3-numpy python3-scipy   # independent reference implementation in tests
+  pybind11-dev python3-dev python3-pytest python3-pandas python3-matplotlib  # the Python module and its tests
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -1,0 +1,73 @@
+# SPDX-License-Identifier: MIT
+"""identify() with NumPy arrays and design(): the same answers as the CLI."""
+import math
+
+import numpy as np
+import pytest
+
+import vibroimpact as vi
+from conftest import read_json
+
+
+def measured_arrays(path):
+    # examples/measured_paper_motion.csv: t [s], w1 [mm], w2 [mm], comment lines first.
+    data = np.genfromtxt(path, delimiter=",", comments="#", skip_header=3)
+    return {"t_s": data[:, 0], "w1": data[:, 1] * 1e-3, "w2": data[:, 2] * 1e-3}
+
+
+def test_identify_matches_the_cli(examples, cli, tmp_path):
+    case_path = examples / "paper_taylor_contact.toml"
+    csv = examples / "measured_paper_motion.csv"
+    cli("identify", case_path, "--measured", csv, "--fit", "contact.alpha_10,contact.alpha_01", "-o", tmp_path,
+        "--quiet", "--no-plots", "--threads", "2")
+    expected = read_json(tmp_path / "identify.json")
+    fit = vi.identify(vi.Case.from_file(str(case_path)), measured_arrays(csv),
+                      ["contact.alpha_10", "contact.alpha_01"], threads=2)
+    assert fit["status"] == "converged"
+    got = {p["key"]: p for p in fit["document"]["parameters"]}
+    for p in expected["parameters"]:
+        # The CLI reads the CSV in mm and converts; the test converts with NumPy: the data
+        # agree to the last bit or two, the fit to far below its standard error.
+        assert got[p["key"]]["value"] == pytest.approx(p["value"], rel=1e-6)
+        assert got[p["key"]]["value"] == pytest.approx(p["value"], abs=0.01 * p["standard_error"])
+    # The synthetic data were made with alpha_10 = 2e7 N/m, alpha_01 = 127680 N s/m.
+    assert got["contact.alpha_10"]["value"] == pytest.approx(2e7, abs=3 * got["contact.alpha_10"]["standard_error"])
+    assert fit["fitted_case"].get("contact.alpha_10") == got["contact.alpha_10"]["value"]
+    assert set(fit["fitted"]) >= {"t_s", "w1", "w2"}
+
+
+def test_nan_in_measured_data_raises(examples):
+    data = measured_arrays(examples / "measured_paper_motion.csv")
+    data["w2"][17] = math.nan
+    case = vi.Case.from_file(str(examples / "paper_taylor_contact.toml"))
+    with pytest.raises(vi.InputError) as e:
+        vi.identify(case, data, ["contact.alpha_10"])
+    assert e.value.key == "measured.w2" and "value 17" in str(e.value)
+    with pytest.raises(vi.InputError) as e:
+        clean = measured_arrays(examples / "measured_paper_motion.csv")
+        vi.identify(case, dict(clean, w3=clean["w1"]), ["contact.alpha_10"])
+    assert e.value.key == "measured.w3"
+    with pytest.raises(vi.InputError) as e:
+        vi.identify(case, measured_arrays(examples / "measured_paper_motion.csv"), ["contact.alpha_1O"])
+    assert "contact.alpha_10" in str(e.value)  # the nearest key
+
+
+def test_design_check_matches_the_cli(examples, cli, tmp_path):
+    spec = examples / "paper_design.toml"
+    case = vi.Case.from_file(str(examples / "paper_design_machine.toml"))
+    # A smaller envelope than the example's, the same for both (the CLI has no flag for it:
+    # a spec text with the changed grid).
+    text = spec.read_text().replace("mass_points = 16", "mass_points = 3").replace("frequency_points = 5",
+                                                                                     "frequency_points = 2")
+    text = text.replace('case = "paper_design_machine.toml"', f'case = "{examples / "paper_design_machine.toml"}"')
+    small = tmp_path / "spec.toml"
+    small.write_text(text)
+    cli("design", small, "-o", tmp_path / "out", "--quiet", "--no-plots", "--no-recommend", "--threads", "2",
+        check=False)
+    expected = read_json(tmp_path / "out" / "design.json")
+    result = vi.design(case, str(small), recommend=False, threads=2)
+    assert result["safe"] == expected["verdict"]["safe"]
+    drop = {"wall_time_s"}
+    assert {k: v for k, v in result["document"].items() if k not in drop} == \
+        {k: v for k, v in expected.items() if k not in drop}
+    assert result["summary"].startswith("SAFE") or result["summary"].startswith("NOT SAFE")

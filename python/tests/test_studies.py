@@ -4,6 +4,7 @@ as keyword arguments; progress, cancellation and Ctrl-C of a long sweep."""
 import os
 import re
 import signal
+import sys
 import threading
 import time
 
@@ -135,3 +136,33 @@ def test_plots(dual, examples, tmp_path):
     fig.savefig(out)
     assert out.stat().st_size > 10000
     assert len(axes[0, 0].lines) == 2 and len(axes[0, 1].collections) == 2
+
+
+def test_the_gil_is_released_while_cpp_runs(dual, examples):
+    # A Python thread counts while the C++ call runs: with the GIL held for the whole call it
+    # could not count at all (between the two reads the main thread runs C++ only).
+    counting = threading.Event()
+    counter = [0]
+
+    def count():
+        counting.set()
+        while counting.is_set():
+            counter[0] += 1
+
+    long_run = vi.Case.from_file(str(examples / "paper_constant_mass.toml"))
+    long_run.set("duration", "600 s")  # ~0.3 s of CPU
+    for call in (lambda: vi.sweep(dual, ["support.offset=20mm:45mm:3"], starts=1, threads=1),
+                 lambda: vi.simulate(long_run, timeseries=False)):
+        thread = threading.Thread(target=count)
+        thread.start()
+        counting.wait()
+        sys_interval = sys.getswitchinterval()
+        before = counter[0]
+        started = time.monotonic()
+        call()
+        elapsed = time.monotonic() - started
+        during = counter[0] - before
+        counting.clear()
+        thread.join()
+        assert elapsed > 10 * sys_interval  # long enough to tell
+        assert during > 1000, f"only {during} increments in {elapsed:.3f} s"

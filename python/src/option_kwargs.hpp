@@ -59,10 +59,16 @@ class OptionKwargs {
     const S defaults{};
     std::string out;
     for (const auto& [name, f] : entries_) {
-      std::string line = "    " + name + ": " + type_name(*f) + " = " + field_text(*f, defaults);
+      // Python spellings of the default: True / False, None for an unset optional.
+      std::string value = field_text(*f, defaults);
+      if (f->kind == FieldKind::Boolean) value = value == "true" ? "True" : "False";
+      if (f->kind == FieldKind::Choice) value = "'" + value + "'";
+      const bool unset = value == "unset";
+      if (unset) value = "None";
+      std::string line = "    " + name + ": " + type_name(*f) + " = " + value;
       const bool has_unit = f->kind == FieldKind::Real || f->kind == FieldKind::OptionalReal;
       const std::string unit = has_unit ? si_unit(f->dimension) : "";
-      if (!unit.empty() && unit != "1") line += " " + unit;
+      if (!unit.empty() && unit != "1") line += unset ? " (" + unit + ")" : " " + unit;
       line += "\n        " + f->doc;
       const std::string bounds = f->kind == FieldKind::Choice ? "" : field_bounds_text(f->bounds);
       if (!bounds.empty()) line += " [" + bounds + "]";

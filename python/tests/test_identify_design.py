@@ -24,12 +24,15 @@ def test_identify_matches_the_cli(examples, cli, tmp_path):
     fit = vi.identify(vi.Case.from_file(str(case_path)), measured_arrays(csv),
                       ["contact.alpha_10", "contact.alpha_01"], threads=2)
     assert fit["status"] == "converged"
-    got = {p["key"]: p for p in fit["document"]["parameters"]}
-    for p in expected["parameters"]:
-        # The CLI reads the CSV in mm and converts; the test converts with NumPy: the data
-        # agree to the last bit or two, the fit to far below its standard error.
-        assert got[p["key"]]["value"] == pytest.approx(p["value"], rel=1e-6)
-        assert got[p["key"]]["value"] == pytest.approx(p["value"], abs=0.01 * p["standard_error"])
+    document = fit["document"]
+    # The same document as the CLI's but for the data's source name and the wall time: the
+    # arrays converted from mm by NumPy are the CLI's values to the bit.
+    assert document["measured"].pop("source") == "<arrays>"
+    expected["measured"].pop("source")
+    document["solver"].pop("wall_time_s")
+    expected["solver"].pop("wall_time_s")
+    assert document == expected
+    got = {p["key"]: p for p in document["parameters"]}
     # The synthetic data were made with alpha_10 = 2e7 N/m, alpha_01 = 127680 N s/m.
     assert got["contact.alpha_10"]["value"] == pytest.approx(2e7, abs=3 * got["contact.alpha_10"]["standard_error"])
     assert fit["fitted_case"].get("contact.alpha_10") == got["contact.alpha_10"]["value"]

@@ -165,7 +165,9 @@ def test_help_is_useful():
     for word in ["time_series", "impacts", "summary", "Hz", "KeyboardInterrupt", "progress"]:
         assert word in doc
     assert "max_multiplicity: int = 12" in vi.analyse_regime.__doc__
-    assert "frozen_mass: float | str | None = unset kg" in vi.find_attractors.__doc__
+    assert "frozen_mass: float | str | None = None (kg)" in vi.find_attractors.__doc__
+    assert "extrapolate: bool = True" in vi.find_attractors.__doc__
+    assert "displacement_box: float | str = 0.005 m" in vi.find_attractors.__doc__
 
 
 def test_to_pandas(examples):

@@ -22,6 +22,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# MPI (OpenMPI from Debian) is optional: with it, `sweep` run under mpirun spreads its units
+# of work over the ranks (src/distributed/); without it the same commands run on one machine.
+set(MPI_CXX_SKIP_MPICXX TRUE)  # the C API only, no deprecated C++ bindings
+find_package(MPI COMPONENTS CXX QUIET)
+option(VIBROIMPACT_MPI "Build the MPI work distribution (default: on when MPI is found)" ${MPI_CXX_FOUND})
+if(VIBROIMPACT_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # The warnings of every target of ours (library, CLI, tests, benchmarks, examples), and
 # -Werror on top with VIBROIMPACT_WERROR. Dependencies' headers are system includes (imported
@@ -56,6 +64,10 @@ target_link_libraries(vibroimpact_lib
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE Ceres::ceres tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 vibroimpact_enable_warnings(vibroimpact_lib)
+if(VIBROIMPACT_MPI)
+  target_link_libraries(vibroimpact_lib PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(vibroimpact_lib PRIVATE VIBROIMPACT_HAVE_MPI=1)
+endif()
 
 # The command-line tool: a thin layer over the library.
 file(GLOB_RECURSE VIBROIMPACT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

@@ -14,6 +14,7 @@ PACKAGES=(
   nlohmann-json3-dev     # summary.json / design.json
   libgtest-dev libgmock-dev googletest  # tests
   libbenchmark-dev       # benchmarks
+  libopenmpi-dev openmpi-bin  # MPI: sweeps over the ranks of a cluster job (optional in CMake; tests label "mpi")
   gnuplot-nox            # plots (pngcairo + svg terminals)
   python3 python3-numpy python3-scipy   # independent reference implementation in tests
 )

@@ -5,13 +5,12 @@
 #include <atomic>
 #include <mutex>
 
+#include "sweep_branch_run.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/util/parallel_for.hpp"
 
 namespace vibroimpact {
 namespace {
-
-bool ends_branch_run(RegimeClass c) { return c == RegimeClass::Diverged || c == RegimeClass::Failed; }
 
 /// One task for a worker: a whole branch (a sequential chain), or one point.
 struct SweepTask {
@@ -77,18 +76,10 @@ class SweepScheduler {
       std::lock_guard lock(mutex_);
       const auto& branch = direction == BranchDirection::Up ? done_.up : done_.down;
       next = branch.size();
-      if (!branch.empty() && !ends_branch_run(branch.back().regime)) state = branch.back().end_state;
+      state = branch_continuation_state(branch);
     }
-    for (; next < branch_length_; ++next) {
-      if (cancelled()) return;
-      SweepRecord record;
-      record.step = compute_bifurcation_step(base_, def_, direction, next, state);
-      const BifurcationStep& s = *record.step;
-      // After a divergence the branch restarts from the static equilibrium.
-      if (ends_branch_run(s.regime)) state.reset();
-      else state = s.end_state;
-      finish(std::move(record));
-    }
+    continue_branch(base_, def_, direction, next, state, [this] { return cancelled(); },
+                    [this](SweepRecord record) { finish(std::move(record)); });
   }
 
   /// Hands the record to the caller, then files it in the results and reports progress.

@@ -16,8 +16,11 @@
 #include "commands.hpp"
 #include "progress_line.hpp"
 #include "study_options.hpp"
+#include "sweep_ranks.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
+#include "vibroimpact/distributed/work_pool.hpp"
 #include "vibroimpact/errors.hpp"
+#include "vibroimpact/output/distributed_sweep.hpp"
 #include "vibroimpact/output/study_output.hpp"
 #include "vibroimpact/output/sweep_store.hpp"
 
@@ -107,6 +110,11 @@ void run_sweep_command(const SweepCommandOptions& o) {
   def.bifurcation.sample_periods = o.bifurcation_periods;
   validate_sweep_points(base, def);
   if (o.resume && o.overwrite) throw InputError("--resume and --overwrite exclude each other");
+  const distributed::JobPlace& place = distributed::job();
+  if (place.mpi && place.rank != 0) {
+    InterruptScope interrupt;
+    return run_sweep_worker_rank(base, def, o.study.threads, &g_sweep_interrupted);
+  }
 
   std::filesystem::path dir = o.output_dir;
   if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_sweep";
@@ -118,8 +126,10 @@ void run_sweep_command(const SweepCommandOptions& o) {
         store_file.string()));
   if (o.resume && !can_resume && !o.study.quiet)
     std::fprintf(stderr, "vibroimpact: no store in %s to resume; starting the study\n", dir.string().c_str());
-  SweepStore store =
-      can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);
+  auto open_store = [&] {
+    return can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);
+  };
+  SweepStore store = place.mpi ? open_store_or_release_ranks(open_store) : open_store();
   const SweepStoreReadReport& rr = store.read_report();
   if (can_resume && !o.study.quiet) {
     std::fprintf(stderr, "vibroimpact: resuming: %zu of %zu points and %zu + %zu bifurcation steps in the store",
@@ -142,9 +152,17 @@ void run_sweep_command(const SweepCommandOptions& o) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   SweepResults results;
+  distributed::WorkPoolReport load;  // under MPI: the load balance
   {
     InterruptScope interrupt;
-    results = run_sweep(base, def, store.loaded(), run);
+    if (place.mpi) {
+      DistributedSweepRun distributed_run =
+          run_sweep_distributed(base, def, store.loaded(), distributed_options(run, store));
+      results = std::move(distributed_run.results);
+      load = std::move(distributed_run.load);
+    } else {
+      results = run_sweep(base, def, store.loaded(), run);
+    }
   }
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -166,6 +184,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
   const WrittenOutput written = write_sweep_outputs(dir, base, def, stored, out);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(def, stored, dir, computed, wall);
+  if (place.mpi) print_load_balance(load);
 }
 
 }  // namespace

@@ -548,4 +548,16 @@ void SweepStore::append(const SweepRecord& record) {
     throw OutputError(fmt::format("cannot sync the sweep store {}: {}", file_.string(), std::strerror(errno)));
 }
 
+void SweepStore::append_all(std::span<const SweepRecord> records) {
+  if (records.empty()) return;
+  std::string lines;
+  for (const auto& r : records) lines += sweep_record_line(r);
+  {
+    std::lock_guard lock(mutex_);
+    write_all(fd_, lines, file_);
+  }
+  if (durability_ == Durability::SyncEveryRecord && ::fdatasync(fd_) != 0)
+    throw OutputError(fmt::format("cannot sync the sweep store {}: {}", file_.string(), std::strerror(errno)));
+}
+
 }  // namespace vibroimpact

@@ -17,6 +17,7 @@
 // the nearest point along axis 0 (same value of axis 1) and says so; NaN if there is none.
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -167,6 +168,24 @@ struct SweepRunOptions {
 /// returns the completed results. Deterministic for any thread count.
 SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepResults done,
                        const SweepRunOptions& run = {});
+
+// ----- Units of work, for front ends that spread a study over processes -----
+// (output/distributed_sweep.hpp over distributed/work_pool.hpp). Unit ids are stable: 0 .. P-1
+// the points, P the up branch, P + 1 the down branch (with bifurcation).
+
+/// The units `done` lacks: the unfinished branches first, then the missing points.
+std::vector<std::uint64_t> sweep_units_to_do(const SweepDefinition& def, const SweepResults& done);
+/// The records those units will produce (points plus missing branch steps).
+std::size_t sweep_records_to_do(const SweepDefinition& def, const SweepResults& done);
+/// Computes one unit, handing every record to `emit` as soon as it exists: a point gives one
+/// record, a branch one per step from where `done`'s branch ends (only done.up / done.down are
+/// read). Returns early, between records, when *cancel becomes true.
+void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const SweepResults& done,
+                        std::uint64_t unit, const std::function<void(SweepRecord)>& emit,
+                        const std::atomic<bool>* cancel = nullptr);
+/// Files one record in `results` (a point by its index; a step at the end of its branch, which
+/// must be the next one). Throws std::logic_error / std::out_of_range otherwise.
+void file_sweep_record(SweepResults& results, SweepRecord record);
 
 /// The sigma of one attractor once the whole study is known.
 struct ResolvedSigma {

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <mutex>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -82,6 +83,8 @@ class SweepStore {
 
   /// Appends one record durably. Thread-safe. Throws OutputError when the write fails.
   void append(const SweepRecord& record);
+  /// Appends several records with one write and one sync (group commit). Thread-safe.
+  void append_all(std::span<const SweepRecord> records);
 
   /// The results the file held when opened (empty for a new store).
   const SweepResults& loaded() const { return loaded_; }

@@ -56,3 +56,19 @@ set_tests_properties(package.consumer PROPERTIES TIMEOUT 300)
 # `vibroimpact --version` prints the version of project().
 add_test(NAME cli.version COMMAND vibroimpact --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^${PROJECT_VERSION}\n$")
+
+# `sweep` under mpirun (tests/mpi/mpi_sweep_test.py): same files as the threaded run for 1, 2
+# and 4 ranks, a rank killed mid-study and resumed, an uneven study's load balance.
+if(VIBROIMPACT_MPI)
+  set(mpi_sweep_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_sweep_test.py ${MPIEXEC_EXECUTABLE}
+      $<TARGET_FILE:vibroimpact> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi_test)
+  foreach(ranks 1 2 4)
+    add_test(NAME mpi.sweep_same_files_n${ranks} COMMAND ${mpi_sweep_test} same ${ranks})
+  endforeach()
+  add_test(NAME mpi.sweep_kill_worker_rank_and_resume COMMAND ${mpi_sweep_test} kill 1)
+  add_test(NAME mpi.sweep_kill_rank0_and_resume COMMAND ${mpi_sweep_test} kill 0)
+  add_test(NAME mpi.sweep_uneven_load_balance COMMAND ${mpi_sweep_test} uneven)
+  set_tests_properties(mpi.sweep_same_files_n1 mpi.sweep_same_files_n2 mpi.sweep_same_files_n4
+    mpi.sweep_kill_worker_rank_and_resume mpi.sweep_kill_rank0_and_resume mpi.sweep_uneven_load_balance
+    PROPERTIES LABELS mpi TIMEOUT 300)
+endif()

@@ -27,14 +27,18 @@ DistributedSweepOptions distributed_options(const SweepRunOptions& run, SweepSto
 
 void print_load_balance(const distributed::WorkPoolReport& load) {
   std::size_t units = 0;
-  for (const auto& r : load.ranks) units += r.units;
-  std::printf("  load balance: %zu ranks, %zu units in %.2f s (longest unit %.3f s)\n", load.ranks.size(), units,
-              load.wall_s, load.max_unit_s);
+  double cpu_s = 0.0;
   for (const auto& r : load.ranks) {
-    // Busy share: compute time over the time the rank's threads were available.
+    units += r.units;
+    cpu_s += r.cpu_s;
+  }
+  std::printf("  load balance: %zu ranks, %zu units in %.2f s (longest unit %.3f s, CPU %.4f s per unit)\n",
+              load.ranks.size(), units, load.wall_s, load.max_unit_s, units ? cpu_s / static_cast<double>(units) : 0.0);
+  for (const auto& r : load.ranks) {
+    // Busy share: compute time over the time the rank's threads were there to compute.
     const double available = load.wall_s * r.threads;
-    std::printf("    rank %d: %u thread(s), %zu units, busy %.2f s (%.0f%%)\n", r.rank, r.threads, r.units, r.busy_s,
-                available > 0 ? 100.0 * r.busy_s / available : 0.0);
+    std::printf("    rank %d: %u thread(s), %zu units, busy %.2f s (%.0f%%), CPU %.2f s\n", r.rank, r.threads, r.units,
+                r.busy_s, available > 0 ? 100.0 * r.busy_s / available : 0.0, r.cpu_s);
   }
 }
 

@@ -1,9 +1,21 @@
 // SPDX-License-Identifier: MIT
 #include "rank_threads.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 
 namespace vibroimpact::distributed {
+namespace {
+
+/// CPU time of the calling thread.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
 
 RankThreads::RankThreads(unsigned threads, const ComputeUnit& compute) : compute_(compute) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -55,10 +67,11 @@ void RankThreads::work() {
       queue_.pop_front();
     }
     const EmitPiece emit = [this, unit](std::string bytes) {
-      post({OutboxEntry::Kind::Piece, unit, std::move(bytes), 0.0, nullptr});
+      post({OutboxEntry::Kind::Piece, unit, std::move(bytes), 0.0, 0.0, nullptr});
     };
     const auto t0 = std::chrono::steady_clock::now();
-    OutboxEntry end{OutboxEntry::Kind::Done, unit, {}, 0.0, nullptr};
+    const double cpu0 = thread_cpu_s();
+    OutboxEntry end{OutboxEntry::Kind::Done, unit, {}, 0.0, 0.0, nullptr};
     try {
       compute_(unit, emit);
     } catch (...) {
@@ -67,6 +80,7 @@ void RankThreads::work() {
       end.bytes = error_message(end.error);
     }
     end.busy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    end.cpu_s = thread_cpu_s() - cpu0;
     post(std::move(end));
   }
 }

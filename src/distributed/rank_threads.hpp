@@ -22,6 +22,7 @@ struct OutboxEntry {
   std::uint64_t unit = 0;
   std::string bytes;         // Piece: the piece; Failed: the error message
   double busy_s = 0.0;       // Done, Failed: wall time of compute()
+  double cpu_s = 0.0;        // Done, Failed: CPU time of compute() on its thread
   std::exception_ptr error;  // Failed
 };
 

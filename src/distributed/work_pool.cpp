@@ -2,8 +2,8 @@
 // run_work_pool: rank 0's coordinator (which also computes on its own threads) and the loop
 // of every other rank. Protocol, worker rank r -> rank 0: Request(threads) once, then per
 // unit any number of Piece(unit, bytes) and one Done(unit, busy seconds) or Failed(unit,
-// message); rank 0 -> r: one Assign(unit) or Stop per request and per Done/Failed. A rank is
-// finished when each of its threads has been sent a Stop; MPI keeps the order of the messages
+// message); rank 0 -> r: kSlotsPerThread Assign(unit) or Stop per thread at the request, then
+// one per Done/Failed. A rank is finished when each of its slots has been sent a Stop; MPI keeps the order of the messages
 // between two ranks, so a unit's pieces arrive before its Done.
 #include <chrono>
 #include <cstring>
@@ -24,6 +24,10 @@ using Clock = std::chrono::steady_clock;
 /// How long a main thread waits for its threads before looking at the network again.
 constexpr std::chrono::milliseconds kPollInterval{1};
 
+/// Units a rank holds per thread (running or queued): a thread that finishes finds its next
+/// unit waiting instead of idling through a round trip to rank 0 or rank 0's store sync.
+constexpr unsigned kSlotsPerThread = 2;
+
 class Coordinator {
  public:
   Coordinator(const std::vector<std::uint64_t>& units, const ComputeUnit& compute, const ReceivePieces& receive,
@@ -38,7 +42,7 @@ class Coordinator {
 
   WorkPoolReport run() {
     const auto t0 = Clock::now();
-    for (unsigned t = 0; t < local_.threads(); ++t) hand_out_local();
+    for (unsigned t = 0; t < kSlotsPerThread * local_.threads(); ++t) hand_out_local();
     while (!finished()) {
       for (auto& entry : local_.take(kPollInterval)) on_local(std::move(entry));
       poll_remote();
@@ -54,7 +58,7 @@ class Coordinator {
   struct RemoteRank {
     bool joined = false;  // its Request arrived
     unsigned threads = 0;
-    unsigned stops_sent = 0;
+    unsigned stops_sent = 0;  // the rank is done when every slot got one
   };
 
   bool has_work() const { return !stopping_ && next_ < units_.size(); }
@@ -62,7 +66,7 @@ class Coordinator {
   bool finished() const {
     if (local_in_flight_ > 0) return false;
     for (std::size_t r = 1; r < remote_.size(); ++r)
-      if (!remote_[r].joined || remote_[r].stops_sent < remote_[r].threads) return false;
+      if (!remote_[r].joined || remote_[r].stops_sent < kSlotsPerThread * remote_[r].threads) return false;
     return true;
   }
 
@@ -89,10 +93,11 @@ class Coordinator {
     stopping_ = true;
   }
 
-  void count_unit(int rank, double busy_s) {
+  void count_unit(int rank, double busy_s, double cpu_s) {
     RankLoad& load = report_.ranks[static_cast<std::size_t>(rank)];
     ++load.units;
     load.busy_s += busy_s;
+    load.cpu_s += cpu_s;
     report_.max_unit_s = std::max(report_.max_unit_s, busy_s);
   }
 
@@ -101,7 +106,7 @@ class Coordinator {
       case OutboxEntry::Kind::Piece: receive(entry.unit, std::move(entry.bytes)); return;
       case OutboxEntry::Kind::Failed: fail(entry.error); [[fallthrough]];
       case OutboxEntry::Kind::Done:
-        if (entry.kind == OutboxEntry::Kind::Done) count_unit(0, entry.busy_s);
+        if (entry.kind == OutboxEntry::Kind::Done) count_unit(0, entry.busy_s, entry.cpu_s);
         --local_in_flight_;
         hand_out_local();
         return;
@@ -129,13 +134,13 @@ class Coordinator {
           r.joined = true;
           r.threads = static_cast<unsigned>(m.head);
           report_.ranks[static_cast<std::size_t>(m.source)].threads = r.threads;
-          for (unsigned t = 0; t < r.threads; ++t) assign(m.source);
+          for (unsigned t = 0; t < kSlotsPerThread * r.threads; ++t) assign(m.source);
           break;
         case Tag::Piece: receive(m.head, std::move(m.payload)); break;
         case Tag::Done: {
-          double busy_s = 0.0;
-          std::memcpy(&busy_s, m.payload.data(), std::min(sizeof busy_s, m.payload.size()));
-          count_unit(m.source, busy_s);
+          double times[2] = {0.0, 0.0};  // busy, CPU
+          std::memcpy(times, m.payload.data(), std::min(sizeof times, m.payload.size()));
+          count_unit(m.source, times[0], times[1]);
           assign(m.source);
           break;
         }
@@ -172,7 +177,7 @@ void run_worker_rank(const ComputeUnit& compute, const WorkPoolOptions& options)
   send_message(0, Tag::Request, local.threads());
   std::size_t in_flight = 0;
   unsigned stops = 0;
-  while (stops < local.threads() || in_flight > 0) {
+  while (stops < kSlotsPerThread * local.threads() || in_flight > 0) {
     Message m;
     while (receive_message(0, m)) {
       if (m.tag == Tag::Assign) {
@@ -187,8 +192,9 @@ void run_worker_rank(const ComputeUnit& compute, const WorkPoolOptions& options)
         send_message(0, Tag::Piece, e.unit, e.bytes);
         continue;
       }
-      std::string busy(sizeof e.busy_s, '\0');
-      std::memcpy(busy.data(), &e.busy_s, sizeof e.busy_s);
+      const double times[2] = {e.busy_s, e.cpu_s};
+      std::string busy(sizeof times, '\0');
+      std::memcpy(busy.data(), times, sizeof times);
       send_message(0, e.kind == OutboxEntry::Kind::Done ? Tag::Done : Tag::Failed, e.unit,
                    e.kind == OutboxEntry::Kind::Done ? busy : e.bytes);
       --in_flight;

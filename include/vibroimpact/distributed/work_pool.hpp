@@ -59,6 +59,8 @@ struct RankLoad {
   unsigned threads = 0;
   std::size_t units = 0;  // units computed
   double busy_s = 0.0;    // summed over the rank's threads: wall time spent in compute()
+  double cpu_s = 0.0;     // summed over the rank's threads: CPU time of compute() (busy_s
+                          // less the time the threads waited for a core)
 };
 
 struct WorkPoolReport {

@@ -14,6 +14,7 @@
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "vibroimpact/design/design_spec.hpp"
+#include "vibroimpact/distributed/work_pool.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/output/design_report.hpp"
 
@@ -34,6 +35,10 @@ struct DesignCommandOptions {
 };
 
 void run_design(DesignCommandOptions o) {
+  // Under mpirun every rank runs the same steps (the envelope points are spread over the
+  // ranks, distributed::compute_everywhere); only rank 0 prints and writes.
+  const bool writer = distributed::job().rank == 0;
+  if (!writer) o.quiet = true;
   if (o.input.case_file.empty()) {
     const auto named = design_spec_case_file(o.spec_file);
     if (!named)
@@ -65,6 +70,7 @@ void run_design(DesignCommandOptions o) {
     rec = recommend_design(current, *spec.search, spec.check);
     say(fmt::format("{} ({:.2f} s)", rec->message, rec->wall_time_s));
   }
+  if (!writer) return;
   const std::filesystem::path dir =
       o.output_dir.empty() ? default_output_dir(o.input.case_file) / "design" : o.output_dir;
   DesignOutputOptions out_options;

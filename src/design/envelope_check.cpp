@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "envelope_point_bytes.hpp"
 #include "vibroimpact/analysis/sigma_reference.hpp"
+#include "vibroimpact/distributed/work_pool.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 #include "vibroimpact/util/parallel_for.hpp"
 
@@ -78,6 +80,29 @@ EnvelopePointCheck check_point(const Case& design, const EnvelopePoint& p, const
   if (sigma_undefined && out.max_sigma == 0.0) out.max_sigma = kNaN;
   out.findings = envelope_point_findings(p, out.search, limits);
   return out;
+}
+
+/// Under mpirun: the items over the ranks (run_work_pool), every rank ending with every
+/// item's check (the design command runs the same steps on every rank; rank 0 writes).
+template <class CheckItem, class Slots>
+void check_items_over_ranks(std::size_t count, unsigned threads, const CheckItem& check_item, const Slots& slots) {
+  const std::vector<std::string> bytes = distributed::compute_everywhere(
+      count,
+      [&](std::size_t i) {
+        check_item(i);
+        const auto [point, runs] = slots(i);
+        ByteWriter w;
+        encode(w, *point);
+        w.put(*runs);
+        return w.bytes();
+      },
+      {.threads = threads});
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto [point, runs] = slots(i);
+    ByteReader r(bytes[i]);
+    decode(r, *point);
+    r.get(*runs);
+  }
 }
 
 void summarise(EnvelopeCheck& check) {
@@ -207,11 +232,15 @@ std::vector<EnvelopeCheck> check_envelopes(std::span<const Case> designs, const 
     for (std::size_t p = 0; p < checks[d].grid.points.size(); ++p) items.push_back({d, p});
   }
   std::vector<int> runs(items.size(), 0);
-  parallel_for(items.size(), options.threads, [&](std::size_t i) {
+  const auto check_item = [&](std::size_t i) {
     const Item it = items[i];
     checks[it.design].points[it.point] =
         check_point(designs[it.design], checks[it.design].grid.points[it.point], limits, options, runs[i]);
-  });
+  };
+  if (distributed::job().mpi) check_items_over_ranks(items.size(), options.threads, check_item, [&](std::size_t i) {
+      return std::pair{&checks[items[i].design].points[items[i].point], &runs[i]};
+    });
+  else parallel_for(items.size(), options.threads, check_item);
   for (std::size_t i = 0; i < items.size(); ++i) checks[items[i].design].regime_runs += runs[i];
   for (auto& c : checks) summarise(c);
   return checks;

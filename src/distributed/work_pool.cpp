@@ -216,4 +216,48 @@ WorkPoolReport run_work_pool(const std::vector<std::uint64_t>& units, const Comp
   return Coordinator(units, compute, receive, options).run();
 }
 
+std::vector<std::string> compute_everywhere(std::size_t count, const std::function<std::string(std::size_t)>& compute,
+                                            const WorkPoolOptions& options) {
+  std::vector<std::uint64_t> units(count);
+  for (std::size_t i = 0; i < count; ++i) units[i] = i;
+  std::vector<std::string> results(count);
+  const ComputeUnit unit = [&](std::uint64_t u, const EmitPiece& emit) { emit(compute(static_cast<std::size_t>(u))); };
+  const ReceivePieces receive = [&](std::span<const Piece> pieces) {
+    for (const auto& p : pieces) results.at(static_cast<std::size_t>(p.unit)) = p.bytes;
+  };
+  if (!job().mpi) {
+    run_work_pool(units, unit, receive, options);
+    return results;
+  }
+  // Rank 0 gathers, then sends everything to every rank: [length, bytes] per unit.
+  std::string all;
+  bool ok = true;
+  try {
+    run_work_pool(units, unit, receive, options);
+    if (job().rank == 0)
+      for (const auto& r : results) {
+        const std::uint64_t n = r.size();
+        all.append(reinterpret_cast<const char*>(&n), sizeof n);
+        all += r;
+      }
+  } catch (...) {
+    if (job().rank != 0) throw;  // cannot happen: a worker rank's failures go to rank 0
+    all = error_message(std::current_exception());
+    share_from_rank0(all, false);
+    throw;
+  }
+  if (!share_from_rank0(all, ok)) throw std::runtime_error(all);
+  std::size_t pos = 0;
+  for (auto& r : results) {
+    std::uint64_t n = 0;
+    if (all.size() - pos < sizeof n) throw std::runtime_error("compute_everywhere: short data from rank 0");
+    std::memcpy(&n, all.data() + pos, sizeof n);
+    pos += sizeof n;
+    if (all.size() - pos < n) throw std::runtime_error("compute_everywhere: short data from rank 0");
+    r.assign(all, pos, static_cast<std::size_t>(n));
+    pos += static_cast<std::size_t>(n);
+  }
+  return results;
+}
+
 }  // namespace vibroimpact::distributed

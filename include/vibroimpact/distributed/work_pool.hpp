@@ -93,4 +93,12 @@ using ReceivePieces = std::function<void(std::span<const Piece> pieces)>;
 WorkPoolReport run_work_pool(const std::vector<std::uint64_t>& units, const ComputeUnit& compute,
                              const ReceivePieces& receive, const WorkPoolOptions& options = {});
 
+/// Units 0 .. count-1 over the job, and every unit's result (its bytes) on every rank, in
+/// unit order: for SPMD callers whose next steps depend on all results (the design check runs
+/// the same command on every rank; only rank 0 writes). Collective. A unit that throws makes
+/// every rank throw (rank 0 the original exception, the others std::runtime_error with its
+/// message), so no rank is left waiting.
+std::vector<std::string> compute_everywhere(std::size_t count, const std::function<std::string(std::size_t)>& compute,
+                                            const WorkPoolOptions& options = {});
+
 }  // namespace vibroimpact::distributed

@@ -58,7 +58,8 @@ add_test(NAME cli.version COMMAND vibroimpact --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^${PROJECT_VERSION}\n$")
 
 # `sweep` under mpirun (tests/mpi/mpi_sweep_test.py): same files as the threaded run for 1, 2
-# and 4 ranks, a rank killed mid-study and resumed, an uneven study's load balance.
+# and 4 ranks, a rank killed mid-study and resumed, an uneven study's load balance; `design`
+# under mpirun, same design.json.
 if(VIBROIMPACT_MPI)
   set(mpi_sweep_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_sweep_test.py ${MPIEXEC_EXECUTABLE}
       $<TARGET_FILE:vibroimpact> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/mpi_test)
@@ -68,7 +69,9 @@ if(VIBROIMPACT_MPI)
   add_test(NAME mpi.sweep_kill_worker_rank_and_resume COMMAND ${mpi_sweep_test} kill 1)
   add_test(NAME mpi.sweep_kill_rank0_and_resume COMMAND ${mpi_sweep_test} kill 0)
   add_test(NAME mpi.sweep_uneven_load_balance COMMAND ${mpi_sweep_test} uneven)
+  add_test(NAME mpi.design_same_result_n3 COMMAND ${mpi_sweep_test} design 3)
   set_tests_properties(mpi.sweep_same_files_n1 mpi.sweep_same_files_n2 mpi.sweep_same_files_n4
     mpi.sweep_kill_worker_rank_and_resume mpi.sweep_kill_rank0_and_resume mpi.sweep_uneven_load_balance
+    mpi.design_same_result_n3
     PROPERTIES LABELS mpi TIMEOUT 300)
 endif()

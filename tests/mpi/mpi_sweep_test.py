@@ -11,6 +11,8 @@ index, so every rank count and every kill + resume must give the same bytes.
   kill R        SIGKILL rank R mid-study: the job ends (bounded by a timeout) with an error
                 naming the killed rank; --resume with another rank count completes it, and the
                 files equal the threaded run's
+  design N      `design` (envelope check only) under mpirun -n N: design.json equals the
+                threaded run's, wall times aside
   uneven        half the points cost ~10 times the others (solver.max_step is an axis): the
                 load balance the command prints shows both ranks busy
 
@@ -168,10 +170,32 @@ def test_uneven():
     print(f"uneven study: busy {busy[0]:.2f} s and {busy[1]:.2f} s (static blocks: about 1:10)")
 
 
+def test_design(ranks):
+    work = pathlib.Path(WORK) / f"design_n{ranks}"
+    shutil.rmtree(work, ignore_errors=True)
+    spec = str(pathlib.Path(SOURCE) / "examples/paper_design.toml")
+    args = ["design", spec, "--no-recommend", "--no-startup", "--no-loads", "--no-plots", "--quiet"]
+    checked(subprocess.run([CLI, *args, "--threads", "2", "-o", str(work / "threads")], env=ENV,
+                           capture_output=True, text=True, timeout=TIMEOUT_S), "threaded design")
+    checked(subprocess.run([MPIRUN, "--oversubscribe", "-n", str(ranks), CLI, *args, "--threads", "1",
+                            "-o", str(work / "mpi")], env=ENV, capture_output=True, text=True, timeout=TIMEOUT_S),
+            f"design under mpirun -n {ranks}")
+    run_dependent = re.compile(r'"(wall_time_s|elapsed_s|threads|version)": *[^,}]*')
+    for name in ("design.json", "recommended_case.toml"):
+        a, b = (work / d / name for d in ("threads", "mpi"))
+        if a.exists() != b.exists():
+            fail(f"{name} written by one run only")
+        if a.exists() and run_dependent.sub("-", a.read_text()) != run_dependent.sub("-", b.read_text()):
+            fail(f"design under mpirun -n {ranks}: {name} differs from the threaded run's")
+    print(f"design under mpirun -n {ranks}: design.json identical to the threaded run (wall times aside)")
+
+
 if MODE == "same":
     test_same(int(ARG))
 elif MODE == "kill":
     test_kill(int(ARG))
+elif MODE == "design":
+    test_design(int(ARG))
 elif MODE == "uneven":
     test_uneven()
 else:

@@ -115,6 +115,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
     InterruptScope interrupt;
     return run_sweep_worker_rank(base, def, o.study.threads, &g_sweep_interrupted);
   }
+  ReleaseRanksUnlessStarted release_ranks;  // rank 0 of a job failing before the work began
 
   std::filesystem::path dir = o.output_dir;
   if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_sweep";
@@ -126,10 +127,8 @@ void run_sweep_command(const SweepCommandOptions& o) {
         store_file.string()));
   if (o.resume && !can_resume && !o.study.quiet)
     std::fprintf(stderr, "vibroimpact: no store in %s to resume; starting the study\n", dir.string().c_str());
-  auto open_store = [&] {
-    return can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);
-  };
-  SweepStore store = place.mpi ? open_store_or_release_ranks(open_store) : open_store();
+  SweepStore store =
+      can_resume ? SweepStore::resume(store_file, base, def) : SweepStore::create(store_file, base, def, o.overwrite);
   const SweepStoreReadReport& rr = store.read_report();
   if (can_resume && !o.study.quiet) {
     std::fprintf(stderr, "vibroimpact: resuming: %zu of %zu points and %zu + %zu bifurcation steps in the store",
@@ -156,6 +155,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
   {
     InterruptScope interrupt;
     if (place.mpi) {
+      release_ranks.starting();
       DistributedSweepRun distributed_run =
           run_sweep_distributed(base, def, store.loaded(), distributed_options(run, store));
       results = std::move(distributed_run.results);

@@ -15,17 +15,23 @@ namespace vibroimpact::cli {
 void run_sweep_worker_rank(const CaseFile& base, const SweepDefinition& def, unsigned threads,
                            const std::atomic<bool>* cancel);
 
-/// Rank 0 opens its store with `open`; if that throws, the other ranks are released first (so
-/// that they end instead of waiting for work), then the error goes on.
-template <class OpenStore>
-auto open_store_or_release_ranks(OpenStore open) {
-  try {
-    return open();
-  } catch (...) {
-    refuse_distributed_sweep_start();
-    throw;
+/// Rank 0 of an MPI job: when it leaves scope before starting() was called (an error before
+/// the work began: a refused store, a bad output folder), it releases the other ranks, which
+/// would otherwise wait for work forever; they end with status 2, rank 0 reports the error.
+class ReleaseRanksUnlessStarted {
+ public:
+  ReleaseRanksUnlessStarted() = default;
+  ~ReleaseRanksUnlessStarted() {
+    if (distributed::job().mpi && !started_) refuse_distributed_sweep_start();
   }
-}
+  ReleaseRanksUnlessStarted(const ReleaseRanksUnlessStarted&) = delete;
+  ReleaseRanksUnlessStarted& operator=(const ReleaseRanksUnlessStarted&) = delete;
+  /// Called just before run_sweep_distributed (which starts the other ranks itself).
+  void starting() { started_ = true; }
+
+ private:
+  bool started_ = false;
+};
 
 /// The options of rank 0's run: those of the threaded run, records appended to `store` in
 /// batches (one sync per batch).

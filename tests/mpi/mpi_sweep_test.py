@@ -7,7 +7,7 @@ of analysis/sweep.hpp says a point's result depends only on the case, the study 
 index, so every rank count and every kill + resume must give the same bytes.
 
   same N        mpirun -n N gives the files of the threaded run (sweep.csv, and the branch
-                CSVs of a 1-D study with --bifurcation)
+                CSVs of a 1-D study with --bifurcation); a refused start ends the job
   kill R        SIGKILL rank R mid-study: the job ends (bounded by a timeout) with an error
                 naming the killed rank; --resume with another rank count completes it, and the
                 files equal the threaded run's
@@ -101,6 +101,11 @@ def test_same(ranks):
         checked(sweep(work / f"{name}_threads", study, threads=2), f"threaded {name}")
         run = checked(sweep(work / f"{name}_mpi", study, threads=1, ranks=ranks), f"mpirun -n {ranks} {name}")
         same_files(work / f"{name}_threads", work / f"{name}_mpi", f"mpirun -n {ranks} ({name})")
+    # Rank 0 refusing to start (the folder holds a study, no --resume) ends every rank: a
+    # clear error and status 2, not a job left waiting for work.
+    refused = sweep(work / "map_mpi", MAP, threads=1, ranks=ranks)
+    if refused.returncode == 0 or "already holds a study" not in refused.stderr:
+        fail(f"a refused start under mpirun: exit {refused.returncode}\n{refused.stderr}")
     # With threads inside the ranks too.
     checked(sweep(work / "map_mpi_t2", MAP, threads=2, ranks=ranks), f"mpirun -n {ranks} --threads 2")
     same_files(work / "map_threads", work / "map_mpi_t2", f"mpirun -n {ranks} --threads 2 (map)")

@@ -9,8 +9,8 @@
 #include <cstring>
 #include <limits>
 
-#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/analysis/attractor_search_bytes.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 
 using namespace vibroimpact;
 
@@ -23,7 +23,8 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 TEST(ByteCodec, NumbersStringsOptionalsAndVectorsRoundTrip) {
   ByteWriter w;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  w.put(-0.0), w.put(nan), w.put(std::string("k = 3\n")), w.put(std::optional<double>{}), w.put(std::optional<double>{2.5});
+  w.put(-0.0), w.put(nan), w.put(std::string("k = 3\n")), w.put(std::optional<double>{}),
+      w.put(std::optional<double>{2.5});
   w.put(std::vector<double>{1e-300, 0.1}), w.put(RegimeClass::Chaotic);
   ByteReader r(w.bytes());
   double a = 1, b = 0;
@@ -56,7 +57,8 @@ TEST(ByteCodec, AttractorSearchOfThePaperCaseRoundTripsBitForBit) {
   o.starts.random_starts = 1;
   o.threads = 1;
   o.regime.chaos_test_periods = 0;
-  const AttractorSearch computed = find_attractors(read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml").machine, o);
+  const AttractorSearch computed = find_attractors(
+      read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml").machine, o);
   ASSERT_FALSE(computed.attractors.empty());
   ByteWriter w;
   encode(w, computed);

@@ -92,8 +92,8 @@ TEST(WorkPool, CancelledRunReturnsWithoutHandingOutTheRest) {
   const vd::ComputeUnit compute = [&](std::uint64_t, const vd::EmitPiece&) {
     if (++computed == 5) cancel.store(true);
   };
-  const vd::WorkPoolReport report =
-      vd::run_work_pool(iota_units(1000), compute, [](std::span<const vd::Piece>) {}, {.threads = 1, .cancel = &cancel});
+  const vd::WorkPoolReport report = vd::run_work_pool(iota_units(1000), compute, [](std::span<const vd::Piece>) {},
+                                                      {.threads = 1, .cancel = &cancel});
   EXPECT_LT(computed.load(), 1000);
   EXPECT_EQ(report.ranks[0].units, static_cast<std::size_t>(computed.load()));
 }

@@ -78,8 +78,9 @@ class SweepScheduler {
       next = branch.size();
       state = branch_continuation_state(branch);
     }
-    continue_branch(base_, def_, direction, next, state, [this] { return cancelled(); },
-                    [this](SweepRecord record) { finish(std::move(record)); });
+    continue_branch(
+        base_, def_, direction, next, state, [this] { return cancelled(); },
+        [this](SweepRecord record) { finish(std::move(record)); });
   }
 
   /// Hands the record to the caller, then files it in the results and reports progress.

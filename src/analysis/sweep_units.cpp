@@ -56,9 +56,8 @@ std::size_t sweep_records_to_do(const SweepDefinition& def, const SweepResults& 
   return n;
 }
 
-void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const SweepResults& done,
-                        std::uint64_t unit, const std::function<void(SweepRecord)>& emit,
-                        const std::atomic<bool>* cancel) {
+void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const SweepResults& done, std::uint64_t unit,
+                        const std::function<void(SweepRecord)>& emit, const std::atomic<bool>* cancel) {
   const std::size_t points = def.point_count();
   auto stop = [cancel] { return cancel && cancel->load(); };
   if (unit < points) {

@@ -86,17 +86,15 @@ EnvelopePointCheck check_point(const Case& design, const EnvelopePoint& p, const
 /// item's check (the design command runs the same steps on every rank; rank 0 writes).
 template <class CheckItem, class Slots>
 void check_items_over_ranks(std::size_t count, unsigned threads, const CheckItem& check_item, const Slots& slots) {
-  const std::vector<std::string> bytes = distributed::compute_everywhere(
-      count,
-      [&](std::size_t i) {
-        check_item(i);
-        const auto [point, runs] = slots(i);
-        ByteWriter w;
-        encode(w, *point);
-        w.put(*runs);
-        return w.bytes();
-      },
-      {.threads = threads});
+  const auto checked_bytes = [&](std::size_t i) {
+    check_item(i);
+    const auto [point, runs] = slots(i);
+    ByteWriter w;
+    encode(w, *point);
+    w.put(*runs);
+    return w.bytes();
+  };
+  const std::vector<std::string> bytes = distributed::compute_everywhere(count, checked_bytes, {.threads = threads});
   for (std::size_t i = 0; i < count; ++i) {
     const auto [point, runs] = slots(i);
     ByteReader r(bytes[i]);
@@ -237,9 +235,10 @@ std::vector<EnvelopeCheck> check_envelopes(std::span<const Case> designs, const 
     checks[it.design].points[it.point] =
         check_point(designs[it.design], checks[it.design].grid.points[it.point], limits, options, runs[i]);
   };
-  if (distributed::job().mpi) check_items_over_ranks(items.size(), options.threads, check_item, [&](std::size_t i) {
-      return std::pair{&checks[items[i].design].points[items[i].point], &runs[i]};
-    });
+  const auto slots = [&](std::size_t i) {
+    return std::pair{&checks[items[i].design].points[items[i].point], &runs[i]};
+  };
+  if (distributed::job().mpi) check_items_over_ranks(items.size(), options.threads, check_item, slots);
   else parallel_for(items.size(), options.threads, check_item);
   for (std::size_t i = 0; i < items.size(); ++i) checks[items[i].design].regime_runs += runs[i];
   for (auto& c : checks) summarise(c);

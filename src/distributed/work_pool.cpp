@@ -3,8 +3,8 @@
 // of every other rank. Protocol, worker rank r -> rank 0: Request(threads) once, then per
 // unit any number of Piece(unit, bytes) and one Done(unit, busy seconds) or Failed(unit,
 // message); rank 0 -> r: kSlotsPerThread Assign(unit) or Stop per thread at the request, then
-// one per Done/Failed. A rank is finished when each of its slots has been sent a Stop; MPI keeps the order of the messages
-// between two ranks, so a unit's pieces arrive before its Done.
+// one per Done/Failed. A rank is finished when each of its slots has been sent a Stop; MPI keeps the order of the
+// messages between two ranks, so a unit's pieces arrive before its Done.
 #include <chrono>
 #include <cstring>
 #include <exception>

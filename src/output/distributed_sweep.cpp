@@ -55,7 +55,8 @@ DistributedSweepRun run_sweep_distributed(const CaseFile& base, const SweepDefin
   const std::size_t total = sweep_records_to_do(def, done);
   std::size_t received = 0;
   const distributed::ComputeUnit compute = [&](std::uint64_t unit, const distributed::EmitPiece& emit) {
-    compute_sweep_unit(base, def, done, unit, [&](SweepRecord r) { emit(sweep_record_line(r)); }, run.cancel);
+    compute_sweep_unit(
+        base, def, done, unit, [&](SweepRecord r) { emit(sweep_record_line(r)); }, run.cancel);
   };
   SweepResults& results = out.results;
   if (coordinator) results = done;
@@ -63,7 +64,8 @@ DistributedSweepRun run_sweep_distributed(const CaseFile& base, const SweepDefin
     std::vector<SweepRecord> records(pieces.size());
     for (std::size_t i = 0; i < pieces.size(); ++i)
       if (!parse_sweep_record_line(pieces[i].bytes, records[i]))
-        throw std::runtime_error(fmt::format("distributed sweep: the record of unit {} arrived damaged", pieces[i].unit));
+        throw std::runtime_error(
+            fmt::format("distributed sweep: the record of unit {} arrived damaged", pieces[i].unit));
     if (run.on_records) run.on_records(records);
     for (auto& r : records) file_sweep_record(results, std::move(r));
     received += records.size();

@@ -180,9 +180,8 @@ std::size_t sweep_records_to_do(const SweepDefinition& def, const SweepResults& 
 /// Computes one unit, handing every record to `emit` as soon as it exists: a point gives one
 /// record, a branch one per step from where `done`'s branch ends (only done.up / done.down are
 /// read). Returns early, between records, when *cancel becomes true.
-void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const SweepResults& done,
-                        std::uint64_t unit, const std::function<void(SweepRecord)>& emit,
-                        const std::atomic<bool>* cancel = nullptr);
+void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const SweepResults& done, std::uint64_t unit,
+                        const std::function<void(SweepRecord)>& emit, const std::atomic<bool>* cancel = nullptr);
 /// Files one record in `results` (a point by its index; a step at the end of its branch, which
 /// must be the next one). Throws std::logic_error / std::out_of_range otherwise.
 void file_sweep_record(SweepResults& results, SweepRecord record);

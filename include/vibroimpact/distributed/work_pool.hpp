@@ -70,7 +70,7 @@ struct WorkPoolReport {
 };
 
 struct WorkPoolOptions {
-  unsigned threads = 0;                      // worker threads per rank; 0: all cores
+  unsigned threads = 0;                       // worker threads per rank; 0: all cores
   const std::atomic<bool>* cancel = nullptr;  // true: hand out no new unit (rank 0 decides)
 };
 

@@ -17,8 +17,8 @@
 namespace vibroimpact {
 
 struct DistributedSweepRun {
-  bool started = false;  // false on ranks > 0 when rank 0 could not start (it reports why)
-  SweepResults results;  // rank 0: `done` completed (unless cancelled); other ranks: empty
+  bool started = false;              // false on ranks > 0 when rank 0 could not start (it reports why)
+  SweepResults results;              // rank 0: `done` completed (unless cancelled); other ranks: empty
   distributed::WorkPoolReport load;  // rank 0: units and busy time per rank
 };
 

@@ -18,7 +18,7 @@ namespace vibroimpact {
 class ByteWriter {
  public:
   template <class T>
-    requires std::is_arithmetic_v<T> || std::is_enum_v<T>
+  requires std::is_arithmetic_v<T> || std::is_enum_v<T>
   void put(T v) {
     const std::size_t at = bytes_.size();
     bytes_.resize(at + sizeof v);
@@ -53,7 +53,7 @@ class ByteReader {
   explicit ByteReader(std::string_view bytes) : bytes_(bytes) {}
 
   template <class T>
-    requires std::is_arithmetic_v<T> || std::is_enum_v<T>
+  requires std::is_arithmetic_v<T> || std::is_enum_v<T>
   void get(T& v) {
     need(sizeof v);
     std::memcpy(&v, bytes_.data() + pos_, sizeof v);

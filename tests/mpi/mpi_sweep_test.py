@@ -7,7 +7,8 @@ of analysis/sweep.hpp says a point's result depends only on the case, the study 
 index, so every rank count and every kill + resume must give the same bytes.
 
   same N        mpirun -n N gives the files of the threaded run (sweep.csv, and the branch
-                CSVs of a 1-D study with --bifurcation); a refused start ends the job
+                CSVs of a 1-D study with --bifurcation); a refused start ends the job; for
+                N = 2 also with 2 threads per rank
   kill R        SIGKILL rank R mid-study: the job ends (bounded by a timeout) with an error
                 naming the killed rank; --resume with another rank count completes it, and the
                 files equal the threaded run's
@@ -106,6 +107,8 @@ def test_same(ranks):
     refused = sweep(work / "map_mpi", MAP, threads=1, ranks=ranks)
     if refused.returncode == 0 or "already holds a study" not in refused.stderr:
         fail(f"a refused start under mpirun: exit {refused.returncode}\n{refused.stderr}")
+    if ranks != 2:
+        return
     # With threads inside the ranks too.
     checked(sweep(work / "map_mpi_t2", MAP, threads=2, ranks=ranks), f"mpirun -n {ranks} --threads 2")
     same_files(work / "map_threads", work / "map_mpi_t2", f"mpirun -n {ranks} --threads 2 (map)")

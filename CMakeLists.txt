@@ -57,10 +57,21 @@ target_link_libraries(vibroimpact_lib
   PRIVATE Ceres::ceres tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 vibroimpact_enable_warnings(vibroimpact_lib)
 
-# The command-line tool: a thin layer over the library.
+# The command-line tool: a thin layer over the library. `identify` (the only user of Ceres)
+# runs in a helper executable beside it, so that the other commands do not load Ceres and its
+# ~20 shared libraries at start-up (src/cli/launcher/identify_launcher.cpp).
 file(GLOB_RECURSE VIBROIMPACT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(vibroimpact ${VIBROIMPACT_CLI_SOURCES})
-target_link_libraries(vibroimpact PRIVATE vibroimpact_lib CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+list(FILTER VIBROIMPACT_CLI_SOURCES EXCLUDE REGEX "/src/cli/(launcher/|identify_command\\.cpp)")
+add_library(vibroimpact_cli_objects OBJECT ${VIBROIMPACT_CLI_SOURCES})
+target_link_libraries(vibroimpact_cli_objects PUBLIC vibroimpact_lib CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+vibroimpact_enable_warnings(vibroimpact_cli_objects)
+add_executable(vibroimpact-identify src/cli/identify_command.cpp)
+target_link_libraries(vibroimpact-identify PRIVATE vibroimpact_cli_objects)
+vibroimpact_enable_warnings(vibroimpact-identify)
+add_executable(vibroimpact src/cli/launcher/identify_launcher.cpp)
+target_link_libraries(vibroimpact PRIVATE vibroimpact_cli_objects)
+target_link_options(vibroimpact PRIVATE LINKER:--as-needed)
+add_dependencies(vibroimpact vibroimpact-identify)
 vibroimpact_enable_warnings(vibroimpact)
 
 # Install and export, so other CMake projects can find_package(vibroimpact) and link
@@ -69,7 +80,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(vibroimpact_lib PROPERTIES EXPORT_NAME vibroimpact)
 install(TARGETS vibroimpact_lib EXPORT vibroimpactTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS vibroimpact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS vibroimpact vibroimpact-identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ ${VIBROIMPACT_GENERATED_INCLUDE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT vibroimpactTargets NAMESPACE vibroimpact::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vibroimpact)

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/result_writers.hpp"
+#include "vibroimpact/output/timeseries_csv_writer.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -86,6 +88,16 @@ void run_simulate(const SimulateCommandOptions& o) {
     progress.update(fraction, fmt::format("t = {:.4g} s", fraction * c.duration_s));
     return !g_interrupted.load();
   };
+  // The time series goes to timeseries.csv and to the figures' decimation as it is produced:
+  // memory does not grow with the run's length.
+  std::optional<TimeSeriesCsvWriter> csv;
+  if (file.output.timeseries) csv.emplace(dir / "timeseries.csv");
+  std::optional<plot::FigureSeriesCollector> figure_rows;
+  if (!o.no_plots) figure_rows.emplace(c, 0.0, c.duration_s, options.output.sample_rate_hz);
+  options.on_timeseries_row = [&csv, &figure_rows](const TimeSeriesRow& row) {
+    if (csv) csv->add(row);
+    if (figure_rows) figure_rows->add(row);
+  };
   SimulationResult result;
   {
     InterruptScope interrupt;
@@ -93,13 +105,14 @@ void run_simulate(const SimulateCommandOptions& o) {
   }
   progress.finish();
 
+  if (csv) csv->commit();
   write_simulation_result(dir, file, result);
 
   // Figures (write_simulation_figures, include/vibroimpact/plot/). A missing gnuplot is a
   // warning, never a failure: the data files are already written.
   if (!o.no_plots) {
     try {
-      const plot::PlotResult plots = plot::write_simulation_figures(c, result, dir);
+      const plot::PlotResult plots = plot::write_simulation_figures(c, result, figure_rows->finish(), dir);
       for (const std::string& warning : plots.warnings)
         std::fprintf(stderr, "vibroimpact: warning: %s\n", warning.c_str());
       // One self-contained page with the case, the key numbers, the figures and the warnings.

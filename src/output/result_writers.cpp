@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/output/result_writers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -54,30 +55,57 @@ nlohmann::ordered_json to_json(const toml::node& n) {
 
 }  // namespace
 
+std::string_view timeseries_csv_header() {
+  return "t_s,w1_m,w2_m,v1_mps,v2_mps,m2_kg,contact_force_n,support_force_n,dissipated_energy_j\n";
+}
+
+std::size_t format_timeseries_row(char* out, const TimeSeriesRow& r) {
+  char* p = out;
+  for (const double v : {r.t_s, r.w1_m, r.w2_m, r.v1_mps, r.v2_mps, r.m2_kg, r.contact_force_n, r.support_force_n,
+                         r.dissipated_energy_j}) {
+    if (p != out) *p++ = ',';
+    p = fmt::format_to(p, "{}", v);
+  }
+  *p++ = '\n';
+  return static_cast<std::size_t>(p - out);
+}
+
 void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& s) {
   fmt::memory_buffer buf;
-  fmt::format_to(std::back_inserter(buf),
-                 "t_s,w1_m,w2_m,v1_mps,v2_mps,m2_kg,contact_force_n,support_force_n,dissipated_energy_j\n");
+  buf.append(timeseries_csv_header());
   const std::size_t n = s.size();
   // Columns the simulator did not fill are written NaN rather than read out of bounds.
   const auto at = [](const std::vector<double>& column, std::size_t i) {
     return i < column.size() ? column[i] : std::nan("");
   };
-  for (std::size_t i = 0; i < n; ++i)
-    append_row(buf, {s.t_s[i], at(s.w1_m, i), at(s.w2_m, i), at(s.v1_mps, i), at(s.v2_mps, i), at(s.m2_kg, i),
-                     at(s.contact_force_n, i), at(s.support_force_n, i), at(s.dissipated_energy_j, i)});
+  char row[512];
+  for (std::size_t i = 0; i < n; ++i) {
+    const TimeSeriesRow r{s.t_s[i],          at(s.w1_m, i),           at(s.w2_m, i),
+                          at(s.v1_mps, i),   at(s.v2_mps, i),         at(s.m2_kg, i),
+                          at(s.contact_force_n, i), at(s.support_force_n, i), at(s.dissipated_energy_j, i)};
+    const std::size_t length = format_timeseries_row(row, r);
+    buf.append(row, row + length);
+  }
   write_buffer(file, buf);
 }
 
 void write_impacts_csv(const std::filesystem::path& file, const std::vector<ImpactRecord>& impacts) {
-  fmt::memory_buffer buf;
-  fmt::format_to(std::back_inserter(buf),
-                 "onset_s,release_s,duration_s,impact_velocity_mps,peak_force_n,impulse_n_s,dissipated_energy_j,"
-                 "mass_lost_kg\n");
-  for (const ImpactRecord& r : impacts)
-    append_row(buf, {r.onset_s, r.release_s, r.duration_s, r.impact_velocity_mps, r.peak_force_n, r.impulse_n_s,
-                     r.dissipated_energy_j, r.mass_lost_kg});
-  write_buffer(file, buf);
+  // Written in chunks: a long run's 100 000 impacts never sit in memory twice.
+  write_file_atomically(file, [&impacts](std::ostream& out) {
+    fmt::memory_buffer buf;
+    fmt::format_to(std::back_inserter(buf),
+                   "onset_s,release_s,duration_s,impact_velocity_mps,peak_force_n,impulse_n_s,dissipated_energy_j,"
+                   "mass_lost_kg\n");
+    for (const ImpactRecord& r : impacts) {
+      append_row(buf, {r.onset_s, r.release_s, r.duration_s, r.impact_velocity_mps, r.peak_force_n, r.impulse_n_s,
+                       r.dissipated_energy_j, r.mass_lost_kg});
+      if (buf.size() >= 64 * 1024) {
+        out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+        buf.clear();
+      }
+    }
+    out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  });
 }
 
 std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r) {
@@ -106,7 +134,7 @@ std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r
                       {"v2_mps", number(f.x[kV2])},
                       {"m2_kg", number(f.x[kMass])},
                       {"dissipated_energy_j", number(f.x[kEnergy])}};
-  j["timeseries_rows"] = r.series.size();
+  j["timeseries_rows"] = std::max(r.series.size(), r.timeseries_rows);
   j["case_toml"] = case_toml;
   j["case"] = to_json(toml::parse(std::string_view(case_toml), std::string_view("case echo")));
   return j.dump(2) + "\n";
@@ -119,7 +147,9 @@ void write_summary_json(const std::filesystem::path& file, const CaseFile& c, co
 std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const CaseFile& c,
                                                            const SimulationResult& result) {
   std::vector<std::filesystem::path> written;
-  if (c.output.timeseries) {
+  // A series streamed during the run (TimeSeriesCsvWriter) is already in place.
+  const bool streamed = result.series.size() == 0 && result.timeseries_rows > 0;
+  if (c.output.timeseries && !streamed) {
     write_timeseries_csv(dir / "timeseries.csv", result.series);
     written.push_back(dir / "timeseries.csv");
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -78,26 +79,6 @@ std::vector<Panel> whole_and_zoom(const Axis& y, const std::vector<Series>& whol
   right.x.min = zoom.begin;
   right.x.max = zoom.end;
   return {std::move(left), std::move(right)};
-}
-
-// Frame states once per excitation period (theta(t) crossing a multiple of 2 pi), linearly
-// interpolated between samples: the stroboscopic (Poincare) points of the phase portrait.
-Series stroboscopic_points(const Case& c, const TimeSeries& ts, double t_from) {
-  Series s = points("once per period", {}, {}, colours::red);
-  s.point_size = 1.1;
-  constexpr double two_pi = 2.0 * std::numbers::pi;
-  for (std::size_t i = 1; i < ts.size(); ++i) {
-    if (ts.t_s[i] < t_from) continue;
-    const double p0 = c.excitation.phase_at(ts.t_s[i - 1]) / two_pi;
-    const double p1 = c.excitation.phase_at(ts.t_s[i]) / two_pi;
-    const double k = std::floor(p1);
-    if (std::floor(p0) < k && p1 > p0) {
-      const double a = (k - p0) / (p1 - p0);
-      s.x.push_back(ts.w1_m[i - 1] + a * (ts.w1_m[i] - ts.w1_m[i - 1]));
-      s.y.push_back(ts.v1_mps[i - 1] + a * (ts.v1_mps[i] - ts.v1_mps[i - 1]));
-    }
-  }
-  return s;
 }
 
 // The time windows every simulation figure draws, and the names they are titled with.
@@ -188,14 +169,12 @@ std::optional<Figure> support_force_figure(const TimeSeries& ts, const RunWindow
        "Force of the supports on the frame", "Reaction force of the support springs and dampers on the frame."});
 }
 
-std::optional<Figure> phase_portrait_figure(const Case& c, const TimeSeries& ts, const RunWindows& w,
+std::optional<Figure> phase_portrait_figure(const PhasePortraitData& phase, const RunWindows& w,
                                             const PlotOptions& options) {
-  if (!has_column(ts, &TimeSeries::w1_m) || !has_column(ts, &TimeSeries::v1_mps)) return std::nullopt;
-  const double from = w.whole.end - options.steady_fraction * w.duration;
-  Series orbit = window_series("trajectory", ts, &TimeSeries::w1_m, {from, w.whole.end}, colours::blue);
-  Series velocity = window_series("", ts, &TimeSeries::v1_mps, {from, w.whole.end});
-  orbit.x = std::move(orbit.y);
-  orbit.y = std::move(velocity.y);
+  if (phase.orbit.x.empty()) return std::nullopt;
+  const double from = phase.from_s;
+  // Thinned on a pixel grid (curve_thinning.hpp): the same pixels as every sample, however long the run.
+  Series orbit = line("trajectory", phase.orbit.x, phase.orbit.y, colours::blue);
   orbit.decimate = false;
   orbit.line_width = 1.0;
   Panel p = make_panel(
@@ -203,7 +182,8 @@ std::optional<Figure> phase_portrait_figure(const Case& c, const TimeSeries& ts,
       axis("frame displacement w₁", DisplayUnit::Millimetre),
       axis("frame velocity dw₁/dt", DisplayUnit::MetrePerSecond), {std::move(orbit)});
   p.key = KeyPlacement::AboveFigure;
-  Series strobe = stroboscopic_points(c, ts, from);
+  Series strobe = points("once per period", phase.strobe_w1_m, phase.strobe_v1_mps, colours::red);
+  strobe.point_size = 1.1;
   if (!strobe.x.empty()) p.series.push_back(std::move(strobe));
   Figure f = make_figure("phase_portrait", "Phase portrait of the frame — " + w.case_name,
                          "Frame velocity against frame displacement over the steady part of the run; red dots: the "
@@ -223,6 +203,35 @@ std::optional<Figure> dissipated_energy_figure(const TimeSeries& ts, const RunWi
                      {std::move(p)});
 }
 
+// Markers that fall on one cell of a grid finer than the pixels (4 per pixel each way) are
+// drawn once: a long run's 100 000 impacts become at most a few thousand markers, same image.
+void thin_points_to_pixels(Series& s, int cells_x = 4800, int cells_y = 2800) {
+  if (s.x.size() <= 2000) return;
+  const auto [xlo, xhi] = std::minmax_element(s.x.begin(), s.x.end());
+  const auto [ylo, yhi] = std::minmax_element(s.y.begin(), s.y.end());
+  const double cw = std::max(*xhi - *xlo, 1e-300) / cells_x, ch = std::max(*yhi - *ylo, 1e-300) / cells_y;
+  std::vector<std::uint64_t> seen;
+  seen.reserve(s.x.size());
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const auto cx = static_cast<std::uint64_t>(std::lround((s.x[i] - *xlo) / cw));
+    const auto cy = static_cast<std::uint64_t>(std::lround((s.y[i] - *ylo) / ch));
+    seen.push_back(cy * 65536u + cx);
+  }
+  std::vector<std::uint64_t> sorted = seen;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<bool> drawn(sorted.size(), false);
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const auto at = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), seen[i]) - sorted.begin());
+    if (drawn[at]) continue;
+    drawn[at] = true;
+    x.push_back(s.x[i]);
+    y.push_back(s.y[i]);
+  }
+  s.x = std::move(x);
+  s.y = std::move(y);
+}
+
 std::optional<Figure> impact_peaks_figure(const SimulationResult& result, const RunWindows& w) {
   Series peaks = points("peak force of an impact", {}, {}, colours::red);
   for (const ImpactRecord& impact : result.impacts) {
@@ -231,6 +240,7 @@ std::optional<Figure> impact_peaks_figure(const SimulationResult& result, const 
     peaks.y.push_back(impact.peak_force_n);
   }
   if (peaks.x.empty()) return std::nullopt;
+  thin_points_to_pixels(peaks);
   peaks.point_size = 0.5;
   Panel p = make_panel(std::to_string(result.impacts.size()) + " impacts", time_axis(),
                        axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
@@ -243,9 +253,11 @@ std::optional<Figure> impact_peaks_figure(const SimulationResult& result, const 
 
 }  // namespace
 
-std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result, const PlotOptions& options) {
+namespace {
+
+std::vector<Figure> figures_of(const Case& c, const TimeSeries& ts, const PhasePortraitData& phase,
+                               const SimulationResult& result, const PlotOptions& options) {
   options.validate();
-  const TimeSeries& ts = result.series;
   std::vector<Figure> figures;
   if (ts.size() < 2) return figures;
   const RunWindows w = run_windows(c, ts, options);
@@ -257,28 +269,51 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
   add(load_mass_figure(ts, w, options));
   add(contact_force_figure(ts, w));
   add(support_force_figure(ts, w));
-  add(phase_portrait_figure(c, ts, w, options));
+  add(phase_portrait_figure(phase, w, options));
   add(dissipated_energy_figure(ts, w));
   add(impact_peaks_figure(result, w));
   return figures;
 }
 
-PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const std::filesystem::path& dir,
-                                    const PlotOptions& options) {
-  const auto figures = simulation_figures(c, result, options);
+PlotResult draw(const std::vector<Figure>& figures, const TimeSeries& ts, const std::filesystem::path& dir,
+                const PlotOptions& options) {
   PlotResult out;
   if (figures.empty()) {
     out.warnings.emplace_back("no time series recorded: no simulation figures drawn");
     return out;
   }
   out = write_figures(figures, dir, options);
-  const TimeSeries& ts = result.series;
   for (auto [column, what] : {std::pair{&TimeSeries::w1_m, "w1"}, std::pair{&TimeSeries::m2_kg, "m2"},
                               std::pair{&TimeSeries::contact_force_n, "contact force"},
                               std::pair{&TimeSeries::support_force_n, "support force"},
                               std::pair{&TimeSeries::dissipated_energy_j, "dissipated energy"}})
     if (!has_column(ts, column)) out.warnings.push_back(std::string("time series has no ") + what + ": figure skipped");
   return out;
+}
+
+}  // namespace
+
+std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result, const PlotOptions& options) {
+  const TimeSeries& ts = result.series;
+  PhasePortraitData phase;
+  if (ts.size() >= 2)
+    phase = phase_portrait_data(c, ts, ts.t_s.back() - options.steady_fraction * (ts.t_s.back() - ts.t_s.front()));
+  return figures_of(c, ts, phase, result, options);
+}
+
+std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                       const PlotOptions& options) {
+  return figures_of(c, series.series, series.phase.value_or(PhasePortraitData{}), result, options);
+}
+
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const std::filesystem::path& dir,
+                                    const PlotOptions& options) {
+  return draw(simulation_figures(c, result, options), result.series, dir, options);
+}
+
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                    const std::filesystem::path& dir, const PlotOptions& options) {
+  return draw(simulation_figures(c, result, series, options), series.series, dir, options);
 }
 
 TimeSeries read_timeseries_csv(const std::filesystem::path& csv_file) {

@@ -234,16 +234,30 @@ class RunRecorder {
   }
 
   void push_row(double t, const ContinuousState& x) {
+    ++result_.timeseries_rows;
+    const TimeSeriesRow row{t,
+                            x[kW1],
+                            x[kW2],
+                            x[kV1],
+                            x[kV2],
+                            system_.load_mass(t, x),
+                            system_.contact_force(t, x),
+                            system_.support_force(x),
+                            x[kEnergy]};
+    if (options_.on_timeseries_row) {
+      options_.on_timeseries_row(row);
+      return;
+    }
     TimeSeries& s = result_.series;
-    s.t_s.push_back(t);
-    s.w1_m.push_back(x[kW1]);
-    s.w2_m.push_back(x[kW2]);
-    s.v1_mps.push_back(x[kV1]);
-    s.v2_mps.push_back(x[kV2]);
-    s.m2_kg.push_back(system_.load_mass(t, x));
-    s.contact_force_n.push_back(system_.contact_force(t, x));
-    s.support_force_n.push_back(system_.support_force(x));
-    s.dissipated_energy_j.push_back(x[kEnergy]);
+    s.t_s.push_back(row.t_s);
+    s.w1_m.push_back(row.w1_m);
+    s.w2_m.push_back(row.w2_m);
+    s.v1_mps.push_back(row.v1_mps);
+    s.v2_mps.push_back(row.v2_mps);
+    s.m2_kg.push_back(row.m2_kg);
+    s.contact_force_n.push_back(row.contact_force_n);
+    s.support_force_n.push_back(row.support_force_n);
+    s.dissipated_energy_j.push_back(row.dissipated_energy_j);
   }
 
   void sample_stroboscope_at_start(const ContinuousState& x) {

@@ -145,7 +145,7 @@ SimulationResult simulate_from(const Case& c, const MachineState& start, double 
                                const SimulateOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult result;
-  if (options.output.timeseries && options.output.sample_rate_hz > 0.0) {
+  if (options.output.timeseries && options.output.sample_rate_hz > 0.0 && !options.on_timeseries_row) {
     const double rows = (t_end_s - start.t_s) * options.output.sample_rate_hz + 2.0;
     if (rows > 0.0 && rows < 5e7) {
       const auto n = static_cast<std::size_t>(rows);

@@ -16,6 +16,7 @@
 // settings the run used.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vibroimpact/formats/case_file.hpp"
@@ -25,6 +26,10 @@
 namespace vibroimpact {
 
 void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& series);
+/// The header line of timeseries.csv, and one row formatted into `out` (at least 512 chars;
+/// shortest round-trip numbers, no allocation); returns the characters written.
+std::string_view timeseries_csv_header();
+std::size_t format_timeseries_row(char* out, const TimeSeriesRow& row);
 void write_impacts_csv(const std::filesystem::path& file, const std::vector<ImpactRecord>& impacts);
 
 /// The summary document (JSON text, 2-space indent). NaN and infinities are written null.
@@ -32,6 +37,8 @@ std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r
 void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result);
 
 /// Writes all the files above into `dir` (created if missing); returns the paths written.
+/// A series streamed during the run (result.series empty, result.timeseries_rows > 0: see
+/// TimeSeriesCsvWriter) is not written again.
 /// Throws OutputError (formats/atomic_file.hpp) when a file cannot be written.
 std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const CaseFile& c,
                                                            const SimulationResult& result);

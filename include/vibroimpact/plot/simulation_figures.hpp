@@ -8,7 +8,8 @@
 //   load_mass          m2(t), kg: whole run | [0, PlotOptions::mass_zoom_s]
 //   contact_force      contact force, kN: whole run | zoom
 //   support_force      support force, kN: whole run | zoom
-//   phase_portrait     frame (w1 mm, dw1/dt m/s) over the last PlotOptions::steady_fraction,
+//   phase_portrait     frame (w1 mm, dw1/dt m/s) over the last PlotOptions::steady_fraction
+//                      (thinned on a pixel grid, curve_thinning.hpp),
 //                      with the once-per-period states (k dots for multiplicity k); narrower
 //                      image (height * 8/7 + 100 px) so the axes are about square
 //   dissipated_energy  dissipated energy, kJ: whole run
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/plot/figure_series.hpp"
 #include "vibroimpact/plot/render.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -30,6 +32,13 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
 /// Builds simulation_figures() and draws them into `dir`.
 PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const std::filesystem::path& dir,
                                     const PlotOptions& options = {});
+
+/// The same from a series streamed during the run (figure_series.hpp: FigureSeriesCollector)
+/// instead of result.series; the impacts still come from `result`.
+std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                       const PlotOptions& options = {});
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                    const std::filesystem::path& dir, const PlotOptions& options = {});
 
 /// One run to compare: its label in the key and its time series.
 struct LabelledRun {

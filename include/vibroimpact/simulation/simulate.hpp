@@ -20,6 +20,13 @@ struct TimeSeries {
   std::size_t size() const { return t_s.size(); }
 };
 
+/// One row of the time history (one line of timeseries.csv), handed to
+/// SimulateOptions::on_timeseries_row as it is produced.
+struct TimeSeriesRow {
+  double t_s = 0.0, w1_m = 0.0, w2_m = 0.0, v1_mps = 0.0, v2_mps = 0.0, m2_kg = 0.0;
+  double contact_force_n = 0.0, support_force_n = 0.0, dissipated_energy_j = 0.0;
+};
+
 /// One impact = one contact episode, from onset to release of the force pulse.
 /// For the rigid (Newton) law an impact is instantaneous: duration 0, peak force is not
 /// defined (reported as the impulse / 0 -> NaN); impulse_n_s carries the transmitted impulse.
@@ -47,7 +54,8 @@ struct SimulationResult {
   /// a caller asked for).
   RunStatus status = RunStatus::Finished;
   std::string status_message;  // why the run ended, human readable
-  TimeSeries series;
+  TimeSeries series;             // empty when the rows went to SimulateOptions::on_timeseries_row
+  std::size_t timeseries_rows = 0;  // rows recorded (into series or to on_timeseries_row)
   std::vector<ImpactRecord> impacts;
   double max_contact_force_n = 0.0;
   double max_support_force_n = 0.0;
@@ -66,6 +74,11 @@ struct SimulateOptions {
   SolverOptions solver{};  // the integrator's settings (case-file table [solver])
   /// The time series: recorded at output.sample_rate_hz when output.timeseries is set.
   OutputOptions output{};
+  /// When set, every time-series row goes here as it is produced instead of into
+  /// SimulationResult::series, so memory does not grow with the run (the CLI streams it to
+  /// timeseries.csv and into the figures' decimation). Called from the stepping loop: keep it
+  /// cheap (amortised constant time).
+  std::function<void(const TimeSeriesRow&)> on_timeseries_row;
   bool record_impacts = true;
   double steady_fraction = 0.2;  // tail of the run used for frame_amplitude_m
   /// Called now and then with the fraction of machine time done; return false to cancel

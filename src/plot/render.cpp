@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <random>
 #include <sstream>
 
 #include "vibroimpact/plot/decimation.hpp"
@@ -634,6 +635,67 @@ std::string gnuplot_script(const Figure& figure, const PlotOptions& options) {
   return script;
 }
 
+namespace {
+
+// What one gnuplot process said about each figure of a batch: its marker line
+// "@@vibroimpact figure I ERRNO@@" (GPVAL_ERRNO: 0 when the figure's commands ran cleanly),
+// and the output printed while it was drawn.
+struct BatchFigureOutcome {
+  bool reached = false;
+  bool ok = false;
+  std::string output;
+};
+
+std::vector<BatchFigureOutcome> batch_outcomes(const std::string& output, std::size_t first, std::size_t count) {
+  std::vector<BatchFigureOutcome> outcomes(count);
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string marker = "@@vibroimpact figure " + std::to_string(first + i) + " ";
+    const std::size_t at = output.find(marker, begin);
+    if (at == std::string::npos) {
+      outcomes[i].output = output.substr(begin);
+      break;
+    }
+    outcomes[i].reached = true;
+    outcomes[i].ok = output.compare(at + marker.size(), 3, "0@@") == 0;
+    outcomes[i].output = output.substr(begin, at - begin);
+    const std::size_t end = output.find('\n', at);
+    begin = end == std::string::npos ? output.size() : end + 1;
+  }
+  return outcomes;
+}
+
+// gnuplot reads a script on its standard input one byte per read() call (about 250 000 system
+// calls for the figures of one run); a file it loads is read buffered. The batch goes to a
+// temporary file in the output folder, removed afterwards.
+GnuplotRun run_gnuplot_batch(const std::filesystem::path& gnuplot, const std::string& batch,
+                             const std::filesystem::path& dir, double timeout_s) {
+  std::random_device rd;
+  char name[64];
+  std::snprintf(name, sizeof name, ".vibroimpact-figures-%08x.gp", static_cast<unsigned>(rd()));
+  const std::filesystem::path file = dir / name;
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << batch;
+    if (!out.good()) return run_gnuplot(gnuplot, batch, dir, timeout_s);  // stdin, then
+  }
+  GnuplotRun run = run_gnuplot(gnuplot, std::string("load '") + name + "'\n", dir, timeout_s);
+  std::error_code ec;
+  std::filesystem::remove(file, ec);
+  return run;
+}
+
+std::string gnuplot_failure(const std::string& name, bool timed_out, int exit_code, std::string detail) {
+  std::string message = "figure " + name + ": gnuplot ";
+  message += timed_out ? "timed out" : "failed (exit code " + std::to_string(exit_code) + ")";
+  detail = detail.substr(0, 600);
+  std::replace(detail.begin(), detail.end(), '\n', ' ');
+  if (!detail.empty()) message += ": " + detail;
+  return message;
+}
+
+}  // namespace
+
 PlotResult write_figures(std::span<const Figure> figures, const std::filesystem::path& dir,
                          const PlotOptions& options) {
   options.validate();
@@ -658,35 +720,64 @@ PlotResult write_figures(std::span<const Figure> figures, const std::filesystem:
       if (out.good()) result.files.push_back(script_path);
       else result.warnings.push_back("could not write " + script_path.string());
     }
-    if (!gnuplot) continue;
-    const auto png = dir / (f.name + ".png"), svg = dir / (f.name + ".svg");
     std::error_code ec;
-    std::filesystem::remove(png, ec);
-    std::filesystem::remove(svg, ec);
-    const GnuplotRun run = run_gnuplot(*gnuplot, scripts[i], dir, options.gnuplot_timeout_s);
-    WrittenFigure written{f.name, f.title, f.caption, {}, {}};
-    if (options.png && std::filesystem::exists(png)) written.png = png;
-    if (options.svg && std::filesystem::exists(svg)) written.svg = svg;
-    if (!run.ok()) {
-      std::string message = "figure " + f.name + ": gnuplot ";
-      message += run.timed_out ? "timed out" : "failed (exit code " + std::to_string(run.exit_code) + ")";
-      std::string detail = run.error_output.substr(0, 600);
-      std::replace(detail.begin(), detail.end(), '\n', ' ');
-      if (!detail.empty()) message += ": " + detail;
-      result.warnings.push_back(message);
-      // A partly written image is worse than none.
-      if (!written.png.empty()) std::filesystem::remove(png, ec);
-      if (!written.svg.empty()) std::filesystem::remove(svg, ec);
-      continue;
+    std::filesystem::remove(dir / (f.name + ".png"), ec);
+    std::filesystem::remove(dir / (f.name + ".svg"), ec);
+  }
+  if (!gnuplot) return result;
+
+  // One gnuplot process draws all the figures (starting gnuplot and its fonts costs more than
+  // most figures): each figure's script after `reset session`, then a marker with its error
+  // state. A figure that fails or times out is reported; the ones after it are drawn by a new
+  // process (each figure gets at most one timeout).
+  std::size_t next = 0;
+  while (next < figures.size()) {
+    std::string batch;
+    for (std::size_t i = next; i < figures.size(); ++i)
+      batch += "reset session\nreset errors\n" + scripts[i] + "print sprintf('@@vibroimpact figure " +
+               std::to_string(i) + " %d@@', GPVAL_ERRNO)\n";
+    const GnuplotRun run = run_gnuplot_batch(*gnuplot, batch, dir, options.gnuplot_timeout_s);
+    const auto outcomes = batch_outcomes(run.error_output, next, figures.size() - next);
+    std::size_t i = next;
+    for (; i < figures.size(); ++i) {
+      const Figure& f = figures[i];
+      const BatchFigureOutcome& outcome = outcomes[i - next];
+      if (!outcome.reached) break;
+      const auto png = dir / (f.name + ".png"), svg = dir / (f.name + ".svg");
+      std::error_code ec;
+      if (!outcome.ok) {
+        result.warnings.push_back(gnuplot_failure(f.name, false, 1, outcome.output));
+        // A partly written image is worse than none.
+        std::filesystem::remove(png, ec);
+        std::filesystem::remove(svg, ec);
+        continue;
+      }
+      WrittenFigure written{f.name, f.title, f.caption, {}, {}};
+      if (options.png && std::filesystem::exists(png)) written.png = png;
+      if (options.svg && std::filesystem::exists(svg)) written.svg = svg;
+      if (!written.svg.empty()) make_svg_images_crisp(written.svg);
+      if (!written.png.empty()) result.files.push_back(written.png);
+      if (!written.svg.empty()) result.files.push_back(written.svg);
+      if (written.png.empty() && written.svg.empty()) {
+        result.warnings.push_back("figure " + f.name + ": gnuplot wrote no file");
+        continue;
+      }
+      result.figures.push_back(std::move(written));
     }
-    if (!written.svg.empty()) make_svg_images_crisp(written.svg);
-    if (!written.png.empty()) result.files.push_back(written.png);
-    if (!written.svg.empty()) result.files.push_back(written.svg);
-    if (written.png.empty() && written.svg.empty()) {
-      result.warnings.push_back("figure " + f.name + ": gnuplot wrote no file");
-      continue;
+    if (i == figures.size()) break;
+    // Figure i never reached its marker: gnuplot timed out, died or could not start on it.
+    const Figure& f = figures[i];
+    std::error_code ec;
+    std::filesystem::remove(dir / (f.name + ".png"), ec);
+    std::filesystem::remove(dir / (f.name + ".svg"), ec);
+    const std::string detail = outcomes[i - next].output.empty() ? run.error_output : outcomes[i - next].output;
+    result.warnings.push_back(gnuplot_failure(f.name, run.timed_out, run.exit_code, detail));
+    if (!run.started) {
+      for (std::size_t j = i + 1; j < figures.size(); ++j)
+        result.warnings.push_back(gnuplot_failure(figures[j].name, false, run.exit_code, run.error_output));
+      break;
     }
-    result.figures.push_back(std::move(written));
+    next = i + 1;
   }
   return result;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
@@ -64,7 +65,7 @@ std::size_t format_timeseries_row(char* out, const TimeSeriesRow& r) {
   for (const double v : {r.t_s, r.w1_m, r.w2_m, r.v1_mps, r.v2_mps, r.m2_kg, r.contact_force_n, r.support_force_n,
                          r.dissipated_energy_j}) {
     if (p != out) *p++ = ',';
-    p = fmt::format_to(p, "{}", v);
+    p = fmt::format_to(p, FMT_COMPILE("{}"), v);  // compiled: no format-string parsing per number
   }
   *p++ = '\n';
   return static_cast<std::size_t>(p - out);

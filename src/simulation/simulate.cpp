@@ -7,12 +7,19 @@
 #include <variant>
 
 #include "run_recorder.hpp"
+#include <fmt/format.h>
+
+#include "vibroimpact/errors.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
+#include "vibroimpact/simulation/run_cost.hpp"
 #include "vibroimpact/simulation/machine_system.hpp"
 
 namespace vibroimpact {
 
 namespace {
+
+/// Memory budget of a run's recorded time series, rows (9 columns of 8 bytes: 7.2 GB).
+constexpr double kMaxTimeSeriesRows = 1e8;
 
 /// Contact mode consistent with a state: pressing/sticking when the bodies touch and the
 /// contact would push, separated otherwise.
@@ -77,7 +84,9 @@ static_assert(HybridStepper<RungeKutta4<kStateSize>, kStateSize>);
 template <class Law>
 void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end, const SimulateOptions& options,
                  SimulationResult& result) {
-  MachineSystem<Law> system(c, law, start, options.solver.divergence_bound_m);
+  // Rigid law: rebounds lower than the position tolerance are summed to their accumulation
+  // point (MachineSystem::begin_accumulation).
+  MachineSystem<Law> system(c, law, start, options.solver.divergence_bound_m, options.solver.absolute_tolerance_m);
   detail::RunRecorder<Law> recorder(system, options, result, start.t_s, t_end);
   ContinuousState x = start.x;
   recorder.record_initial(x);
@@ -144,9 +153,17 @@ ContactMode consistent_contact_mode(const Case& c, const ContinuousState& x) {
 SimulationResult simulate_from(const Case& c, const MachineState& start, double t_end_s,
                                const SimulateOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
+  check_run_cost(c, options.solver, t_end_s - start.t_s);
   SimulationResult result;
   if (options.output.timeseries && options.output.sample_rate_hz > 0.0) {
     const double rows = (t_end_s - start.t_s) * options.output.sample_rate_hz + 2.0;
+    // Memory budget of the recorded series: 9 columns of 8 bytes per row.
+    if (!(rows <= kMaxTimeSeriesRows))
+      throw InvalidCase("output.sample_rate",
+                        fmt::format("{:.4g} Hz over {:.4g} s asks for {:.3g} time-series rows ({:.3g} GB), more than "
+                                    "the {:.0e} rows a run may record; lower output.sample_rate",
+                                    options.output.sample_rate_hz, t_end_s - start.t_s, rows, rows * 72e-9,
+                                    kMaxTimeSeriesRows));
     if (rows > 0.0 && rows < 5e7) {
       const auto n = static_cast<std::size_t>(rows);
       TimeSeries& s = result.series;

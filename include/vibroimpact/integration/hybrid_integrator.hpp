@@ -119,14 +119,16 @@ double error_norm(const Vector<N>& error, const Vector<N>& x0, const Vector<N>& 
 namespace detail {
 
 /// Zeno protection: counts events that come without time advancing (closer together than
-/// kSameInstantFactor minimum steps, relative to max(1, |t|)).
+/// kSameInstantFactor times the larger of the minimum step and the time's rounding unit,
+/// relative to max(1, |t|); the rounding floor keeps the watch alive when min_step is 0).
 class EventPileUpWatch {
  public:
   static constexpr double kSameInstantFactor = 1e3;
 
   /// Notes an event at t; true when more than `limit` events came in a row at one instant.
   bool piles_up(double t, double min_step, int limit) {
-    if (t - last_event_t_ <= kSameInstantFactor * min_step * std::max(1.0, std::abs(t))) {
+    const double resolution = std::max(min_step, std::numeric_limits<double>::epsilon());
+    if (t - last_event_t_ <= kSameInstantFactor * resolution * std::max(1.0, std::abs(t))) {
       if (++events_at_one_instant_ > limit) return true;
     } else {
       events_at_one_instant_ = 0;

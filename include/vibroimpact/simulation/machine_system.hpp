@@ -59,10 +59,14 @@ class MachineSystem {
   using EventRecord = MachineEventInfo;
 
   /// divergence_bound_m: |w1| or |w2| beyond it makes a state invalid (SolverOptions).
-  MachineSystem(const Case& c, const Law& law, const MachineState& start, double divergence_bound_m)
+  /// chatter_height_m: rigid law only; rebounds lower than this are summed to their
+  /// accumulation point (begin_accumulation); 0 resolves every rebound.
+  MachineSystem(const Case& c, const Law& law, const MachineState& start, double divergence_bound_m,
+                double chatter_height_m = 0.0)
       : case_(c),
         law_(law),
         divergence_bound_m_(divergence_bound_m),
+        chatter_height_m_(chatter_height_m),
         mode_(start.mode),
         mass_at_floor_(start.mass_at_floor) {
     kinematic_ = c.excitation.kind == ExcitationKind::PrescribedMotion;
@@ -155,6 +159,7 @@ class MachineSystem {
         return delta > 0.0 ? std::min(kScale_n_per_m * delta, raw_contact_force(x)) : kScale_n_per_m * delta;
       }
       case GuardKind::StickForce: return contact_force(t, x);
+      case GuardKind::AccumulationPoint: return t - accumulation_.time_s;
       case GuardKind::SpringStage: return x[kW1] - case_.support.extra_stages[gd.index].offset_m;
       case GuardKind::MassFloor: return x[kMass] - final_mass_;
       case GuardKind::Breakpoint: return t - breakpoints_[gd.index];
@@ -190,7 +195,15 @@ class MachineSystem {
         break;
       case GuardKind::StickForce:
         mode_ = ContactMode::Separated;
+        accumulation_ = {};
         event.kind = MachineEvent::StickRelease;
+        break;
+      case GuardKind::AccumulationPoint:
+        // The summed chattering sequence ends here: sticking begins (begin_accumulation).
+        event.kind = MachineEvent::StickStart;
+        event.impulse_n_s = accumulation_.impulse_n_s;
+        event.energy_jump_j = accumulation_.energy_j;
+        accumulation_ = {};
         break;
       case GuardKind::SpringStage: event.kind = MachineEvent::StageSwitch; break;
       case GuardKind::MassFloor:
@@ -221,6 +234,7 @@ class MachineSystem {
     ForceRate,
     RecoveringContact,
     StickForce,
+    AccumulationPoint,
     SpringStage,
     MassFloor,
     Breakpoint
@@ -249,7 +263,10 @@ class MachineSystem {
         // not off the interpolant: peak forces are then as accurate as the integration.
         add_guard(GuardKind::ForceRate, force_rate_direction_);
         break;
-      case ContactMode::Sticking: add_guard(GuardKind::StickForce, CrossingDirection::Falling); break;
+      case ContactMode::Sticking:
+        add_guard(GuardKind::StickForce, CrossingDirection::Falling);
+        if (accumulation_.pending) add_guard(GuardKind::AccumulationPoint, CrossingDirection::Rising);
+        break;
     }
     for (std::size_t s = 0; s < case_.support.extra_count; ++s)
       add_guard(GuardKind::SpringStage, CrossingDirection::Either, s);
@@ -309,17 +326,17 @@ class MachineSystem {
   }
 
   /// Newton impact: relative velocity reverses with factor e; momentum is conserved (the
-  /// frame's velocity is kept when its motion is prescribed). Slow impacts end in sticking.
+  /// frame's velocity is kept when its motion is prescribed). Slow impacts end in sticking,
+  /// and so do plastic ones (e = 0); a chattering sequence is summed (begin_accumulation).
   void rigid_impact(double t, ContinuousState& x, MachineEventInfo& event) {
     if constexpr (kRigid) {
-      const double m2 = load_mass(t, x), m1 = case_.frame_mass_kg;
+      const double m2 = load_mass(t, x);
       const double approach = x[kV2] - x[kV1];  // > 0
-      const double mu = kinematic_ ? m2 : m1 * m2 / (m1 + m2);
-      const bool stick = approach < law_.sticking_velocity_mps;
+      const double mu = reduced_mass(m2);
+      const bool stick = approach < law_.sticking_velocity_mps || law_.restitution == 0.0;
       const double e = stick ? 0.0 : law_.restitution;
       const double impulse = mu * (1.0 + e) * approach;  // upward on the load, downward on the frame
-      x[kV2] -= impulse / m2;
-      if (!kinematic_) x[kV1] += impulse / m1;
+      apply_impulse(x, impulse, m2);
       x[kW2] = x[kW1];
       const double dissipated = 0.5 * mu * (1.0 - e * e) * approach * approach;
       x[kEnergy] += dissipated;
@@ -331,13 +348,68 @@ class MachineSystem {
         mode_ = ContactMode::Sticking;
         // A stuck load whose constraint force is already negative lifts off at once.
         if (contact_force(t, x) < 0.0) mode_ = ContactMode::Separated;
+      } else {
+        begin_accumulation(t, x, e * approach);
       }
     }
+  }
+
+  double reduced_mass(double m2) const {
+    const double m1 = case_.frame_mass_kg;
+    return kinematic_ ? m2 : m1 * m2 / (m1 + m2);
+  }
+  /// An impulse J upward on the load and downward on the frame (unless the frame is driven).
+  void apply_impulse(ContinuousState& x, double impulse, double m2) const {
+    x[kV2] -= impulse / m2;
+    if (!kinematic_) x[kV1] += impulse / case_.frame_mass_kg;
+  }
+
+  /// Accumulation of impacts (complete chattering). Just after an impact the load leaves
+  /// the grid at the relative speed u; under a relative acceleration a > 0 (load towards the
+  /// grid) that is constant over the sequence, the rebounds last 2u/a, 2ue/a, 2ue^2/a, ... and
+  /// accumulate, after infinitely many impacts, at
+  ///   t_inf = t + 2 u / (a (1 - e)),
+  /// where the load comes to rest on the grid (Nordmark & Piiroinen, Nonlinear Dyn. 58 (2009)
+  /// 85; the accumulation used by event-driven schemes such as Siconos). The sum is taken when
+  /// the next rebound's apex u^2 / (2a) is below chatter_height_m and a changes by less than
+  /// kChatterAccelerationChange of itself over [t, t_inf]: the load is caught now (a
+  /// momentum-conserving plastic catch, dissipating the remaining relative kinetic energy
+  /// mu u^2 / 2), stays on the grid, and sticking is reported at t_inf (AccumulationPoint guard).
+  /// The sequence's impulse mu u (1 + e) / (1 - e) goes into that StickStart record.
+  void begin_accumulation(double t, ContinuousState& x, double u) {
+    constexpr double kChatterAccelerationChange = 1e-3;
+    const double e = law_.restitution;
+    if (!(e < 1.0) || !(chatter_height_m_ > 0.0)) return;
+    ContinuousState dxdt, ahead, dxdt_ahead;
+    derivative(t, x, dxdt);  // Separated mode: free flight
+    const double a = dxdt[kV2] - dxdt[kV1];
+    if (!(a > 0.0) || !(u * u <= 2.0 * a * chatter_height_m_)) return;
+    const double remaining = 2.0 * u / (a * (1.0 - e));
+    for (std::size_t i = 0; i < kDimension; ++i) ahead[i] = x[i] + remaining * dxdt[i];
+    derivative(t + remaining, ahead, dxdt_ahead);
+    const double a_ahead = dxdt_ahead[kV2] - dxdt_ahead[kV1];
+    if (!(std::abs(a_ahead - a) <= kChatterAccelerationChange * a)) return;
+    const double m2 = load_mass(t, x), mu = reduced_mass(m2);
+    apply_impulse(x, -mu * u, m2);  // relative velocity -u -> 0
+    const double energy = 0.5 * mu * u * u;
+    x[kEnergy] += energy;
+    lose_mass(x, energy);
+    mode_ = ContactMode::Sticking;
+    accumulation_ = {true, t + remaining, mu * u * (1.0 + e) / (1.0 - e), energy};
   }
 
   const Case& case_;
   const Law& law_;
   double divergence_bound_m_;
+  double chatter_height_m_ = 0.0;
+  /// A summed chattering sequence whose accumulation point is still ahead (begin_accumulation).
+  struct PendingAccumulation {
+    bool pending = false;
+    double time_s = 0.0;       // t_inf
+    double impulse_n_s = 0.0;  // of the whole sequence
+    double energy_j = 0.0;     // dissipated by the catch
+  };
+  PendingAccumulation accumulation_{};
   ContactMode mode_;
   bool mass_at_floor_ = false;
   bool kinematic_ = false;

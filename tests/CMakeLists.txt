@@ -56,3 +56,10 @@ set_tests_properties(package.consumer PROPERTIES TIMEOUT 300)
 # `vibroimpact --version` prints the version of project().
 add_test(NAME cli.version COMMAND vibroimpact --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^${PROJECT_VERSION}\n$")
+
+# Two sweeps started at the same instant on one folder, 30 times: exactly one runs, the folder
+# holds one study (tests/scripts/store_race.sh).
+add_test(NAME store.concurrent_sweeps_one_runs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/store_race.sh $<TARGET_FILE:vibroimpact>
+                 ${PROJECT_SOURCE_DIR}/examples/paper_constant_mass.toml ${CMAKE_BINARY_DIR}/store_race 30)
+set_tests_properties(store.concurrent_sweeps_one_runs PROPERTIES TIMEOUT 300)

@@ -92,6 +92,7 @@ MeasuredData synthetic_measurement(const Case& truth, const std::vector<double>&
   MeasuredData d;
   d.source = "synthetic";
   d.t_s = times;
+  d.record_start_s = 0.0;  // the simulated record starts at t = 0, whatever the first sample
   GaussianNoise noise(seed);
   for (MeasuredChannel ch : kMeasuredChannels) {
     const double sd = noise_std[channel_index(ch)];
@@ -386,6 +387,59 @@ TEST(Identification, RejectsBadProblems) {
   q = with({{"contact.alpha_10", 2e7}});
   q.options.starts = 0;
   VIBROIMPACT_EXPECT_THROW_WITH(identify(q), InputError, "starts");
+  VIBROIMPACT_EXPECT_THROW_WITH(identify(with({{"duration", 1.0}})), InputError, "duration", "cannot be fitted");
+  q = with({{"contact.alpha_10", 2e7}});
+  q.noise_std[channel_index(MeasuredChannel::V1)] = 1e-3;  // v1 is not measured
+  VIBROIMPACT_EXPECT_THROW_WITH(identify(q), InputError, "noise std is given for channel v1", "not fitted");
+}
+
+// Reference: a fit of the model far from the truth against data with a known noise. Started
+// at alpha_10 = 1e13 N/m (truth 2e7 N/m) with one start, Levenberg-Marquardt stops there (the
+// contact is then rigid and the cost flat in alpha_10), converged by its own criteria; the
+// residuals are millimetres against 10 um of noise (reduced chi-square ~1e6), which the
+// lack-of-fit test must report as a failure, not as converged.
+TEST(Identification, FitThatDoesNotFitIsALackOfFit) {
+  const Case truth = paper_taylor_case(0.5);
+  const auto sd = noise_levels(10e-6, 0.0);
+  IdentificationProblem p;
+  p.base_case = truth;
+  p.measured = synthetic_measurement(truth, uniform_times(0.0, 0.5, 1000.0), sd, 5);
+  p.noise_std = sd;
+  p.parameters = {{"contact.alpha_10", 1e13, 1e6, 1e14}};
+  p.options.starts = 1;
+  const IdentificationResult r = identify(p);
+  EXPECT_EQ(r.status, IdentificationStatus::LackOfFit) << describe(r);
+  EXPECT_GT(r.residual_variance, 1e3) << describe(r);
+  EXPECT_NE(r.message.find("lack of fit"), std::string::npos) << r.message;
+  // The same problem at the truth passes the test (reduced chi-square ~1).
+  p.parameters = {{"contact.alpha_10", kAlpha10, 1e6, 1e14}};
+  EXPECT_EQ(identify(p).status, IdentificationStatus::Converged);
+}
+
+// Reference: invariance under a shift of the clock. A record logged from t = 1e6 s is the
+// record from t = 0 with the case's initial conditions at its first sample: the fit must give
+// the same values (and not simulate 1e6 s from 0, which grew memory without bound).
+TEST(Identification, RecordLoggedLateIsSimulatedFromItsFirstSample) {
+  const Case truth = paper_taylor_case(0.4);
+  const auto sd = noise_levels(10e-6, 0.0);
+  IdentificationProblem p;
+  p.base_case = truth;
+  p.measured = synthetic_measurement(truth, uniform_times(0.0, 0.4, 1000.0), sd, 8);
+  p.noise_std = sd;
+  p.parameters = {{"contact.alpha_10", 2.4e7, 1e6, 1e9}};
+  p.options.starts = 1;
+  const IdentificationResult at_zero = identify(p);
+  IdentificationProblem late = p;
+  for (double& t : late.measured.t_s) t += 1e6;
+  late.measured.record_start_s = 1e6;
+  const IdentificationResult at_late = identify(late);
+  ASSERT_EQ(at_zero.status, IdentificationStatus::Converged) << describe(at_zero);
+  ASSERT_EQ(at_late.status, IdentificationStatus::Converged) << describe(at_late);
+  // The shifted times carry rounding of 1e6 s (1e-10 s): values agree far inside the error.
+  const ParameterEstimate& a = estimate(at_zero, "contact.alpha_10");
+  const ParameterEstimate& b = estimate(at_late, "contact.alpha_10");
+  EXPECT_NEAR(a.value, b.value, 1e-3 * a.standard_error);
+  EXPECT_EQ(at_late.measured.t_s.front(), late.measured.t_s.front());  // reported on the data's clock
 }
 
 // --- Sampling the model and the signal estimates used by the fit.

@@ -127,7 +127,7 @@ TEST(OptionFields, BoundsAreRejectedNamingTheField) {
   r = RegimeOptions{};
   r.chaos_test_periods = 5;
   VIBROIMPACT_EXPECT_THROW_WITH(r.validate(), InvalidOption, "regime.chaos_test_periods: must be 0",
-                                "or at least 16, got 5");
+                                "or in 16..10000000, got 5");
   r = RegimeOptions{};
   r.tolerance = 0.0;
   VIBROIMPACT_EXPECT_THROW_WITH(r.validate(), InvalidOption, "regime.tolerance: must be positive, got 0");
@@ -315,7 +315,7 @@ TEST(UserErrors, CliNamesFlags) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("vibroimpact: error: --max-k: must be in 1..64, got 0"), std::string::npos) << r.err;
   r = run_cli(dir, sweep + "--chaos-periods 5");
-  EXPECT_NE(r.err.find("--chaos-periods: must be 0 (test the transient's second half) or at least 16, got 5"),
+  EXPECT_NE(r.err.find("--chaos-periods: must be 0 (test the transient's second half) or in 16..10000000, got 5"),
             std::string::npos)
       << r.err;
   r = run_cli(dir, sweep + "--capture-tolerance -1");  // a flag derived from its field name

@@ -8,6 +8,11 @@ namespace {
 
 using namespace dimensions;
 
+// Budgets of the analysis: every period held is a stroboscopic sample (and a share of the
+// series of the window) kept in memory, so counts are bounded where they are listed.
+constexpr double kMaxPeriods = 1e7;        // transient and 0-1 test periods (~1 GB of samples)
+constexpr double kMaxWindowPeriods = 1e6;  // the recorded steady window
+
 template <class S>
 FieldIdentity<S> line(std::string label, std::function<std::string(const S&)> text = {}) {
   return FieldIdentity<S>{std::move(label), std::move(text), "", ""};
@@ -27,20 +32,20 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
   f.push_back(field("regime.max_multiplicity", &R::max_multiplicity, kDimensionless,
                     "largest multiplicity k looked for, 1", in_range(1, 64), line<R>("max multiplicity")));
   f.push_back(field("regime.min_transient_periods", &R::min_transient_periods, kDimensionless,
-                    "never decide before this many periods, 1", at_least(0), line<R>("min transient periods")));
+                    "never decide before this many periods, 1", in_range(0, kMaxPeriods), line<R>("min transient periods")));
   f.push_back(field("regime.max_transient_periods", &R::max_transient_periods, kDimensionless,
-                    "give up settling after this many periods, 1", at_least(1), line<R>("max transient periods")));
+                    "give up settling after this many periods, 1", in_range(1, kMaxPeriods), line<R>("max transient periods")));
   f.push_back(field("regime.settle_window", &R::settle_window, kDimensionless,
-                    "samples that must repeat at lag k (0: 2 max(k, 6)), 1", at_least(0), line<R>("settle window")));
+                    "samples that must repeat at lag k (0: 2 max(k, 6)), 1", in_range(0, kMaxPeriods), line<R>("settle window")));
   f.push_back(field("regime.tolerance", &R::tolerance, kDimensionless,
                     "scaled distance under which the stroboscopic map repeats, 1", positive(), line<R>("tolerance")));
   f.push_back(field("regime.loose_tolerance", &R::loose_tolerance, kDimensionless,
                     "repeat tolerance accepted at the end of the transient budget (not settled), 1", positive(),
                     line<R>("loose tolerance")));
   f.push_back(field("regime.analysis_periods", &R::analysis_periods, kDimensionless,
-                    "periods recorded in the steady window (rounded up to a multiple of k), 1", at_least(1),
+                    "periods recorded in the steady window (rounded up to a multiple of k), 1", in_range(1, kMaxWindowPeriods),
                     line<R>("analysis periods")));
-  FieldBounds chaos = at_least(16);
+  FieldBounds chaos = in_range(16, kMaxPeriods);
   chaos.zero_allowed = true;
   chaos.zero_means = "test the transient's second half";
   f.push_back(field("regime.chaos_test_periods", &R::chaos_test_periods, kDimensionless,
@@ -82,7 +87,7 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
                     })));
   f.push_back(
       field("regime.portrait_samples_per_period", &R::portrait_samples_per_period, kDimensionless,
-            "phase-portrait samples per period, 1", at_least(1),
+            "phase-portrait samples per period, 1", in_range(1, 100000),
             excluded<R>("studies record no phase portrait (compute_sweep_point sets record_portrait = false)")));
   f.push_back(field("regime.record_portrait", &R::record_portrait, kDimensionless,
                     "record the phase portrait and force history of one cycle", {},
@@ -98,9 +103,9 @@ OptionFieldList<InitialConditionSet> build_start_fields() {
   f.push_back(field("starts.static_equilibrium", &I::static_equilibrium, kDimensionless,
                     "start from the static equilibrium", {}, line<I>("start static equilibrium")));
   f.push_back(field("starts.random", &I::random_starts, kDimensionless,
-                    "random starts drawn from a box around the static equilibrium, 1", at_least(0),
+                    "random starts drawn from a box around the static equilibrium, 1", in_range(0, 1000000),
                     line<I>("random starts")));
-  f.push_back(field("starts.seed", &I::seed, kDimensionless, "seed of the random starts", {},
+  f.push_back(field("starts.seed", &I::seed, kDimensionless, "seed of the random starts", at_least(0),
                     line<I>("seed", [](const I& s) { return fmt::format("{}", s.seed); })));
   f.push_back(field("starts.displacement_box", &I::displacement_box_m, kLength,
                     "half-width of the random starts' w1 and w2, m", at_least(0), line<I>("displacement box")));

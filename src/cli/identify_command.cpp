@@ -270,6 +270,7 @@ void run_identify(const IdentifyCommandOptions& o) {
   const WrittenOutput written = write_identification_result(dir, problem, result, file, out_options);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(problem, result, dir);
+  if (result.status == IdentificationStatus::LackOfFit) throw CLI::RuntimeError(4);
   if (result.status != IdentificationStatus::Converged) throw CLI::RuntimeError(1);
 }
 
@@ -284,7 +285,8 @@ void add_identify_command(CLI::App& app) {
       "(paper section 1.1) with Ceres (Levenberg-Marquardt, finite-difference derivatives, several\n"
       "starts). Writes identify.json, fitted_case.toml, fit.csv, figures and report.html; see\n"
       "docs/identification.md. Values take units as in the case file (a bare number is SI).\n"
-      "Exit status: 0 converged; 1 not converged or failed; 2 bad input.");
+      "Exit status: 0 converged; 1 not converged or failed; 2 bad input; 4 lack of fit (converged,\n"
+      "but the reduced chi-square says the residuals are not noise).");
   add_case_input_options(*cmd, o->input);
   cmd->add_option("--measured", o->measured, "Measured data (CSV: a time column and any of w1, w2, v1, v2, m2)")
       ->required();

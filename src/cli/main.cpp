@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `vibroimpact`: the command-line front end. Parses, dispatches to a subcommand, and turns
 // every failure into a message and an exit code (0 ok, 1 run did not finish, 2 bad input or
-// unwritable output, 3 internal error); it never lets an exception escape.
+// unwritable output, 3 internal error, 4 identify: lack of fit); it never lets an exception escape.
 #include <cstdio>
 #include <exception>
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/design/design_spec.hpp"
 
+#include "vibroimpact/formats/text_file.hpp"
+
 #include <fstream>
 #include <functional>
 #include <map>
@@ -277,13 +279,7 @@ toml::table parse_document(std::string_view text, const std::string& source_name
   }
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read design spec '{}'", path.string()));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const std::filesystem::path& path) { return read_input_file(path, "design spec"); }
 
 std::optional<std::filesystem::path> case_entry(const toml::table& doc, const std::string& source_name) {
   const toml::node* n = doc.get("case");

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/formats/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <system_error>
@@ -8,6 +10,12 @@
 #include <fmt/format.h>
 
 namespace vibroimpact {
+namespace {
+
+/// The operating system's reason for a failed write ("No space left on device", ...).
+std::string os_error(int error) { return error != 0 ? std::strerror(error) : "write failed"; }
+
+}  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
@@ -21,11 +29,14 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
   const fs::path tmp = path.string() + fmt::format(".tmp{:08x}", rd());
   try {
     {
+      errno = 0;
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      if (!out) throw OutputError(fmt::format("cannot write {}", tmp.string()));
+      if (!out) throw OutputError(fmt::format("cannot write {}: {}", tmp.string(), os_error(errno)));
       write(out);
       out.flush();
-      if (!out) throw OutputError(fmt::format("cannot write {} (disk full?)", tmp.string()));
+      if (!out) throw OutputError(fmt::format("cannot write {}: {}", tmp.string(), os_error(errno)));
+      out.close();
+      if (!out) throw OutputError(fmt::format("cannot write {}: {}", tmp.string(), os_error(errno)));
     }
     fs::rename(tmp, path, ec);
     if (ec) throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));

@@ -17,6 +17,7 @@
 #include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/formats/key_suggestion.hpp"
 #include "vibroimpact/formats/mass_table_csv.hpp"
+#include "vibroimpact/formats/text_file.hpp"
 #include "vibroimpact/formats/units.hpp"
 
 namespace vibroimpact {
@@ -442,11 +443,7 @@ CaseFile parse_case_toml(std::string_view text, std::string source_name) {
 }
 
 CaseFile read_case_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open the case file", path.string()));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_case_toml(buffer.str(), path.string());
+  return parse_case_toml(read_input_file(path, "case file"), path.string());
 }
 
 void apply_override(CaseFile& c, std::string_view assignment) {

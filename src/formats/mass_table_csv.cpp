@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/formats/mass_table_csv.hpp"
+#include "vibroimpact/formats/text_file.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -97,11 +98,7 @@ TabulatedMass parse_mass_table_csv(std::string_view text, const std::string& sou
 }
 
 TabulatedMass read_mass_table_csv(const std::filesystem::path& csv_file) {
-  std::ifstream in(csv_file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open the mass table", csv_file.string()));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_mass_table_csv(buffer.str(), csv_file.string());
+  return parse_mass_table_csv(read_input_file(csv_file, "mass table"), csv_file.string());
 }
 
 }  // namespace vibroimpact

@@ -14,6 +14,8 @@ std::vector<PreparedParameter> prepare_parameters(const IdentificationProblem& p
   std::set<std::string> seen;
   for (const auto& fp : p.parameters) {
     if (!seen.insert(fp.key).second) throw InputError(fmt::format("identify: key {} is listed twice", fp.key));
+    if (fp.key == "duration")
+      throw InputError("duration: the simulated span is the measured data's: it cannot be fitted");
     if (find_case_key(fp.key) && is_run_setting_key(fp.key))
       throw InputError(fmt::format("{}: a run setting, not a property of the machine: it cannot be fitted", fp.key));
     const double current = get_case_value(p.base_case, fp.key);  // throws InvalidCase naming the key
@@ -99,6 +101,15 @@ std::vector<UsedChannel> prepare_channels(const IdentificationProblem& p) {
       have += std::string(have.empty() ? "" : ", ") + std::string(channel_name(ch));
     throw InputError(fmt::format("identify: no channel to fit (measured: {}; check the channels selected)",
                                  have.empty() ? "none" : have));
+  }
+  // A noise level for a channel that is not fitted would be silently unused.
+  for (MeasuredChannel ch : kMeasuredChannels) {
+    const bool used = std::any_of(out.begin(), out.end(), [ch](const UsedChannel& u) { return u.channel == ch; });
+    const double given = p.noise_std[channel_index(ch)];
+    if (given != 0.0 && !used)
+      throw InputError(fmt::format("identify: a noise std is given for channel {}, which is not fitted (not "
+                                   "measured, not estimated from a measured displacement, or not selected)",
+                                   channel_name(ch)));
   }
   return out;
 }

@@ -39,6 +39,8 @@ OptionFieldList<IdentificationOptions> build() {
                     "Levenberg-Marquardt iterations per start, 1", at_least(1)));
   f.push_back(field("identification.cost_tolerance", &O::cost_tolerance, kDimensionless,
                     "stop when a step changes the cost by less than this x the residual variance, 1", positive()));
+  f.push_back(field("identification.max_reduced_chi_square", &O::max_reduced_chi_square, kDimensionless,
+                    "a converged fit with a larger reduced chi-square is a lack of fit, 1", at_least(1)));
   f.push_back(field("identification.parameter_tolerance", &O::parameter_tolerance, kDimensionless,
                     "Ceres: stop when |delta x| / (|x| + tol) < this, 1", at_least(0)));
   f.push_back(field("identification.gradient_tolerance", &O::gradient_tolerance, kDimensionless,

@@ -28,6 +28,7 @@ const char* to_string(IdentificationStatus s) {
     case IdentificationStatus::Converged: return "converged";
     case IdentificationStatus::NoConvergence: return "no_convergence";
     case IdentificationStatus::Failed: return "failed";
+    case IdentificationStatus::LackOfFit: return "lack_of_fit";
   }
   return "unknown";
 }
@@ -59,13 +60,9 @@ void IdentificationOptions::validate() const {
 
 namespace {
 
-/// Throws InputError when the data cannot support the fit: times before t = 0, or no more
-/// residuals than parameters.
+/// Throws InputError when the data cannot support the fit: no more residuals than parameters.
 void check_data_size(const IdentificationProblem& problem, std::size_t channels, std::size_t n) {
   const std::vector<double>& times = problem.measured.t_s;
-  if (times.front() < 0.0)
-    throw InputError(fmt::format("{}: measured times start at {} s; the simulation starts at t = 0",
-                                 problem.measured.source, times.front()));
   const std::size_t m = times.size() * channels;
   if (m <= n) throw InputError(fmt::format("identify: {} residual(s) for {} parameter(s): need more data", m, n));
 }
@@ -101,13 +98,40 @@ std::vector<ParameterEstimate> parameter_estimates(const std::vector<PreparedPar
   return out;
 }
 
+/// The record's start (MeasuredData::record_start_s): the model's t = 0, where the case's
+/// initial conditions and the excitation's phase hold.
+double record_start(const MeasuredData& data) { return data.record_start_s.value_or(data.t_s.front()); }
+
+/// The problem with the measured times counted from the record's start, so that data logged
+/// at t = 1e6 s are not simulated from 0 (memory and time growing with the clock's value).
+IdentificationProblem from_record_start(const IdentificationProblem& problem) {
+  IdentificationProblem shifted = problem;
+  const double t0 = record_start(problem.measured);
+  for (double& t : shifted.measured.t_s) t -= t0;
+  shifted.measured.record_start_s = 0.0;
+  return shifted;
+}
+
 }  // namespace
 
-IdentificationResult identify(const IdentificationProblem& problem) {
+IdentificationResult identify(const IdentificationProblem& given) {
+  validate(given.measured);
+  if (record_start(given.measured) > given.measured.t_s.front())
+    throw InputError(fmt::format("{}: measured times start at {} s, before the record's start {} s",
+                                 given.measured.source, given.measured.t_s.front(), record_start(given.measured)));
+  if (const double t0 = record_start(given.measured); t0 != 0.0) {
+    // Fitted on the record's own clock, reported on the data's.
+    IdentificationResult r = identify(from_record_start(given));
+    for (MeasuredData* d : {&r.measured, &r.fitted}) {
+      for (double& t : d->t_s) t += t0;
+      d->record_start_s = t0;
+    }
+    return r;
+  }
+  const IdentificationProblem& problem = given;
   const auto wall_start = std::chrono::steady_clock::now();
   const IdentificationOptions& o = problem.options;
   o.validate();
-  validate(problem.measured);
   const std::vector<PreparedParameter> params = prepare_parameters(problem);
   const std::vector<UsedChannel> channels = prepare_channels(problem);
   check_data_size(problem, channels.size(), params.size());
@@ -143,7 +167,7 @@ IdentificationResult identify(const IdentificationProblem& problem) {
   estimate_covariance(optimum.jacobian, model.residual_count(), scaled, o, result);
   add_bound_warnings(result);
 
-  const FitStatus status = fit_status(result, optimum.have_point, !optimum.jacobian.empty());
+  const FitStatus status = fit_status(result, optimum.have_point, !optimum.jacobian.empty(), o.max_reduced_chi_square);
   result.status = status.status;
   result.message = status.message;
   result.simulations = model.simulations.load();

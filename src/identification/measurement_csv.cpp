@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/identification/measurement_csv.hpp"
 
+#include "vibroimpact/formats/text_file.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -147,6 +149,7 @@ class CsvReader {
     delimiter_ = detect_delimiter(header_line);
     for (const auto& f : split_fields(header_line, delimiter_)) header_.push_back(parse_header_field(f));
     if (header_.empty()) throw InputError(where("no columns in the header line"));
+    refuse_duplicate_columns();
     assign_columns();
 
     std::vector<double> t_all;
@@ -173,6 +176,7 @@ class CsvReader {
     if (t_all.size() < 2)
       throw InputError(fmt::format("{}: {} data row(s) after the header, need at least 2", source_, t_all.size()));
 
+    data.record_start_s = t_all.front();
     for (std::size_t i = 0; i < t_all.size(); ++i) {
       if (t_all[i] < options_.t_begin_s || t_all[i] > options_.t_end_s) continue;
       data.t_s.push_back(t_all[i]);
@@ -211,6 +215,15 @@ class CsvReader {
 
   std::string where(const std::string& message) const {
     return fmt::format("{}:{}: {}", source_, line_number_, message);
+  }
+
+  /// Two columns of one name would make the channel read ambiguous: refused.
+  void refuse_duplicate_columns() const {
+    for (std::size_t i = 0; i < header_.size(); ++i)
+      for (std::size_t j = i + 1; j < header_.size(); ++j)
+        if (!header_[i].name.empty() && lower(header_[i].name) == lower(header_[j].name))
+          throw InputError(fmt::format("{}:{}: columns {} and {} are both named '{}'", source_, header_line_number_,
+                                       i + 1, j + 1, header_[i].name));
   }
 
   std::optional<std::size_t> find_column(const std::vector<std::string>& names) const {
@@ -338,13 +351,7 @@ MeasuredData parse_measurement_csv(std::string_view text, std::string_view sourc
 }
 
 MeasuredData read_measurement_csv(const std::filesystem::path& file, const MeasurementCsvOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open the file for reading", file.string()));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(fmt::format("{}: read error", file.string()));
-  const std::string text = buffer.str();
-  return parse_measurement_csv(text, file.string(), options);
+  return parse_measurement_csv(read_input_file(file, "measurement file"), file.string(), options);
 }
 
 void write_measurement_csv(const std::filesystem::path& file, const MeasuredData& data) {

@@ -7,6 +7,7 @@
 #include <sys/file.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -389,17 +391,46 @@ void sync_directory(const fs::path& dir) {
   }
 }
 
-/// Opens the store for appending and takes an exclusive advisory lock on it, so that two
-/// studies never write one store at once.
+/// Opens the store for appending (the study's lock, lock_study(), is held by then).
 int open_for_append(const fs::path& file) {
   const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw OutputError(fmt::format("cannot open the sweep store {}: {}", file.string(), std::strerror(errno)));
+  return fd;
+}
+
+/// Takes the study's exclusive lock, FILE.lock beside the store, before the store is looked
+/// at: of two studies started at once on one folder exactly one gets it, and only the holder
+/// checks, creates, resumes or writes the store. The lock file is never removed (removing it
+/// would let a third study lock a new file while the first still holds the old one); the
+/// lock ends with the process.
+int lock_study(const fs::path& file) {
+  const fs::path lock = file.string() + ".lock";
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError(fmt::format("cannot create the study lock {}: {}", lock.string(), std::strerror(errno)));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
     ::close(fd);
-    throw InputError(fmt::format(
-        "{} is being written by another running study; wait for it or use another output folder", file.string()));
+    if (error == EWOULDBLOCK)
+      throw InputError(fmt::format(
+          "{} is being written by another running study; wait for it or use another output folder", file.string()));
+    throw OutputError(fmt::format("cannot lock {}: {}", lock.string(), std::strerror(error)));
   }
   return fd;
+}
+
+/// Closes a lock descriptor unless released to a store.
+struct LockGuard {
+  int fd;
+  ~LockGuard() {
+    if (fd >= 0) ::close(fd);
+  }
+  int release() { return std::exchange(fd, -1); }
+};
+
+/// A temporary name beside `file` no other process uses: FILE.tmp.PID.COUNTER.
+fs::path unique_temporary(const fs::path& file) {
+  static std::atomic<unsigned> counter{0};
+  return file.string() + fmt::format(".tmp.{}.{}", ::getpid(), counter.fetch_add(1));
 }
 
 }  // namespace
@@ -436,56 +467,62 @@ bool parse_sweep_record_line(std::string_view line, SweepRecord& record) {
   return true;
 }
 
-SweepStore::SweepStore(fs::path file, int fd, Durability durability)
-    : file_(std::move(file)), fd_(fd), durability_(durability) {}
+SweepStore::SweepStore(fs::path file, int fd, int lock_fd, Durability durability)
+    : file_(std::move(file)), fd_(fd), lock_fd_(lock_fd), durability_(durability) {}
 
 SweepStore::SweepStore(SweepStore&& other) noexcept
     : file_(std::move(other.file_)),
       fd_(other.fd_),
+      lock_fd_(other.lock_fd_),
       durability_(other.durability_),
       loaded_(std::move(other.loaded_)),
       report_(other.report_) {
   other.fd_ = -1;
+  other.lock_fd_ = -1;
 }
 
 SweepStore::~SweepStore() {
   if (fd_ >= 0) ::close(fd_);
+  if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 SweepStore SweepStore::create(const fs::path& file, const CaseFile& base, const SweepDefinition& def, bool overwrite,
                               Durability durability) {
   std::error_code ec;
-  if (fs::exists(file, ec)) {
-    if (!overwrite)
-      throw InputError("sweep_store.overwrite",
-                       fmt::format("{} already holds a study: resume it to continue it, or create the store with "
-                                   "overwrite to discard it and start again",
-                                   file.string()));
-    ::close(open_for_append(file));  // throws while another study is writing it
-  }
   if (file.has_parent_path()) {
     fs::create_directories(file.parent_path(), ec);
     if (ec) throw OutputError(fmt::format("cannot create folder {}: {}", file.parent_path().string(), ec.message()));
   }
-  // The header goes to a temporary file, made durable, then renamed over the store.
+  LockGuard lock{lock_study(file)};  // lock first: the checks below are then not racing anyone
+  if (fs::exists(file, ec) && !overwrite)
+    throw InputError("sweep_store.overwrite",
+                     fmt::format("{} already holds a study: resume it to continue it, or create the store with "
+                                 "overwrite to discard it and start again",
+                                 file.string()));
+  // The header goes to a temporary file of this process, made durable, then renamed over the store.
   const std::string text = header_text(header_for(base, def));
-  const fs::path tmp = file.string() + ".tmp";
+  const fs::path tmp = unique_temporary(file);
   {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) throw OutputError(fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno)));
     try {
       write_all(fd, text, tmp);
     } catch (...) {
       ::close(fd);
+      fs::remove(tmp, ec);
       throw;
     }
     if (durability == Durability::SyncEveryRecord) ::fsync(fd);
     ::close(fd);
   }
   fs::rename(tmp, file, ec);
-  if (ec) throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
+  }
   if (durability == Durability::SyncEveryRecord) sync_directory(file.parent_path());
-  SweepStore store(file, open_for_append(file), durability);
+  const int fd = open_for_append(file);
+  SweepStore store(file, fd, lock.release(), durability);
   store.loaded_ = SweepResults::empty_for(def);
   return store;
 }
@@ -496,7 +533,9 @@ SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const 
   if (!fs::exists(file, ec))
     throw InputError("sweep_store.resume", fmt::format("there is no sweep store {} to resume", file.string()));
   // Lock first: another study still writing this store must not be read, cut or continued.
-  SweepStore store(file, open_for_append(file), durability);
+  LockGuard lock{lock_study(file)};
+  const int fd = open_for_append(file);
+  SweepStore store(file, fd, lock.release(), durability);
   const FileContent fc = read_file_content(file);
   if (!fc.header)
     throw InputError(

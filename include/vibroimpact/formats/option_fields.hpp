@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <utility>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -140,7 +142,16 @@ OptionField<S> field(std::string name, T S::*m, Dimension dimension, std::string
   f.bounds = std::move(bounds);
   f.identity = std::move(identity);
   f.get = [m](const S& s) { return option_fields_detail::to_value(s.*m); };
-  f.set = [m](S& s, const FieldValue& v) { s.*m = option_fields_detail::from_value<T>(v); };
+  f.set = [m, name = f.name](S& s, const FieldValue& v) {
+    // A whole number beyond the member's type would wrap (2e9 into an int, -1 into an
+    // unsigned seed): refused, never clamped.
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      if (const auto* i = std::get_if<long long>(&v); i && !std::in_range<T>(*i))
+        throw InvalidOption(name, "must be a whole number in " + std::to_string(std::numeric_limits<T>::min()) + ".." +
+                                      std::to_string(std::numeric_limits<T>::max()) + ", got " + std::to_string(*i));
+    }
+    s.*m = option_fields_detail::from_value<T>(v);
+  };
   return f;
 }
 

@@ -86,6 +86,11 @@ struct IdentificationOptions {
   /// the cost by k^2 s^2 / 2, so 1e-4 stops ~0.014 standard errors from the optimum, above
   /// the cost's jitter from the simulation tolerance and far below the statistical error.
   double cost_tolerance = 1e-4;
+  /// Lack-of-fit test: a converged fit whose reduced chi-square (residuals against the noise
+  /// std) exceeds the larger of this and 1 + 6 sqrt(2 / (m - n)) (six standard deviations of
+  /// the chi-square of a fitting model) ends as LackOfFit. 10 means residuals 3.2 x the noise,
+  /// more than a mis-estimated noise level explains.
+  double max_reduced_chi_square = 10.0;  // 1, > 1
   double parameter_tolerance = 1e-10;  // Ceres: stop when |delta x| / (|x| + tol) < this
   double gradient_tolerance = 1e-12;   // Ceres: stop when max |projected gradient| < this
   VelocityEstimate velocity_estimate = VelocityEstimate::None;
@@ -121,6 +126,7 @@ enum class IdentificationStatus {
   Converged,      // the best start met a Ceres convergence criterion
   NoConvergence,  // the best start ran out of iterations (the values are still the best found)
   Failed,         // no start produced a usable fit (every simulation failed, ...)
+  LackOfFit,      // converged, but the residuals far exceed the noise (max_reduced_chi_square)
 };
 const char* to_string(IdentificationStatus s);
 
@@ -199,7 +205,9 @@ struct IdentificationResult {
 /// Runs the identification. Throws InvalidCase / InputError for bad input (unknown or
 /// inapplicable key, start outside the bounds, no usable channel, too few samples, ...);
 /// numerical trouble (simulations failing at some parameters, no convergence) is reported in
-/// the result, never thrown.
+/// the result, never thrown. Measured times are counted from the record's start
+/// (MeasuredData::record_start_s, else the first sample): the model's t = 0 (initial
+/// conditions, excitation phase) is there.
 IdentificationResult identify(const IdentificationProblem& problem);
 
 }  // namespace vibroimpact

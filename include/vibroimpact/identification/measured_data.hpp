@@ -35,6 +35,11 @@ std::optional<MeasuredChannel> displacement_of(MeasuredChannel velocity);
 struct MeasuredData {
   std::string source;       // where the data came from (file name), for messages
   std::vector<double> t_s;  // sample times, s, strictly increasing
+  /// Time of the record's first sample before any window was cut (the CSV reader's and
+  /// restrict_to_window's), s; unset: t_s.front(). identify() holds the case's initial
+  /// conditions at this time: a record logged from t = 1e6 s is simulated from there, a window
+  /// of a record from 0 is simulated from 0.
+  std::optional<double> record_start_s;
   /// values[channel_index(ch)][i] at t_s[i], SI; an empty vector: channel not measured.
   std::array<std::vector<double>, kMeasuredChannelCount> values;
 

@@ -55,6 +55,10 @@ class SweepStore {
  public:
   enum class Durability { SyncEveryRecord, NoSync };
 
+  /// Both create() and resume() first take the study's exclusive lock, FILE.lock beside the
+  /// store (kept until the store is closed); another study holding it: InputError "is being
+  /// written by another running study". Of studies started at once exactly one proceeds.
+  ///
   /// Starts a new store at `file`. An existing store is refused (InputError, key
   /// "sweep_store.overwrite": "already holds a study ...") unless `overwrite`.
   /// Throws OutputError when the file cannot be written.
@@ -89,9 +93,10 @@ class SweepStore {
   const std::filesystem::path& file() const { return file_; }
 
  private:
-  SweepStore(std::filesystem::path file, int fd, Durability durability);
+  SweepStore(std::filesystem::path file, int fd, int lock_fd, Durability durability);
   std::filesystem::path file_;
   int fd_ = -1;
+  int lock_fd_ = -1;  // the study's lock (FILE.lock), held while the store is open
   Durability durability_;
   std::mutex mutex_;
   SweepResults loaded_;

@@ -114,5 +114,16 @@ TEST(DimensionName, NamesCommonDimensionsAndSpellsOthers) {
     EXPECT_TRUE(parse_quantity("1 " + si_unit(d)).dimension.same_as(d)) << si_unit(d);
 }
 
+// Hostile unit strings: 200 000 nested parentheses once overflowed the parser's stack, and
+// kg^1e20 printed a dimension "kg^-9223372036854775808" (an out-of-range conversion).
+TEST(ParseQuantity, RejectsDeepNestingAndHugeExponentsClearly) {
+  const std::string deep = "1 " + std::string(200000, '(') + "kg" + std::string(200000, ')');
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_quantity(deep), InputError, "parentheses nested deeper than 64");
+  std::string ok = "1 " + std::string(64, '(') + "kg" + std::string(64, ')');
+  EXPECT_TRUE(parse_quantity(ok).dimension.same_as(dimensions::kMass));
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_quantity("1 kg^1e20"), InputError, "exponent 1e+20 is out of range");
+  VIBROIMPACT_EXPECT_THROW_WITH(parse_quantity("1 (kg^8)^9"), InputError, "exponent 72 beyond 64");
+}
+
 }  // namespace
 }  // namespace vibroimpact

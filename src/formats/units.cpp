@@ -149,8 +149,11 @@ class UnitParser {
     Quantity base;
     if (pos_ >= text_.size()) fail("a unit symbol is missing at the end");
     if (text_[pos_] == '(') {
+      // Each level is a recursion: the depth is bounded so no input can exhaust the stack.
+      if (++depth_ > kMaxNesting) fail(fmt::format("parentheses nested deeper than {}", kMaxNesting));
       ++pos_;
       base = parse_product();
+      --depth_;
       skip_spaces();
       if (pos_ >= text_.size() || text_[pos_] != ')') fail("missing ')'");
       ++pos_;
@@ -179,15 +182,23 @@ class UnitParser {
       const auto [ptr, ec] = std::from_chars(first, last, exponent);
       if (ec != std::errc() || !std::isfinite(exponent)) fail("'^' must be followed by a number");
       pos_ = static_cast<std::size_t>(ptr - text_.data());
+      if (!(std::abs(exponent) <= kMaxExponent))
+        fail(fmt::format("exponent {} is out of range (at most {} in magnitude)", exponent, kMaxExponent));
       base.value = std::pow(base.value, exponent);
       base.dimension = base.dimension.pow(exponent);
+      for (double e : {base.dimension.kg, base.dimension.m, base.dimension.s})
+        if (!(std::abs(e) <= kMaxExponent))
+          fail(fmt::format("the unit's dimension has an exponent {} beyond {} in magnitude", e, kMaxExponent));
     }
     return base;
   }
 
+  static constexpr int kMaxNesting = 64;          // parentheses
+  static constexpr double kMaxExponent = 64.0;    // |p| of a '^p' and of the resulting dimension
   std::string_view text_;
   std::string_view whole_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 std::string_view trim(std::string_view s) {

@@ -7,12 +7,26 @@
 #include <mutex>
 
 #include <fmt/format.h>
+#include <glog/logging.h>
 
 #include "fit_cost_function.hpp"
 #include "vibroimpact/util/parallel_for.hpp"
 
 namespace vibroimpact {
 namespace {
+
+/// Ceres logs its warnings through glog, which, never initialised, prints them raw to stderr
+/// ("Logging before InitGoogleLogging() ...") even under --quiet. Initialised once, with every
+/// message below FATAL dropped (so no log files either): the fit reports its own outcome.
+void silence_solver_logging() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    FLAGS_stderrthreshold = google::GLOG_FATAL;
+    FLAGS_logtostderr = false;
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("vibroimpact");
+  });
+}
 
 ceres::Solver::Options solver_options(const IdentificationOptions& o, std::size_t m, std::size_t n) {
   ceres::Solver::Options so;
@@ -52,6 +66,7 @@ StartOutcome solve_from_start(const ResidualModel& model, const DifferenceScheme
     if (std::isfinite(p.upper[j])) cp.SetParameterUpperBound(x.data(), static_cast<int>(j), p.upper[j]);
   }
   ceres::Solver::Summary summary;
+  silence_solver_logging();
   ceres::Solve(solver_options(o, model.residual_count(), n), &cp, &summary);
   out.end = to_si(x, p.scales);
   out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;

@@ -42,8 +42,10 @@ TEST(CliBounds, RegimeRefusesBudgetsBeyondTheirDomain) {
   const std::string regime = "regime " + example("paper_constant_mass.toml") + " --quiet --no-plots -o r --starts 1 ";
   expect_clean_failure(run_cli(dir, regime + "--max-transient 2000000000"),
                        "--max-transient: must be in 1..10000000, got 2000000000");
-  expect_clean_failure(run_cli(dir, regime + "--max-transient 99999999999"), "--max-transient: must be a whole number in");
-  expect_clean_failure(run_cli(dir, regime + "--analysis-periods 1000000000"), "--analysis-periods: must be in 1..1000000");
+  expect_clean_failure(run_cli(dir, regime + "--max-transient 99999999999"),
+                       "--max-transient: must be a whole number in");
+  expect_clean_failure(run_cli(dir, regime + "--analysis-periods 1000000000"),
+                       "--analysis-periods: must be in 1..1000000");
   expect_clean_failure(run_cli(dir, regime + "--seed -1"), "--seed: must be a whole number in 0..");
   expect_clean_failure(run_cli(dir, regime + "--tolerance -1"), "--tolerance: must be positive, got -1");
   expect_clean_failure(run_cli(dir, regime + "--min-transient -1"), "--min-transient: must be in 0..10000000, got -1");

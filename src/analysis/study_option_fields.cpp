@@ -32,19 +32,22 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
   f.push_back(field("regime.max_multiplicity", &R::max_multiplicity, kDimensionless,
                     "largest multiplicity k looked for, 1", in_range(1, 64), line<R>("max multiplicity")));
   f.push_back(field("regime.min_transient_periods", &R::min_transient_periods, kDimensionless,
-                    "never decide before this many periods, 1", in_range(0, kMaxPeriods), line<R>("min transient periods")));
+                    "never decide before this many periods, 1", in_range(0, kMaxPeriods),
+                    line<R>("min transient periods")));
   f.push_back(field("regime.max_transient_periods", &R::max_transient_periods, kDimensionless,
-                    "give up settling after this many periods, 1", in_range(1, kMaxPeriods), line<R>("max transient periods")));
+                    "give up settling after this many periods, 1", in_range(1, kMaxPeriods),
+                    line<R>("max transient periods")));
   f.push_back(field("regime.settle_window", &R::settle_window, kDimensionless,
-                    "samples that must repeat at lag k (0: 2 max(k, 6)), 1", in_range(0, kMaxPeriods), line<R>("settle window")));
+                    "samples that must repeat at lag k (0: 2 max(k, 6)), 1", in_range(0, kMaxPeriods),
+                    line<R>("settle window")));
   f.push_back(field("regime.tolerance", &R::tolerance, kDimensionless,
                     "scaled distance under which the stroboscopic map repeats, 1", positive(), line<R>("tolerance")));
   f.push_back(field("regime.loose_tolerance", &R::loose_tolerance, kDimensionless,
                     "repeat tolerance accepted at the end of the transient budget (not settled), 1", positive(),
                     line<R>("loose tolerance")));
   f.push_back(field("regime.analysis_periods", &R::analysis_periods, kDimensionless,
-                    "periods recorded in the steady window (rounded up to a multiple of k), 1", in_range(1, kMaxWindowPeriods),
-                    line<R>("analysis periods")));
+                    "periods recorded in the steady window (rounded up to a multiple of k), 1",
+                    in_range(1, kMaxWindowPeriods), line<R>("analysis periods")));
   FieldBounds chaos = in_range(16, kMaxPeriods);
   chaos.zero_allowed = true;
   chaos.zero_means = "test the transient's second half";

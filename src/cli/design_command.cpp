@@ -16,6 +16,7 @@
 #include "vibroimpact/design/design_spec.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/output/design_report.hpp"
+#include "vibroimpact/output/run_folder.hpp"
 
 namespace vibroimpact::cli {
 namespace {
@@ -69,7 +70,9 @@ void run_design(DesignCommandOptions o) {
       o.output_dir.empty() ? default_output_dir(o.input.case_file) / "design" : o.output_dir;
   DesignOutputOptions out_options;
   out_options.plots = !o.no_plots;
+  const RunFolder folder = RunFolder::begin(dir);  // one run per folder
   const WrittenOutput written = write_design_result(dir, file, check, rec ? &*rec : nullptr, out_options);
+  folder.commit();
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   std::fputs(design_text_summary(current, check, rec ? &*rec : nullptr).c_str(), stdout);
   std::printf("  %-13s%s\n", "output", dir.string().c_str());

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "study_options.hpp"
 #include "vibroimpact/analysis/regime.hpp"
+#include "vibroimpact/output/run_folder.hpp"
 #include "vibroimpact/output/study_output.hpp"
 
 namespace vibroimpact::cli {
@@ -59,7 +60,9 @@ void run_regime(const RegimeCommandOptions& o) {
   const AttractorSearch search = find_attractors(c, search_options);
   StudyOutputOptions out;
   out.plots = !o.study.no_plots;
+  const RunFolder folder = RunFolder::begin(dir);  // one run per folder
   const WrittenOutput written = write_regime_outputs(dir, file, search, search_options, out);
+  folder.commit();
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_table(c, search, dir);
 }

@@ -14,6 +14,7 @@
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/result_writers.hpp"
+#include "vibroimpact/output/run_folder.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -93,6 +94,8 @@ void run_simulate(const SimulateCommandOptions& o) {
   }
   progress.finish();
 
+  // One run per folder: the previous run's files go before this run's are written.
+  const RunFolder folder = RunFolder::begin(dir);
   write_simulation_result(dir, file, result);
 
   // Figures (write_simulation_figures, include/vibroimpact/plot/). A missing gnuplot is a
@@ -129,6 +132,7 @@ void run_simulate(const SimulateCommandOptions& o) {
     }
   }
 
+  folder.commit();
   print_summary(c, result, dir);
   if (g_interrupted.load())
     std::fprintf(stderr, "vibroimpact: interrupted; partial results written to %s\n", dir.string().c_str());

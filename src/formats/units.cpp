@@ -193,8 +193,8 @@ class UnitParser {
     return base;
   }
 
-  static constexpr int kMaxNesting = 64;          // parentheses
-  static constexpr double kMaxExponent = 64.0;    // |p| of a '^p' and of the resulting dimension
+  static constexpr int kMaxNesting = 64;        // parentheses
+  static constexpr double kMaxExponent = 64.0;  // |p| of a '^p' and of the resulting dimension
   std::string_view text_;
   std::string_view whole_;
   std::size_t pos_ = 0;

@@ -107,9 +107,10 @@ std::vector<UsedChannel> prepare_channels(const IdentificationProblem& p) {
     const bool used = std::any_of(out.begin(), out.end(), [ch](const UsedChannel& u) { return u.channel == ch; });
     const double given = p.noise_std[channel_index(ch)];
     if (given != 0.0 && !used)
-      throw InputError(fmt::format("identify: a noise std is given for channel {}, which is not fitted (not "
-                                   "measured, not estimated from a measured displacement, or not selected)",
-                                   channel_name(ch)));
+      throw InputError(
+          fmt::format("identify: a noise std is given for channel {}, which is not fitted (not "
+                      "measured, not estimated from a measured displacement, or not selected)",
+                      channel_name(ch)));
   }
   return out;
 }

@@ -88,7 +88,9 @@ void validate(const MeasuredData& data) {
 MeasuredData restrict_to_window(const MeasuredData& data, double t_begin_s, double t_end_s) {
   MeasuredData out;
   out.source = data.source;
-  out.record_start_s = data.record_start_s ? data.record_start_s : (data.t_s.empty() ? std::nullopt : std::optional<double>(data.t_s.front()));
+  out.record_start_s = data.record_start_s
+                           ? data.record_start_s
+                           : (data.t_s.empty() ? std::nullopt : std::optional<double>(data.t_s.front()));
   for (std::size_t i = 0; i < data.t_s.size(); ++i) {
     const double t = data.t_s[i];
     if (t < t_begin_s || t > t_end_s) continue;

@@ -406,7 +406,8 @@ int open_for_append(const fs::path& file) {
 int lock_study(const fs::path& file) {
   const fs::path lock = file.string() + ".lock";
   const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw OutputError(fmt::format("cannot create the study lock {}: {}", lock.string(), std::strerror(errno)));
+  if (fd < 0)
+    throw OutputError(fmt::format("cannot create the study lock {}: {}", lock.string(), std::strerror(errno)));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     ::close(fd);

@@ -93,8 +93,8 @@ std::vector<ModeEstimate> machine_modes(const Case& c) {
   const ContactLinearisation contact = linearise(c.contact, 10.0 * weight);
   if (contact.soft && m2 > 0.0) {
     const double mu = kinematic ? m2 : m1 * m2 / (m1 + m2);
-    modes.push_back({"the load pressed on the grid", dominant_key(mu, contact.damping, contact.stiffness,
-                                                                  contact.damping_key, contact.stiffness_key),
+    modes.push_back({"the load pressed on the grid",
+                     dominant_key(mu, contact.damping, contact.stiffness, contact.damping_key, contact.stiffness_key),
                      mode_rate(mu, contact.damping, contact.stiffness)});
   }
   return modes;
@@ -122,10 +122,10 @@ void check_run_cost(const Case& c, const SolverOptions& s, double duration_s) {
   const bool step_from_period = rk4 ? !(s.rk4_step_s > 0.0) : !(s.max_step_s > 0.0);
   const char* step_key = step_from_period ? "excitation.frequency" : (rk4 ? "solver.rk4_step" : "solver.max_step");
   if (!(cost.largest_step_s >= s.min_step_s))
-    throw InvalidCase(step_key, fmt::format("gives a largest step of {:.3g} s{}, below solver.min_step = {:.3g} s",
-                                            cost.largest_step_s,
-                                            step_from_period ? (rk4 ? " (period / 2000)" : " (period / 5)") : "",
-                                            s.min_step_s));
+    throw InvalidCase(
+        step_key,
+        fmt::format("gives a largest step of {:.3g} s{}, below solver.min_step = {:.3g} s", cost.largest_step_s,
+                    step_from_period ? (rk4 ? " (period / 2000)" : " (period / 5)") : "", s.min_step_s));
   const ModeEstimate& mode = cost.fastest;
   if (rk4 && mode.rate_per_s * cost.largest_step_s > kRungeKutta4Stability)
     throw InvalidCase(step_key, fmt::format("RK4's step {:.3g} s is beyond the stability limit {:.3g} s of the fastest "
@@ -134,16 +134,18 @@ void check_run_cost(const Case& c, const SolverOptions& s, double duration_s) {
                                             cost.largest_step_s, kRungeKutta4Stability / mode.rate_per_s,
                                             mode.configuration, mode.key, mode.rate_per_s));
   if (cost.estimated_steps > static_cast<double>(s.max_steps)) {
-    const bool by_mode = !rk4 && duration_s * mode.rate_per_s / kDormandPrinceStability >= duration_s / cost.largest_step_s;
+    const bool by_mode =
+        !rk4 && duration_s * mode.rate_per_s / kDormandPrinceStability >= duration_s / cost.largest_step_s;
     const std::string why =
-        by_mode ? fmt::format("the fastest mode ({}: rate {:.3g} 1/s) needs about {:.3g} steps of an explicit method over "
-                              "{:.3g} s, more than solver.max_steps = {}; the value makes the machine stiff by orders "
-                              "of magnitude: check it (and its unit), shorten duration, or raise solver.max_steps",
-                              mode.configuration, mode.rate_per_s, cost.estimated_steps,
-                              duration_s, s.max_steps)
-                : fmt::format("a largest step of {:.3g} s needs about {:.3g} steps over {:.3g} s, more than "
-                              "solver.max_steps = {}; shorten duration or raise solver.max_steps",
-                              cost.largest_step_s, cost.estimated_steps, duration_s, s.max_steps);
+        by_mode ? fmt::format(
+                      "the fastest mode ({}: rate {:.3g} 1/s) needs about {:.3g} steps of an explicit method over "
+                      "{:.3g} s, more than solver.max_steps = {}; the value makes the machine stiff by orders "
+                      "of magnitude: check it (and its unit), shorten duration, or raise solver.max_steps",
+                      mode.configuration, mode.rate_per_s, cost.estimated_steps, duration_s, s.max_steps)
+                : fmt::format(
+                      "a largest step of {:.3g} s needs about {:.3g} steps over {:.3g} s, more than "
+                      "solver.max_steps = {}; shorten duration or raise solver.max_steps",
+                      cost.largest_step_s, cost.estimated_steps, duration_s, s.max_steps);
     throw InvalidCase(by_mode ? mode.key : step_key, why);
   }
 }

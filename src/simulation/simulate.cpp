@@ -6,13 +6,13 @@
 #include <numbers>
 #include <variant>
 
-#include "run_recorder.hpp"
 #include <fmt/format.h>
+#include "run_recorder.hpp"
 
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
-#include "vibroimpact/simulation/run_cost.hpp"
 #include "vibroimpact/simulation/machine_system.hpp"
+#include "vibroimpact/simulation/run_cost.hpp"
 
 namespace vibroimpact {
 
@@ -159,11 +159,11 @@ SimulationResult simulate_from(const Case& c, const MachineState& start, double 
     const double rows = (t_end_s - start.t_s) * options.output.sample_rate_hz + 2.0;
     // Memory budget of the recorded series: 9 columns of 8 bytes per row.
     if (!(rows <= kMaxTimeSeriesRows))
-      throw InvalidCase("output.sample_rate",
-                        fmt::format("{:.4g} Hz over {:.4g} s asks for {:.3g} time-series rows ({:.3g} GB), more than "
-                                    "the {:.0e} rows a run may record; lower output.sample_rate",
-                                    options.output.sample_rate_hz, t_end_s - start.t_s, rows, rows * 72e-9,
-                                    kMaxTimeSeriesRows));
+      throw InvalidCase(
+          "output.sample_rate",
+          fmt::format("{:.4g} Hz over {:.4g} s asks for {:.3g} time-series rows ({:.3g} GB), more than "
+                      "the {:.0e} rows a run may record; lower output.sample_rate",
+                      options.output.sample_rate_hz, t_end_s - start.t_s, rows, rows * 72e-9, kMaxTimeSeriesRows));
     if (rows > 0.0 && rows < 5e7) {
       const auto n = static_cast<std::size_t>(rows);
       TimeSeries& s = result.series;

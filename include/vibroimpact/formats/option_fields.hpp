@@ -15,10 +15,10 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <utility>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 

@@ -91,8 +91,8 @@ struct IdentificationOptions {
   /// the chi-square of a fitting model) ends as LackOfFit. 10 means residuals 3.2 x the noise,
   /// more than a mis-estimated noise level explains.
   double max_reduced_chi_square = 10.0;  // 1, > 1
-  double parameter_tolerance = 1e-10;  // Ceres: stop when |delta x| / (|x| + tol) < this
-  double gradient_tolerance = 1e-12;   // Ceres: stop when max |projected gradient| < this
+  double parameter_tolerance = 1e-10;    // Ceres: stop when |delta x| / (|x| + tol) < this
+  double gradient_tolerance = 1e-12;     // Ceres: stop when max |projected gradient| < this
   VelocityEstimate velocity_estimate = VelocityEstimate::None;
   SavitzkyGolayOptions savitzky_golay{};
   /// Channels that may be used (if measured); index channel_index(ch). Default: all.

@@ -21,9 +21,9 @@ struct ModeEstimate {
 };
 
 struct RunCostEstimate {
-  ModeEstimate fastest;           // the fastest mode over the configurations
-  double largest_step_s = 0.0;    // solver.max_step, or period / 5 (RK4: its fixed step)
-  double estimated_steps = 0.0;   // over [t_start, t_end]
+  ModeEstimate fastest;          // the fastest mode over the configurations
+  double largest_step_s = 0.0;   // solver.max_step, or period / 5 (RK4: its fixed step)
+  double estimated_steps = 0.0;  // over [t_start, t_end]
 };
 
 /// Modes: the frame on its support (all spring stages engaged), the load pressed on the grid

@@ -5,6 +5,7 @@ project(vibroimpact VERSION 0.1.0 LANGUAGES CXX)
 option(VIBROIMPACT_BUILD_TESTS "Build the tests" ON)
 option(VIBROIMPACT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(VIBROIMPACT_BUILD_EXAMPLES "Build the C++ examples of the library API (examples/cpp/)" ON)
+option(VIBROIMPACT_BUILD_FUZZERS "Build the libFuzzer targets of the input readers (clang; preset fuzz)" OFF)
 option(VIBROIMPACT_WERROR "Treat compiler warnings as errors in every target of ours (CI sets it)" OFF)
 
 # compile_commands.json in the build directory, for scripts/tidy.sh and editors.
@@ -85,6 +86,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vibroimpactConfig.cmake
 if(VIBROIMPACT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VIBROIMPACT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(VIBROIMPACT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

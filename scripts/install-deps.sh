@@ -15,6 +15,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest  # tests
   libbenchmark-dev       # benchmarks
   gnuplot-nox            # plots (pngcairo + svg terminals)
+  clang libclang-rt-14-dev  # libFuzzer targets of the readers (scripts/fuzz.sh, preset fuzz)
   python3 python3-numpy python3-scipy   # independent reference implementation in tests
 )
 missing=()

@@ -27,3 +27,9 @@ cmake --preset sanitize -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset sanitize -j"$jobs"
 ctest --preset sanitize
 echo "test.sh: release and sanitizer builds and tests in ${SECONDS} s"
+
+# 3. The readers under libFuzzer (clang, ASan + UBSan) from the seed corpus, briefly; and the
+#    case-file mutation test (no crash, no hang, no internal error) on the release binary.
+JOBS=$jobs ./scripts/fuzz.sh "${FUZZ_SECONDS:-30}"
+./scripts/mutate-cases.sh build/release/vibroimpact "${MUTANTS:-1000}" 20
+echo "test.sh: builds, tests, fuzzing and mutants in ${SECONDS} s"

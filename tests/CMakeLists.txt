@@ -63,3 +63,10 @@ add_test(NAME store.concurrent_sweeps_one_runs
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/store_race.sh $<TARGET_FILE:vibroimpact>
                  ${PROJECT_SOURCE_DIR}/examples/paper_constant_mass.toml ${CMAKE_BINARY_DIR}/store_race 30)
 set_tests_properties(store.concurrent_sweeps_one_runs PROPERTIES TIMEOUT 300)
+
+# gnuplot children end with the command: a SIGKILLed simulate leaves no gnuplot behind
+# (tests/scripts/gnuplot_child.sh, a fake slow gnuplot first in PATH).
+add_test(NAME plot.gnuplot_child_ends_with_killed_command
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/gnuplot_child.sh $<TARGET_FILE:vibroimpact>
+                 ${PROJECT_SOURCE_DIR}/examples/paper_constant_mass.toml ${CMAKE_BINARY_DIR}/gnuplot_child)
+set_tests_properties(plot.gnuplot_child_ends_with_killed_command PROPERTIES TIMEOUT 120)

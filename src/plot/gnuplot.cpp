@@ -6,6 +6,7 @@
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -92,6 +93,7 @@ GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot_path, std::string_vi
   const std::string dir = working_dir.string();
   std::vector<char*> argv{const_cast<char*>(program.c_str()), nullptr};
 
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     run.error_output = std::string("fork: ") + std::strerror(errno);
@@ -99,7 +101,11 @@ GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot_path, std::string_vi
     return run;
   }
   if (pid == 0) {
-    // Child: stdin from our pipe, stdout and stderr into the other; then exec gnuplot itself.
+    // Child: ends with us, even when we are killed (SIGKILL leaves no chance to reap it):
+    // the kernel sends it SIGKILL when we die; if we already have, it stops at once.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(126);
+    // Stdin from our pipe, stdout and stderr into the other; then exec gnuplot itself.
     if (::dup2(in_pipe[0], STDIN_FILENO) < 0 || ::dup2(out_pipe[1], STDOUT_FILENO) < 0 ||
         ::dup2(out_pipe[1], STDERR_FILENO) < 0 || ::chdir(dir.c_str()) != 0)
       ::_exit(126);

@@ -62,7 +62,8 @@ struct DisplacementRange {
       lo = std::min(lo, -step_maximum(
                             dense, [&](double, const ContinuousState& s) { return -s[position]; }, -lo));
   }
-  double half_span() const { return hi >= lo ? 0.5 * (hi - lo) : 0.0; }
+  /// NaN when no step fell in the steady part (a run that ended early): not a 0 amplitude.
+  double half_span() const { return hi >= lo ? 0.5 * (hi - lo) : std::numeric_limits<double>::quiet_NaN(); }
 };
 
 template <class Law>

@@ -16,6 +16,7 @@ PACKAGES=(
   libbenchmark-dev       # benchmarks
   libopenmpi-dev openmpi-bin  # MPI: sweeps over the ranks of a cluster job (optional in CMake; tests label "mpi")
   gnuplot-nox            # plots (pngcairo + svg terminals)
+  clang libclang-rt-14-dev  # libFuzzer targets of the readers (scripts/fuzz.sh, preset fuzz)
   python3 python3-numpy python3-scipy   # independent reference implementation in tests
   pybind11-dev python3-dev python3-pytest python3-pandas python3-matplotlib  # the Python module and its tests
 )

@@ -15,6 +15,7 @@
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/result_writers.hpp"
+#include "vibroimpact/output/run_folder.hpp"
 #include "vibroimpact/output/timeseries_csv_writer.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
@@ -90,6 +91,9 @@ void run_simulate(const SimulateCommandOptions& o) {
   };
   // The time series goes to timeseries.csv and to the figures' decimation as it is produced:
   // memory does not grow with the run's length.
+  // One run per folder: the previous run's files go before this run's are written (and
+  // before the time series starts streaming into the folder).
+  const RunFolder folder = RunFolder::begin(dir);
   std::optional<TimeSeriesCsvWriter> csv;
   if (file.output.timeseries) csv.emplace(dir / "timeseries.csv");
   std::optional<plot::FigureSeriesCollector> figure_rows;
@@ -142,6 +146,7 @@ void run_simulate(const SimulateCommandOptions& o) {
     }
   }
 
+  folder.commit();
   print_summary(c, result, dir);
   if (g_interrupted.load())
     std::fprintf(stderr, "vibroimpact: interrupted; partial results written to %s\n", dir.string().c_str());

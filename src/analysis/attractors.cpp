@@ -69,17 +69,24 @@ std::vector<MachineState> initial_states(const Case& c, const InitialConditionSe
   if (set.static_equilibrium) states.push_back(eq);
   std::mt19937_64 rng(set.seed);
   const double penetration = eq.x[kW2] - eq.x[kW1];
+  const bool kinematic = c.excitation.kind == ExcitationKind::PrescribedMotion;
   for (int i = 0; i < set.random_starts; ++i) {
+    // Four draws per start in a fixed order (the same sequence for every drive).
+    const double frame_offset = uniform(rng, -set.displacement_box_m, set.displacement_box_m);
+    const double frame_velocity = uniform(rng, -set.velocity_box_mps, set.velocity_box_mps);
+    const double lift = uniform(rng, 0.0, set.displacement_box_m);
+    const double load_velocity = uniform(rng, -set.velocity_box_mps, set.velocity_box_mps);
     MachineState s = eq;
-    s.x[kW1] = eq.x[kW1] + uniform(rng, -set.displacement_box_m, set.displacement_box_m);
-    s.x[kV1] = uniform(rng, -set.velocity_box_mps, set.velocity_box_mps);
-    // The load starts on or above the grid (never inside it beyond the static penetration).
-    s.x[kW2] = s.x[kW1] + penetration - uniform(rng, 0.0, set.displacement_box_m);
-    s.x[kV2] = uniform(rng, -set.velocity_box_mps, set.velocity_box_mps);
-    if (c.excitation.kind == ExcitationKind::PrescribedMotion) {
-      s.x[kW1] = eq.x[kW1];
-      s.x[kV1] = eq.x[kV1];
+    // A prescribed frame is on its motion (eq holds it at t = 0); a free frame is displaced.
+    if (!kinematic) {
+      s.x[kW1] = eq.x[kW1] + frame_offset;
+      s.x[kV1] = frame_velocity;
     }
+    // The load starts on or above the grid, relative to where the grid is: never inside it
+    // beyond the static penetration. Under a prescribed drive its velocity is drawn relative
+    // to the grid's too.
+    s.x[kW2] = s.x[kW1] + penetration - lift;
+    s.x[kV2] = kinematic ? s.x[kV1] + load_velocity : load_velocity;
     s.mode = consistent_contact_mode(c, s.x);
     states.push_back(s);
   }

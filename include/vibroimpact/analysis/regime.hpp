@@ -115,7 +115,11 @@ RegimeReport analyse_regime(const Case& c, const MachineState& start, const Regi
                             const std::vector<RegimeReport>& known = {});
 
 /// The set of initial conditions: zero, static equilibrium, and `random_starts` points drawn
-/// (seeded, deterministic) uniformly from a box around the static equilibrium.
+/// (seeded, deterministic) uniformly from a box around the static equilibrium. Every random
+/// start is physically valid for its drive: the load is on or above the grid (penetration
+/// w2 - w1 at most the static one, drawn relative to the grid's position), and under a
+/// prescribed frame motion the frame is on that motion (w1, v1 at t = 0) and the load's
+/// velocity is drawn relative to the grid's.
 struct InitialConditionSet {
   bool zero = true;
   bool static_equilibrium = true;

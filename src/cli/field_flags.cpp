@@ -9,7 +9,7 @@ namespace {
 
 // Flags whose name is not derived from their field (the names the CLI has always had), and
 // the non-options fields the library names in its errors.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 23> kFlags{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 28> kFlags{{
     {"regime.max_multiplicity", "--max-k"},
     {"regime.min_transient_periods", "--min-transient"},
     {"regime.max_transient_periods", "--max-transient"},
@@ -33,10 +33,15 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 23> kFlags{{
     {"case.overrides", "--set"},
     {"sweep_store.resume", "--resume"},
     {"sweep_store.overwrite", "--overwrite"},
+    {"basins.plane", "--plane"},
+    {"basins.grid", "--grid"},
+    {"basins.range", "--range"},
+    {"basin_store.resume", "--resume"},
+    {"basin_store.overwrite", "--overwrite"},
 }};
 
 // Prefixes of the options fields: a key with one of them is a field with a (derived) flag.
-constexpr std::array<std::string_view, 4> kOptionPrefixes{"regime.", "starts.", "search.", "bifurcation."};
+constexpr std::array<std::string_view, 5> kOptionPrefixes{"regime.", "starts.", "search.", "bifurcation.", "basins."};
 
 }  // namespace
 

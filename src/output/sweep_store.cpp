@@ -22,6 +22,7 @@
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/formats/case_file.hpp"
+#include "store_file.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -191,13 +192,10 @@ SweepRecord record_of(const json& j) {
   return r;
 }
 
-// ----- header -----
+}  // namespace
 
-struct Header {
-  std::uint64_t case_hash = 0, study_hash = 0;
-  std::size_t points = 0;
-  std::vector<std::string> vary, case_lines, study_lines;
-};
+// ----- header (shared with the basin store: store_file.hpp) -----
+namespace store_file {
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -206,8 +204,15 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+}  // namespace store_file
+
+namespace {
+
+using namespace store_file;
+
 Header header_for(const CaseFile& base, const SweepDefinition& def) {
   Header h;
+  h.format_line = kFormatLine;
   const std::string case_text = case_to_toml(base);
   const std::string study_text = sweep_definition_text(def);
   h.case_hash = fnv1a64(case_text);
@@ -219,8 +224,12 @@ Header header_for(const CaseFile& base, const SweepDefinition& def) {
   return h;
 }
 
+}  // namespace
+
+namespace store_file {
+
 std::string header_text(const Header& h) {
-  std::string s = std::string(kFormatLine) + "\n";
+  std::string s = h.format_line + "\n";
   s += fmt::format("# case_hash {:016x}\n# study_hash {:016x}\n# points {}\n", h.case_hash, h.study_hash, h.points);
   for (const auto& v : h.vary) s += "# vary " + v + "\n";
   for (const auto& l : h.case_lines) s += "# case | " + l + "\n";
@@ -234,16 +243,9 @@ bool parse_unsigned(std::string_view text, int base, std::uint64_t& out) {
   return ec == std::errc() && end == text.data() + text.size();
 }
 
-struct FileContent {
-  std::optional<Header> header;
-  std::vector<std::string> record_lines;  // complete lines after the header (with '\n')
-  bool torn_tail = false;
-  std::uintmax_t valid_bytes = 0;  // offset just after the last complete line
-};
-
-FileContent read_file_content(const fs::path& file) {
+FileContent read_file_content(const fs::path& file, std::string_view format_line) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read the sweep store {}", file.string()));
+  if (!in) throw InputError(fmt::format("cannot read the store {}", file.string()));
   std::string all{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   FileContent fc;
   std::size_t pos = 0;
@@ -259,7 +261,8 @@ FileContent read_file_content(const fs::path& file) {
     const std::string_view line(all.data() + pos, nl - pos);
     if (in_header) {
       if (!saw_format) {
-        if (line != kFormatLine) break;
+        if (line != format_line) break;
+        h.format_line = std::string(format_line);
         saw_format = true;
       } else if (line == kEndLine) {
         saw_end = true;
@@ -321,6 +324,10 @@ std::string describe_differences(const std::vector<std::string>& was, const std:
   return s;
 }
 
+}  // namespace store_file
+
+namespace {
+
 /// Parses the record lines into results for `def`.
 SweepResults parse_records(const FileContent& fc, const SweepDefinition& def, SweepStoreReadReport& report) {
   SweepResults results = SweepResults::empty_for(def);
@@ -370,6 +377,10 @@ SweepResults parse_records(const FileContent& fc, const SweepDefinition& def, Sw
   return results;
 }
 
+}  // namespace
+
+namespace store_file {
+
 void write_all(int fd, std::string_view data, const fs::path& file) {
   while (!data.empty()) {
     const ssize_t n = ::write(fd, data.data(), data.size());
@@ -402,7 +413,7 @@ int open_for_append(const fs::path& file) {
   return fd;
 }
 
-}  // namespace
+}  // namespace store_file
 
 std::uint64_t fnv1a64(std::string_view text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -497,7 +508,7 @@ SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const 
     throw InputError("sweep_store.resume", fmt::format("there is no sweep store {} to resume", file.string()));
   // Lock first: another study still writing this store must not be read, cut or continued.
   SweepStore store(file, open_for_append(file), durability);
-  const FileContent fc = read_file_content(file);
+  const FileContent fc = read_file_content(file, kFormatLine);
   if (!fc.header)
     throw InputError(
         "sweep_store.resume",
@@ -526,7 +537,7 @@ SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const 
 }
 
 SweepResults SweepStore::read(const fs::path& file, const SweepDefinition& def, SweepStoreReadReport* report) {
-  const FileContent fc = read_file_content(file);
+  const FileContent fc = read_file_content(file, kFormatLine);
   if (!fc.header) throw InputError(fmt::format("{} is not a sweep store (no valid header)", file.string()));
   if (fc.header->study_hash != fnv1a64(sweep_definition_text(def)))
     throw InputError(fmt::format("{} holds a different study definition", file.string()));

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+// Running a basin map: the seed pass, then the rows (units of work) in parallel, handed to
+// the caller as records, stopped on cancellation or on a failed unit.
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+
+#include "vibroimpact/analysis/basins.hpp"
+#include "vibroimpact/util/parallel_for.hpp"
+
+namespace vibroimpact {
+namespace {
+
+BasinCell cell_of(const RegimeReport& r) {
+  BasinCell c;
+  c.regime = r.regime;
+  c.multiplicity = r.multiplicity;
+  c.captured_by = r.captured_by;
+  c.max_impact_force_n = r.max_impact_force_n;
+  c.max_support_force_n = r.max_support_force_n;
+  c.frame_amplitude_m = r.frame_amplitude_m;
+  c.impacts_per_cycle = r.impacts_per_cycle;
+  c.period_residual = r.period_residual;
+  c.transient_periods = r.transient_periods;
+  c.settled = r.settled;
+  if (r.captured_by < 0) c.stroboscope = r.stroboscope;
+  return c;
+}
+
+/// The report a seed stands for when it is a known attractor of analyse_regime.
+RegimeReport report_of(const BasinCell& c, double frequency_hz) {
+  RegimeReport r;
+  r.regime = c.regime;
+  r.multiplicity = c.multiplicity;
+  r.excitation_frequency_hz = frequency_hz;
+  r.max_impact_force_n = c.max_impact_force_n;
+  r.max_support_force_n = c.max_support_force_n;
+  r.frame_amplitude_m = c.frame_amplitude_m;
+  r.impacts_per_cycle = c.impacts_per_cycle;
+  r.period_residual = c.period_residual;
+  r.settled = c.settled;
+  r.stroboscope = c.stroboscope;
+  return r;
+}
+
+RegimeOptions cell_regime_options(const BasinDefinition& def) {
+  RegimeOptions o = def.options.regime;
+  o.record_portrait = false;
+  return o;
+}
+
+/// Index along an axis of n cells of seed s of m (the centres of m equal parts).
+std::size_t seed_index(std::size_t s, std::size_t m, std::size_t n) {
+  return std::min(n - 1, (2 * s + 1) * n / (2 * m));
+}
+
+/// The seed pass: each seed cell alone (no known attractors), then the distinct attractors in
+/// seed order.
+BasinSeeds compute_seeds(const Case& c, const BasinDefinition& def, unsigned threads) {
+  const std::size_t mx = std::min<std::size_t>(static_cast<std::size_t>(def.options.seed_grid), def.x.count);
+  const std::size_t my = std::min<std::size_t>(static_cast<std::size_t>(def.options.seed_grid), def.y.count);
+  const RegimeOptions o = cell_regime_options(def);
+  std::vector<RegimeReport> reports(mx * my);
+  parallel_for(reports.size(), threads, [&](std::size_t s) {
+    const std::size_t ix = seed_index(s % mx, mx, def.x.count), iy = seed_index(s / mx, my, def.y.count);
+    reports[s] = analyse_regime(c, def.cell_state(c, ix, iy), o);
+  });
+  BasinSeeds seeds;
+  for (const RegimeReport& r : reports) {
+    const BasinCell cell = cell_of(r);
+    const bool known = std::any_of(seeds.attractors.begin(), seeds.attractors.end(), [&](const BasinCell& a) {
+      return same_basin_attractor(a, cell, c.excitation.frequency_hz, def.options);
+    });
+    if (!known) seeds.attractors.push_back(cell);
+  }
+  return seeds;
+}
+
+BasinRow compute_row(const Case& c, const BasinDefinition& def, const std::vector<RegimeReport>& known,
+                     std::size_t iy) {
+  const RegimeOptions o = cell_regime_options(def);
+  BasinRow row;
+  row.row = iy;
+  row.cells.reserve(def.x.count);
+  for (std::size_t ix = 0; ix < def.x.count; ++ix)
+    row.cells.push_back(cell_of(analyse_regime(c, def.cell_state(c, ix, iy), o, known)));
+  return row;
+}
+
+}  // namespace
+
+bool same_basin_attractor(const BasinCell& a, const BasinCell& b, double excitation_frequency_hz,
+                          const BasinOptions& options) {
+  if (!same_attractor(report_of(a, excitation_frequency_hz), report_of(b, excitation_frequency_hz),
+                      options.identity_tolerance))
+    return false;
+  if (a.regime != RegimeClass::Periodic) return true;
+  const double fa = a.max_impact_force_n, fb = b.max_impact_force_n;
+  return std::abs(fa - fb) <= options.force_tolerance * std::max({std::abs(fa), std::abs(fb), 1.0});
+}
+
+BasinResults BasinResults::empty_for(const BasinDefinition& def) {
+  BasinResults r;
+  r.rows.resize(def.y.count);
+  return r;
+}
+
+std::size_t BasinResults::rows_done() const {
+  return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.has_value(); }));
+}
+
+bool BasinResults::complete(const BasinDefinition& def) const {
+  return seeds && rows.size() == def.y.count && rows_done() == rows.size();
+}
+
+BasinResults run_basins(const Case& c, const BasinDefinition& def, BasinResults done, const BasinRunOptions& run) {
+  def.validate(c);
+  const auto cancelled = [&] { return run.cancel && run.cancel->load(); };
+  if (done.rows.size() != def.y.count) done.rows.resize(def.y.count);
+  if (!done.seeds) {
+    if (cancelled()) return done;
+    BasinRecord record;
+    record.seeds = compute_seeds(c, def, run.threads);
+    if (run.on_record) run.on_record(record);
+    done.seeds = std::move(record.seeds);
+  }
+  std::vector<RegimeReport> known;
+  for (const BasinCell& s : done.seeds->attractors) known.push_back(report_of(s, c.excitation.frequency_hz));
+  std::vector<std::size_t> missing;
+  for (std::size_t iy = 0; iy < done.rows.size(); ++iy)
+    if (!done.rows[iy]) missing.push_back(iy);
+  std::mutex mutex;  // guards done.rows, finished and on_progress
+  std::size_t finished = 0;
+  std::atomic<bool> failed{false};
+  parallel_for(missing.size(), run.threads, [&](std::size_t t) {
+    if (failed.load() || cancelled()) return;
+    try {
+      BasinRecord record;
+      record.row = compute_row(c, def, known, missing[t]);
+      // Outside the lock: a durable store's sync then holds up only this worker.
+      if (run.on_record) run.on_record(record);
+      std::lock_guard lock(mutex);
+      done.rows[missing[t]] = std::move(record.row);
+      ++finished;
+      if (run.on_progress) run.on_progress(finished, missing.size());
+    } catch (...) {
+      failed.store(true);
+      throw;
+    }
+  });
+  return done;
+}
+
+}  // namespace vibroimpact

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+// `vibroimpact basins CASE.toml --plane X,Y --grid NXxNY [--range FROM:TO,FROM:TO] [-o DIR]
+//  [--threads T] [--resume | --overwrite] ...`: the basins of attraction on a 2-D slice of the
+// state space, with a resumable result store.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "case_input.hpp"
+#include "commands.hpp"
+#include "field_flags.hpp"
+#include "progress_line.hpp"
+#include "vibroimpact/analysis/basins.hpp"
+#include "vibroimpact/errors.hpp"
+#include "vibroimpact/output/basin_output.hpp"
+#include "vibroimpact/output/basin_store.hpp"
+
+namespace vibroimpact::cli {
+namespace {
+
+struct BasinsCommandOptions {
+  CaseInput input;
+  std::string plane, grid, range;
+  std::filesystem::path output_dir;  // empty: out/<case stem>_basins
+  unsigned threads = 0;
+  bool resume = false, overwrite = false, quiet = false, no_plots = false, no_extrapolation = false;
+  std::map<std::string, std::string> field_texts;  // field name -> the text given for its flag
+};
+
+// Ctrl-C / SIGTERM stop handing out rows; finished rows are in the store already.
+std::atomic<bool> g_basins_interrupted{false};
+extern "C" void on_basins_interrupt(int) { g_basins_interrupted.store(true); }
+
+class InterruptScope {
+ public:
+  InterruptScope() {
+    g_basins_interrupted.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_basins_interrupt;
+    sa.sa_flags = SA_RESETHAND;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &previous_int_);
+    sigaction(SIGTERM, &sa, &previous_term_);
+  }
+  ~InterruptScope() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
+BasinDefinition definition_of(const BasinsCommandOptions& o, const Case& c) {
+  BasinDefinition def = parse_basin_plane(c, o.plane, o.grid, o.range);
+  def.options.regime.extrapolate = !o.no_extrapolation;
+  const auto& fields = basin_option_fields();
+  for (const auto& [name, text] : o.field_texts) set_field_text(*find_field(fields, name), def.options, text);
+  def.validate(c);
+  return def;
+}
+
+BasinStore open_store(const BasinsCommandOptions& o, const CaseFile& file, const BasinDefinition& def,
+                      const std::filesystem::path& store_file) {
+  if (o.resume && o.overwrite) throw InputError("--resume and --overwrite exclude each other");
+  const bool exists = std::filesystem::exists(store_file);
+  if (!o.resume && !o.overwrite && exists)
+    throw InputError(fmt::format(
+        "{} already holds a basin map: use --resume to continue it, or --overwrite to discard it and start again",
+        store_file.string()));
+  if (o.resume && exists) {
+    BasinStore store = BasinStore::resume(store_file, file, def);
+    if (!o.quiet)
+      std::fprintf(stderr, "vibroimpact: resuming: %zu of %zu rows in the store%s\n", store.loaded().rows_done(),
+                   def.y.count, store.read_report().torn_tail ? "; a torn last line was cut off" : "");
+    return store;
+  }
+  if (o.resume && !o.quiet)
+    std::fprintf(stderr, "vibroimpact: no store in %s to resume; starting the map\n",
+                 store_file.parent_path().string().c_str());
+  return BasinStore::create(store_file, file, def, o.overwrite);
+}
+
+void print_summary(const BasinDefinition& def, const BasinMap& map, const std::filesystem::path& dir, double wall_s) {
+  std::printf("basins: %zu x %zu cells over %s x %s, %zu attractor%s, computed in %.1f s\n", def.x.count, def.y.count,
+              to_string(def.x.coordinate), to_string(def.y.coordinate), map.attractors.size(),
+              map.attractors.size() == 1 ? "" : "s", wall_s);
+  std::printf("  #  regime           k  share     +-    Fmax kN\n");
+  for (std::size_t i = 0; i < map.attractors.size(); ++i) {
+    const BasinAttractor& a = map.attractors[i];
+    std::printf("%3zu  %-15s %2d  %5.1f %%  %4.1f %%  %8.1f\n", i + 1, to_string(a.representative.regime),
+                a.representative.multiplicity, 100.0 * a.share, 100.0 * a.share_standard_error,
+                a.representative.max_impact_force_n / 1e3);
+  }
+  std::printf("  basin-boundary fraction: %.4f\n  output: %s\n", map.boundary_fraction, dir.string().c_str());
+}
+
+void run_basins_command(const BasinsCommandOptions& o) {
+  const CaseFile file = load_case(o.input);
+  BasinDefinition def = definition_of(o, file.machine);
+  def.options.regime.solver = file.solver;
+  std::filesystem::path dir = o.output_dir;
+  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_basins";
+  const std::filesystem::path store_file = dir / "basins.store";
+  BasinStore store = open_store(o, file, def, store_file);
+
+  ProgressLine progress(fmt::format("basins ({} x {} cells)", def.x.count, def.y.count),
+                        ProgressLine::Options{.enabled = !o.quiet});
+  BasinRunOptions run;
+  run.threads = o.threads;
+  run.cancel = &g_basins_interrupted;
+  run.on_record = [&store](const BasinRecord& r) { store.append(r); };
+  run.on_progress = [&progress](std::size_t done, std::size_t total) {
+    progress.update(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0,
+                    fmt::format("{}/{} rows", done, total));
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  BasinResults results;
+  {
+    InterruptScope interrupt;
+    results = run_basins(file.machine, def, store.loaded(), run);
+  }
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!results.complete(def)) {
+    std::fprintf(stderr,
+                 "vibroimpact: interrupted: %zu of %zu rows are in %s; run the same command with --resume to finish\n",
+                 results.rows_done(), def.y.count, store_file.string().c_str());
+    throw CLI::RuntimeError(130);
+  }
+  // The final files come from the store (what a resumed run would read).
+  const BasinResults stored = BasinStore::read(store_file, def);
+  if (!stored.complete(def))
+    throw std::runtime_error(fmt::format("the store {} lacks records that were appended", store_file.string()));
+  const BasinMap map = classify_basins(file.machine, def, stored);
+  FigureOutputOptions out;
+  out.plots = !o.no_plots;
+  const WrittenOutput written = write_basin_outputs(dir, file, def, stored, map, out);
+  for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
+  print_summary(def, map, dir, wall);
+}
+
+/// One flag per non-boolean field of basin_option_fields() (regime.* as `regime` spells them).
+void add_field_flags(CLI::App& command, BasinsCommandOptions& o) {
+  const BasinOptions defaults;
+  for (const auto& f : basin_option_fields()) {
+    if (f.kind == FieldKind::Boolean || f.name == "regime.portrait_samples_per_period") continue;
+    const std::string def = field_text(f, defaults);
+    const std::string unit =
+        f.kind == FieldKind::Real || f.kind == FieldKind::OptionalReal ? si_unit(f.dimension) : std::string();
+    const std::string help = def == "unset" ? f.doc
+                                            : fmt::format("{} (default {}{})", f.doc, def,
+                                                          unit.empty() || unit == "1" ? "" : " " + unit);
+    CLI::Option* opt = command.add_option_function<std::string>(
+        flag_for_field(f.name), [&o, name = f.name](const std::string& text) { o.field_texts[name] = text; }, help);
+    if (f.kind == FieldKind::Choice) opt->check(CLI::IsMember(f.choices));
+    opt->type_name(f.kind == FieldKind::Integer ? "INT" : f.kind == FieldKind::Choice ? "CHOICE" : "VALUE");
+  }
+}
+
+}  // namespace
+
+void add_basins_command(CLI::App& app) {
+  auto options = std::make_shared<BasinsCommandOptions>();
+  CLI::App* command =
+      app.add_subcommand("basins", "Basins of attraction on a 2-D slice of the state space: shares, boundary, map");
+  command->footer(
+      "--plane X,Y: two of w1 (frame position, m), v1 (frame velocity, m/s), delta (load relative to the\n"
+      "grid w2 - w1, m, positive into the grid), delta_v (its rate, m/s), phase (excitation phase at the\n"
+      "start, rad); the others at their static-equilibrium values. --grid NXxNY cells; --range\n"
+      "FROM:TO,FROM:TO (units allowed, default around the static equilibrium). Every cell is classified by\n"
+      "the attractor it reaches, attractors matched across the grid (docs/basins.md). Each finished row\n"
+      "is appended to DIR/basins.store durably; after an interruption the same command with --resume\n"
+      "computes only what is missing. Writes basins.csv, basin_attractors.csv, basins.json, case.toml,\n"
+      "basin_map.png/.svg and report.html. Exit status: 0 done; 2 bad input; 130 interrupted.");
+  add_case_input_options(*command, options->input);
+  command->add_option("--plane", options->plane, "The two varied start coordinates, e.g. delta,delta_v")->required();
+  command->add_option("--grid", options->grid, "Cells along each axis, e.g. 200x200")->required();
+  command->add_option("--range", options->range, "FROM:TO,FROM:TO of the two axes (e.g. -20mm:2mm,-0.5:0.5)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_basins)");
+  command->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
+  command->add_flag("--resume", options->resume, "Continue the map in the output folder (computes only missing rows)");
+  command->add_flag("--overwrite", options->overwrite, "Discard a map already in the output folder and start again");
+  add_field_flags(*command, *options);
+  command->add_flag("-q,--quiet", options->quiet, "No progress line on stderr");
+  command->add_flag("--no-plots", options->no_plots, "Do not draw the figure or report.html");
+  command->add_flag("--no-extrapolation", options->no_extrapolation,
+                    "Do not jump slowly converging transients to their extrapolated limit");
+  command->callback([options] { run_basins_command(*options); });
+}
+
+}  // namespace vibroimpact::cli

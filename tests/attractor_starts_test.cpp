@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "vibroimpact/analysis/regime.hpp"
+#include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
@@ -75,6 +76,50 @@ TEST(InitialStates, BouncingBallSearchHasNoDivergedShare) {
   o.threads = 2;
   const AttractorSearch search = find_attractors(c, o);
   for (const Attractor& a : search.attractors) EXPECT_NE(a.report.regime, RegimeClass::Diverged) << a.report.detail;
+}
+
+// Reference: issue 13's observation, independent of the search: at the nominal point of
+// examples/paper_dual_spring.toml (offset 30 mm, C2 = 6 C1, 16 Hz) a downward frequency sweep
+// lands on a second k = 3 attractor (Fmax 125.2 kN) besides the one every start near the
+// static equilibrium reaches (140.8 kN), and a 6000 s run from there stays on it. The default
+// search (zero, static equilibrium, 2 random starts, continuation starts) must find both.
+// Fmax of the second is 125.2 kN once settled; the default transient budget leaves it within
+// 1 %. The coverage is the closed form (1 - p)^n of its 2 random starts.
+TEST(AttractorCoverage, DualSpringNominalPointFindsBothThirdSubharmonics) {
+  const CaseFile file = read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml");
+  AttractorSearchOptions o;
+  o.regime.solver = file.solver;
+  o.threads = 2;
+  const AttractorSearch search = find_attractors(file.machine, o);
+  std::vector<double> k3_forces;
+  for (const Attractor& a : search.attractors)
+    if (a.report.regime == RegimeClass::Periodic && a.report.multiplicity == 3)
+      k3_forces.push_back(a.report.max_impact_force_n);
+  ASSERT_EQ(k3_forces.size(), 2u);
+  EXPECT_NEAR(k3_forces[0], 125.2e3, 0.01 * 125.2e3);
+  EXPECT_NEAR(k3_forces[1], 140.8e3, 0.001 * 140.8e3);
+  EXPECT_EQ(search.coverage.random_starts, 2);
+  EXPECT_DOUBLE_EQ(search.coverage.miss_probability, 0.95 * 0.95);
+  EXPECT_NEAR(search.coverage.share_found_at_95, 1.0 - std::sqrt(0.05), 1e-15);
+  EXPECT_GE(search.coverage.found_by_continuation_only, 1);
+}
+
+// Reference: the estimators' definitions. 40 random starts of a machine with one attractor:
+// nothing is seen once (Good-Turing 0), and a 5 % basin is missed with probability 0.95^40.
+TEST(AttractorCoverage, OneAttractorHasNoSingletons) {
+  Case c;  // the paper's machine, linear supports: one harmonic regime
+  AttractorSearchOptions o;
+  o.starts.random_starts = 40;
+  o.starts.continuation_step = 0.0;
+  o.regime.chaos_test_periods = 0;
+  o.regime.record_portrait = false;
+  o.threads = 2;
+  const AttractorSearch search = find_attractors(c, o);
+  ASSERT_EQ(search.attractors.size(), 1u);
+  EXPECT_EQ(search.starts, 42);
+  EXPECT_EQ(search.coverage.singletons, 0);
+  EXPECT_EQ(search.coverage.unseen_share_estimate, 0.0);
+  EXPECT_NEAR(search.coverage.miss_probability, std::pow(0.95, 40), 1e-15);
 }
 
 }  // namespace

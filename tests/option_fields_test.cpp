@@ -53,6 +53,9 @@ std::string identity_before_field_lists(const SweepDefinition& def) {
   line("seed", st.seed);
   line("displacement box", st.displacement_box_m);
   line("velocity box", st.velocity_box_mps);
+  // Added with the continuation starts (issue 13): stores from before, which had none, are
+  // another study and are refused.
+  line("continuation step", st.continuation_step);
   line("identity tolerance", def.search.identity_tolerance);
   line("reference force",
        def.search.reference_force_n ? fmt::format("{} N", *def.search.reference_force_n) : std::string("none"));

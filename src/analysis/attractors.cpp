@@ -2,7 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <iterator>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "vibroimpact/analysis/regime.hpp"
@@ -90,6 +92,33 @@ std::vector<MachineState> initial_states(const Case& c, const InitialConditionSe
     s.mode = consistent_contact_mode(c, s.x);
     states.push_back(s);
   }
+  return states;
+}
+
+std::vector<MachineState> continuation_states(const Case& c, const InitialConditionSet& set,
+                                              const RegimeOptions& regime, unsigned threads) {
+  if (!(set.continuation_step > 0.0)) return {};
+  const double factors[] = {1.0 + set.continuation_step, 1.0 - set.continuation_step};
+  std::vector<std::optional<MachineState>> ends(std::size(factors));
+  RegimeOptions o = regime;
+  o.record_portrait = false;
+  parallel_for(ends.size(), threads, [&](std::size_t i) {
+    Case neighbour = c;
+    neighbour.excitation.frequency_hz = c.excitation.frequency_hz * factors[i];
+    neighbour.initial.kind = InitialConditionKind::StaticEquilibrium;
+    const RegimeReport r = analyse_regime(neighbour, initial_state(neighbour), o);
+    if (r.regime == RegimeClass::Diverged || r.regime == RegimeClass::Failed) return;
+    // Carried over as a continuation step would: the same excitation phase, c's mass.
+    MachineState s = r.end_state;
+    s.t_s = next_stroboscopic_instant(c, s.t_s, o.stroboscope_phase_rad);
+    s.x[kMass] = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));
+    s.mass_at_floor = false;
+    s.mode = consistent_contact_mode(c, s.x);
+    ends[i] = s;
+  });
+  std::vector<MachineState> states;
+  for (const auto& e : ends)
+    if (e) states.push_back(*e);
   return states;
 }
 
@@ -190,14 +219,39 @@ void set_sigma(AttractorSearch& search, const std::optional<double>& reference_f
   apply_sigma_reference(search.attractors, reference);
 }
 
+/// The coverage of the random starts, which are starts [first_random, first_random + n).
+SearchCoverage coverage_of(const std::vector<Attractor>& attractors, int first_random, int n, int first_continuation,
+                           double share) {
+  SearchCoverage cov;
+  cov.random_starts = n;
+  cov.stated_share = share;
+  cov.miss_probability = std::pow(1.0 - share, n);
+  cov.share_found_at_95 = n > 0 ? 1.0 - std::pow(0.05, 1.0 / n) : 1.0;
+  for (const Attractor& a : attractors) {
+    const auto random = std::count_if(a.start_indices.begin(), a.start_indices.end(),
+                                      [&](int i) { return i >= first_random && i < first_random + n; });
+    if (random == 1) ++cov.singletons;
+    if (std::all_of(a.start_indices.begin(), a.start_indices.end(), [&](int i) { return i >= first_continuation; }))
+      ++cov.found_by_continuation_only;
+  }
+  cov.unseen_share_estimate = n > 0 ? static_cast<double>(cov.singletons) / n : 1.0;
+  return cov;
+}
+
 }  // namespace
 
 AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
   options.validate();
-  const std::vector<MachineState> starts = initial_states(c, options.starts);
+  std::vector<MachineState> starts = initial_states(c, options.starts);
+  const int first_continuation = static_cast<int>(starts.size());
+  const int first_random = first_continuation - options.starts.random_starts;
+  for (MachineState& s : continuation_states(c, options.starts, options.regime, options.threads))
+    starts.push_back(std::move(s));
   AttractorSearch search;
   search.starts = static_cast<int>(starts.size());
   search.attractors = merge_attractors(analyse_starts(c, starts, options), options.identity_tolerance);
+  search.coverage = coverage_of(search.attractors, first_random, options.starts.random_starts, first_continuation,
+                                options.coverage_share);
   for (auto& a : search.attractors) a.basin_share = static_cast<double>(a.starts_reached) / search.starts;
   std::stable_sort(search.attractors.begin(), search.attractors.end(), [](const Attractor& x, const Attractor& y) {
     if (class_rank(x.report.regime) != class_rank(y.report.regime))

@@ -106,6 +106,9 @@ OptionFieldList<InitialConditionSet> build_start_fields() {
                     "half-width of the random starts' w1 and w2, m", at_least(0), line<I>("displacement box")));
   f.push_back(field("starts.velocity_box", &I::velocity_box_mps, kVelocity,
                     "half-width of the random starts' v1 and v2, m/s", at_least(0), line<I>("velocity box")));
+  f.push_back(field("starts.continuation_step", &I::continuation_step, kDimensionless,
+                    "relative frequency step of the two continuation starts, from f (1 +- step) (0: none), 1",
+                    in_range(0, 0.5), line<I>("continuation step")));
   return f;
 }
 
@@ -122,6 +125,9 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
                     line<A>("reference force", [](const A& a) {
                       return a.reference_force_n ? fmt::format("{} N", *a.reference_force_n) : std::string("none");
                     })));
+  f.push_back(field("search.coverage_share", &A::coverage_share, kDimensionless,
+                    "basin share the search's coverage speaks of: the probability that one so large is unseen, 1",
+                    in_open_range(0, 1), excluded<A>("a summary of the results, not a setting of the search")));
   f.push_back(field("search.threads", &A::threads, kDimensionless, "worker threads (0: all cores), 1", {},
                     excluded<A>("results do not depend on the thread count")));
   f.push_back(field("search.sequential_starts", &A::sequential_starts, kDimensionless,

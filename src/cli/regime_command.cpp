@@ -46,6 +46,7 @@ void print_table(const Case& c, const AttractorSearch& s, const std::filesystem:
     if (!a.report.detail.empty()) std::printf("     %s\n", a.report.detail.c_str());
   }
   if (!s.note.empty()) std::printf("  note: %s\n", s.note.c_str());
+  std::printf("  coverage: %s\n", coverage_text(s.coverage).c_str());
   std::printf("  output: %s\n", dir.string().c_str());
 }
 

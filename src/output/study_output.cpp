@@ -62,6 +62,18 @@ std::string header_keys(const SweepDefinition& def) {
 // ---------------------------------------------------------------------------------------------
 // Regime folder
 
+std::string coverage_text(const SearchCoverage& c) {
+  if (c.random_starts == 0) return "no random starts: no estimate of what the search may have missed";
+  std::string s = fmt::format(
+      "{} random starts: a basin of {:.3g} % share is missed by all with probability {:.3g} (one of {:.3g} % with 5 %); "
+      "{} attractor{} reached by one random start only (Good-Turing unseen share {:.3g})",
+      c.random_starts, 100.0 * c.stated_share, c.miss_probability, 100.0 * c.share_found_at_95, c.singletons,
+      c.singletons == 1 ? "" : "s", c.unseen_share_estimate);
+  if (c.found_by_continuation_only > 0)
+    s += fmt::format("; {} found only by the continuation starts", c.found_by_continuation_only);
+  return s;
+}
+
 std::string regime_json(const CaseFile& file, const AttractorSearch& search, const AttractorSearchOptions& options) {
   const Case& c = file.machine;
   ojson j;
@@ -86,6 +98,15 @@ std::string regime_json(const CaseFile& file, const AttractorSearch& search, con
   j["starts"] = search.starts;
   j["harmonic_force_n"] = search.harmonic_force_n ? number(*search.harmonic_force_n) : ojson(nullptr);
   j["note"] = search.note;
+  const SearchCoverage& cov = search.coverage;
+  j["coverage"] = {{"random_starts", cov.random_starts},
+                   {"continuation_step", number(options.starts.continuation_step)},
+                   {"stated_share", number(cov.stated_share)},
+                   {"miss_probability", number(cov.miss_probability)},
+                   {"share_found_at_95", number(cov.share_found_at_95)},
+                   {"singletons", cov.singletons},
+                   {"unseen_share_estimate", number(cov.unseen_share_estimate)},
+                   {"found_by_continuation_only", cov.found_by_continuation_only}};
   ojson list = ojson::array();
   for (std::size_t i = 0; i < search.attractors.size(); ++i) {
     const Attractor& a = search.attractors[i];
@@ -152,6 +173,7 @@ WrittenOutput write_regime_outputs(const fs::path& dir, const CaseFile& file, co
   report.summary.push_back({"starts", std::to_string(search.starts)});
   report.summary.push_back({"attractors found", std::to_string(search.attractors.size())});
   if (!search.note.empty()) report.summary.push_back({"note", search.note});
+  report.summary.push_back({"coverage", coverage_text(search.coverage)});
   for (std::size_t i = 0; i < search.attractors.size(); ++i) {
     const Attractor& a = search.attractors[i];
     const RegimeReport& r = a.report;

@@ -127,12 +127,25 @@ struct InitialConditionSet {
   std::uint64_t seed = 1;
   double displacement_box_m = 5e-3;  // half-width for w1 and w2 (w2 kept at or above the grid)
   double velocity_box_mps = 0.1;     // half-width for v1 and v2
+  /// Continuation starts (find_attractors): the machine is analysed at the excitation
+  /// frequencies f (1 + step) and f (1 - step) from its static equilibrium, and the two end
+  /// states start at f, as a frequency sweep arriving from above and from below would
+  /// (coexisting regimes of a hysteresis are reached so). Relative step, 1; 0: none.
+  double continuation_step = 0.01;
 
   /// Throws InvalidOption naming the field ("starts.<field>"), also when the set is empty.
   void validate() const;
 };
-/// Throws InvalidOption (set.validate()), e.g. for a set with no start.
+/// Throws InvalidOption (set.validate()), e.g. for a set with no start. The deterministic and
+/// random starts only (continuation starts need an analysis: continuation_states()).
 std::vector<MachineState> initial_states(const Case& c, const InitialConditionSet& set);
+
+/// The continuation starts of set.continuation_step (none when it is 0): the end states of
+/// the regime analyses at f (1 + step) and f (1 - step) from the static equilibrium, carried
+/// over to case c (the next stroboscopic instant, c's load mass, a consistent contact mode).
+/// An analysis that diverges or fails gives no start.
+std::vector<MachineState> continuation_states(const Case& c, const InitialConditionSet& set,
+                                              const RegimeOptions& regime, unsigned threads);
 
 /// An attractor found from one or more starts.
 struct Attractor {
@@ -146,9 +159,26 @@ struct Attractor {
   std::string sigma_reference;  // what the reference was
 };
 
+/// How complete the search is, from its random starts (n, drawn independently from the
+/// box). A basin of share p (of the box's start distribution) is missed by all of them with
+/// probability (1 - p)^n; the Good-Turing estimate of the share of starts that would reach an
+/// attractor not seen yet is N1 / n, N1 the number of attractors reached by exactly one of
+/// them (I. J. Good, Biometrika 40, 1953). Deterministic starts (zero, static equilibrium,
+/// continuation) find attractors too but are no sample of the box: they are not counted.
+struct SearchCoverage {
+  int random_starts = 0;
+  double stated_share = 0.05;          // p, the basin share asked about
+  double miss_probability = 1.0;       // (1 - p)^n: an attractor with a basin of share p unseen
+  int singletons = 0;                  // N1
+  double unseen_share_estimate = 1.0;  // Good-Turing N1 / n (1 without random starts)
+  double share_found_at_95 = 1.0;      // 1 - 0.05^(1/n): a basin this large is missed with probability 5 %
+  int found_by_continuation_only = 0;  // attractors no other start reached
+};
+
 struct AttractorSearch {
   std::vector<Attractor> attractors;  // ordered by multiplicity, then Fmax
   int starts = 0;
+  SearchCoverage coverage;
   std::optional<double> harmonic_force_n;  // Fmax of the coexisting harmonic regime, if any
   std::string note;                        // e.g. "no stable harmonic regime coexists"
 };
@@ -159,6 +189,7 @@ struct AttractorSearchOptions {
   unsigned threads = 0;                     // 0: all cores
   double identity_tolerance = 1e-3;         // scaled distance under which two attractors are one
   std::optional<double> reference_force_n;  // sigma reference if no harmonic regime coexists
+  double coverage_share = 0.05;             // the basin share the coverage speaks of (SearchCoverage), 1
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).

@@ -34,6 +34,11 @@ namespace vibroimpact {
 
 using StudyOutputOptions = FigureOutputOptions;
 
+/// The coverage in one sentence, e.g. "20 random starts: a basin of 5 % share is missed with
+/// probability 0.358 (one of 13.9 % with 5 %); 2 attractors reached by one start only (Good-Turing
+/// unseen share 0.1)".
+std::string coverage_text(const SearchCoverage& coverage);
+
 /// regime.json text.
 std::string regime_json(const CaseFile& file, const AttractorSearch& search, const AttractorSearchOptions& options);
 

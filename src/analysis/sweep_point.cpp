@@ -58,6 +58,16 @@ std::size_t dominant_attractor(const SweepPointResult& p) {
   return best;
 }
 
+double dangerous_basin_share(const SweepPointResult& p) {
+  double share = 0.0;
+  for (const SweepAttractor& a : p.attractors) {
+    const bool subharmonic = a.regime == RegimeClass::Periodic && a.multiplicity >= 2;
+    if (subharmonic || a.regime == RegimeClass::QuasiPeriodic || a.regime == RegimeClass::Chaotic)
+      share += a.basin_share;
+  }
+  return share;
+}
+
 double multiplicity_code(const SweepAttractor& a) {
   switch (a.regime) {
     case RegimeClass::Periodic: return static_cast<double>(a.multiplicity);

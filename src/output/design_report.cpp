@@ -13,6 +13,7 @@
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "vibroimpact/output/study_output.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -563,6 +564,34 @@ std::string failures_text(const DesignCheck& check) {
   return s;
 }
 
+/// The attractors the verdict rests on, by kind, and how complete each point's search was
+/// (SearchCoverage, analysis/regime.hpp): the worst point's miss probability and unseen share.
+std::string attractors_checked_text(const EnvelopeCheck& e) {
+  std::map<std::string, std::pair<int, double>> kinds;  // name -> (points, largest Fmax)
+  std::size_t attractors = 0;
+  const EnvelopePointCheck* least = nullptr;
+  for (const auto& p : e.points) {
+    std::map<std::string, bool> here;
+    for (const auto& a : p.search.attractors) {
+      ++attractors;
+      const RegimeReport& r = a.report;
+      const std::string name =
+          r.regime == RegimeClass::Periodic ? fmt::format("k = {}", r.multiplicity) : std::string(to_string(r.regime));
+      auto& [points, fmax] = kinds[name];
+      if (!here[name]) ++points, here[name] = true;
+      fmax = std::max(fmax, r.max_impact_force_n);
+    }
+    if (!least || p.search.coverage.miss_probability > least->search.coverage.miss_probability) least = &p;
+  }
+  std::string s = fmt::format("Attractors checked: {} over {} points:", attractors, e.points.size());
+  for (const auto& [name, v] : kinds) s += fmt::format(" {} at {} points (Fmax up to {:.1f} kN);", name, v.first, v.second / 1e3);
+  s += "\n";
+  if (least)
+    s += fmt::format("Search coverage (least covered point, {} kg, {} Hz): {}.\n", least->point.mass_kg,
+                     least->point.frequency_hz, coverage_text(least->search.coverage));
+  return s;
+}
+
 /// Extreme loads over the envelope.
 std::string extreme_loads_text(const EnvelopeCheck& e) {
   const EnvelopePointCheck* worst = nullptr;
@@ -732,6 +761,7 @@ std::vector<plot::Figure> design_figures(const Case& current, const DesignCheck&
 std::string design_text_summary(const Case& current, const DesignCheck& check, const DesignRecommendation* rec) {
   std::string s = envelope_and_verdict_text(current, check);
   s += failures_text(check);
+  s += attractors_checked_text(check.envelope);
   s += extreme_loads_text(check.envelope);
   if (check.startup) s += startup_text(*check.startup);
   if (check.loads) s += shake_out_loads_text(*check.loads);

@@ -332,7 +332,8 @@ std::vector<Figure> sweep_figures(const Case& base, const SweepDefinition& def, 
   for (auto i : ox) xc.push_back(ax.values[i]);
   for (auto i : oy) yc.push_back(ay.values[i]);
   const std::size_t nx = xc.size(), ny = yc.size();
-  std::vector<double> k_map(nx * ny, kNaN), sigma_map(nx * ny, kNaN), fmax_map(nx * ny, kNaN), count_map(nx * ny, kNaN);
+  std::vector<double> k_map(nx * ny, kNaN), sigma_map(nx * ny, kNaN), fmax_map(nx * ny, kNaN), count_map(nx * ny, kNaN),
+      danger_map(nx * ny, kNaN);
   int max_k = 1;
   for (std::size_t iy = 0; iy < ny; ++iy)
     for (std::size_t ix = 0; ix < nx; ++ix) {
@@ -355,6 +356,7 @@ std::vector<Figure> sweep_figures(const Case& base, const SweepDefinition& def, 
       sigma_map[cell] = smax;
       fmax_map[cell] = fmax;
       count_map[cell] = static_cast<double>(pt.attractors.size());
+      danger_map[cell] = dangerous_basin_share(pt);
     }
   const Axis y_axis = case_key_axis(base, ay.key);
   auto map_figure = [&](std::string stem, std::string title, std::string cap, std::vector<double> values,
@@ -394,6 +396,12 @@ std::vector<Figure> sweep_figures(const Case& base, const SweepDefinition& def, 
   figures.push_back(map_figure("map_attractors", "Number of coexisting attractors",
                                "distinct attractors found from the initial conditions at each point", count_map,
                                counts));
+  Axis share_axis = axis("basin share of subharmonic and irregular regimes", DisplayUnit::None);
+  share_axis.min = 0.0;
+  share_axis.max = 1.0;
+  figures.push_back(map_figure("map_dangerous_basin", "Basin stability: share of starts landing in a dangerous regime",
+                               "summed basin share of the subharmonic (k >= 2) and irregular attractors at each point",
+                               danger_map, ColourBar{share_axis}));
   return figures;
 }
 

@@ -183,6 +183,11 @@ std::vector<std::vector<ResolvedSigma>> resolve_sigma(const SweepDefinition& def
 /// The attractor a map shows at a point: the largest basin, ties to the lower index.
 std::size_t dominant_attractor(const SweepPointResult& p);
 
+/// Basin stability of the dangerous regimes at a point: the summed basin share of its
+/// subharmonic (periodic, k >= 2) and irregular (quasi-periodic, chaotic) attractors, 0..1 —
+/// the chance that a start of the search's set lands in one.
+double dangerous_basin_share(const SweepPointResult& p);
+
 /// Map code of an attractor (plot::multiplicity_codes): k for periodic impacting regimes,
 /// 0 no period, -1 no impacts, -2 diverged, NaN failed.
 double multiplicity_code(const SweepAttractor& a);

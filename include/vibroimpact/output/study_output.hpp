@@ -50,7 +50,8 @@ WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const CaseF
 /// sweep.csv text, points in index order, attractors in find_attractors() order. Columns:
 ///   point,<key 1>[,<key 2>],attractor,regime,k,basin_share,impacts_per_cycle,
 ///   max_impact_force_n,max_support_force_n,sigma,sigma_reference,frame_amplitude_m,
-///   load_amplitude_m,mean_impact_velocity_mps,transient_periods,settled,method
+///   load_amplitude_m,mean_impact_velocity_mps,transient_periods,settled,method,
+///   point_dangerous_basin_share (dangerous_basin_share() of the row's point)
 /// Parameter values in SI; sigma from resolve_sigma(). Missing points are left out.
 std::string sweep_csv(const SweepDefinition& def, const SweepResults& results);
 

@@ -18,6 +18,7 @@
 //        map_sigma            largest sigma of the point's attractors, colour bar
 //        map_fmax             largest Fmax of the point's attractors, colour bar, kN
 //        map_attractors       number of coexisting attractors
+//        map_dangerous_basin  summed basin share of the subharmonic and irregular attractors (0..1)
 #include <vector>
 
 #include "vibroimpact/analysis/regime.hpp"

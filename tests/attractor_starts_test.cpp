@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "vibroimpact/analysis/regime.hpp"
+#include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -120,6 +121,25 @@ TEST(AttractorCoverage, OneAttractorHasNoSingletons) {
   EXPECT_EQ(search.coverage.singletons, 0);
   EXPECT_EQ(search.coverage.unseen_share_estimate, 0.0);
   EXPECT_NEAR(search.coverage.miss_probability, std::pow(0.95, 40), 1e-15);
+}
+
+// Reference: the definition (sweep.hpp): the shares of the subharmonic (k >= 2) and irregular
+// attractors add up; harmonic, impact-free and diverged ones do not count.
+TEST(BasinStability, DangerousShareSumsSubharmonicAndIrregularBasins) {
+  SweepPointResult p;
+  const auto add = [&](RegimeClass c, int k, double share) {
+    SweepAttractor a;
+    a.regime = c;
+    a.multiplicity = k;
+    a.basin_share = share;
+    p.attractors.push_back(a);
+  };
+  add(RegimeClass::Periodic, 1, 0.4);
+  add(RegimeClass::Periodic, 3, 0.25);
+  add(RegimeClass::Chaotic, 0, 0.125);
+  add(RegimeClass::NoImpacts, 1, 0.125);
+  add(RegimeClass::Diverged, 0, 0.1);
+  EXPECT_DOUBLE_EQ(dangerous_basin_share(p), 0.375);
 }
 
 }  // namespace

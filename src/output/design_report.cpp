@@ -581,7 +581,10 @@ std::string attractors_checked_text(const EnvelopeCheck& e) {
       if (!here[name]) ++points, here[name] = true;
       fmax = std::max(fmax, r.max_impact_force_n);
     }
-    if (!least || p.search.coverage.miss_probability > least->search.coverage.miss_probability) least = &p;
+    const auto rank = [](const EnvelopePointCheck& q) {
+      return std::pair{q.search.coverage.miss_probability, q.search.coverage.unseen_share_estimate};
+    };
+    if (!least || rank(p) > rank(*least)) least = &p;
   }
   std::string s = fmt::format("Attractors checked: {} over {} points:", attractors, e.points.size());
   for (const auto& [name, v] : kinds) s += fmt::format(" {} at {} points (Fmax up to {:.1f} kN);", name, v.first, v.second / 1e3);

@@ -24,6 +24,7 @@
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/formats/case_file.hpp"
+#include "store_file.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -193,13 +194,10 @@ SweepRecord record_of(const json& j) {
   return r;
 }
 
-// ----- header -----
+}  // namespace
 
-struct Header {
-  std::uint64_t case_hash = 0, study_hash = 0;
-  std::size_t points = 0;
-  std::vector<std::string> vary, case_lines, study_lines;
-};
+// ----- header (shared with the basin store: store_file.hpp) -----
+namespace store_file {
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -208,8 +206,15 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+}  // namespace store_file
+
+namespace {
+
+using namespace store_file;
+
 Header header_for(const CaseFile& base, const SweepDefinition& def) {
   Header h;
+  h.format_line = kFormatLine;
   const std::string case_text = case_to_toml(base);
   const std::string study_text = sweep_definition_text(def);
   h.case_hash = fnv1a64(case_text);
@@ -221,8 +226,12 @@ Header header_for(const CaseFile& base, const SweepDefinition& def) {
   return h;
 }
 
+}  // namespace
+
+namespace store_file {
+
 std::string header_text(const Header& h) {
-  std::string s = std::string(kFormatLine) + "\n";
+  std::string s = h.format_line + "\n";
   s += fmt::format("# case_hash {:016x}\n# study_hash {:016x}\n# points {}\n", h.case_hash, h.study_hash, h.points);
   for (const auto& v : h.vary) s += "# vary " + v + "\n";
   for (const auto& l : h.case_lines) s += "# case | " + l + "\n";
@@ -236,16 +245,9 @@ bool parse_unsigned(std::string_view text, int base, std::uint64_t& out) {
   return ec == std::errc() && end == text.data() + text.size();
 }
 
-struct FileContent {
-  std::optional<Header> header;
-  std::vector<std::string> record_lines;  // complete lines after the header (with '\n')
-  bool torn_tail = false;
-  std::uintmax_t valid_bytes = 0;  // offset just after the last complete line
-};
-
-FileContent read_file_content(const fs::path& file) {
+FileContent read_file_content(const fs::path& file, std::string_view format_line) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read the sweep store {}", file.string()));
+  if (!in) throw InputError(fmt::format("cannot read the store {}", file.string()));
   std::string all{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   FileContent fc;
   std::size_t pos = 0;
@@ -261,7 +263,8 @@ FileContent read_file_content(const fs::path& file) {
     const std::string_view line(all.data() + pos, nl - pos);
     if (in_header) {
       if (!saw_format) {
-        if (line != kFormatLine) break;
+        if (line != format_line) break;
+        h.format_line = std::string(format_line);
         saw_format = true;
       } else if (line == kEndLine) {
         saw_end = true;
@@ -323,6 +326,10 @@ std::string describe_differences(const std::vector<std::string>& was, const std:
   return s;
 }
 
+}  // namespace store_file
+
+namespace {
+
 /// Parses the record lines into results for `def`.
 SweepResults parse_records(const FileContent& fc, const SweepDefinition& def, SweepStoreReadReport& report) {
   SweepResults results = SweepResults::empty_for(def);
@@ -372,6 +379,10 @@ SweepResults parse_records(const FileContent& fc, const SweepDefinition& def, Sw
   return results;
 }
 
+}  // namespace
+
+namespace store_file {
+
 void write_all(int fd, std::string_view data, const fs::path& file) {
   while (!data.empty()) {
     const ssize_t n = ::write(fd, data.data(), data.size());
@@ -419,22 +430,39 @@ int lock_study(const fs::path& file) {
   return fd;
 }
 
-/// Closes a lock descriptor unless released to a store.
-struct LockGuard {
-  int fd;
-  ~LockGuard() {
-    if (fd >= 0) ::close(fd);
-  }
-  int release() { return std::exchange(fd, -1); }
-};
-
+namespace {
 /// A temporary name beside `file` no other process uses: FILE.tmp.PID.COUNTER.
 fs::path unique_temporary(const fs::path& file) {
   static std::atomic<unsigned> counter{0};
   return file.string() + fmt::format(".tmp.{}.{}", ::getpid(), counter.fetch_add(1));
 }
-
 }  // namespace
+
+void replace_file(const fs::path& file, std::string_view text, bool sync) {
+  std::error_code ec;
+  const fs::path tmp = unique_temporary(file);
+  {
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw OutputError(fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno)));
+    try {
+      write_all(fd, text, tmp);
+    } catch (...) {
+      ::close(fd);
+      fs::remove(tmp, ec);
+      throw;
+    }
+    if (sync) ::fsync(fd);
+    ::close(fd);
+  }
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
+  }
+  if (sync) sync_directory(file.parent_path());
+}
+
+}  // namespace store_file
 
 std::uint64_t fnv1a64(std::string_view text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -501,27 +529,7 @@ SweepStore SweepStore::create(const fs::path& file, const CaseFile& base, const 
                                  "overwrite to discard it and start again",
                                  file.string()));
   // The header goes to a temporary file of this process, made durable, then renamed over the store.
-  const std::string text = header_text(header_for(base, def));
-  const fs::path tmp = unique_temporary(file);
-  {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) throw OutputError(fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno)));
-    try {
-      write_all(fd, text, tmp);
-    } catch (...) {
-      ::close(fd);
-      fs::remove(tmp, ec);
-      throw;
-    }
-    if (durability == Durability::SyncEveryRecord) ::fsync(fd);
-    ::close(fd);
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), file.string(), ec.message()));
-  }
-  if (durability == Durability::SyncEveryRecord) sync_directory(file.parent_path());
+  replace_file(file, header_text(header_for(base, def)), durability == Durability::SyncEveryRecord);
   const int fd = open_for_append(file);
   SweepStore store(file, fd, lock.release(), durability);
   store.loaded_ = SweepResults::empty_for(def);
@@ -537,7 +545,7 @@ SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const 
   LockGuard lock{lock_study(file)};
   const int fd = open_for_append(file);
   SweepStore store(file, fd, lock.release(), durability);
-  const FileContent fc = read_file_content(file);
+  const FileContent fc = read_file_content(file, kFormatLine);
   if (!fc.header)
     throw InputError(
         "sweep_store.resume",
@@ -566,7 +574,7 @@ SweepStore SweepStore::resume(const fs::path& file, const CaseFile& base, const 
 }
 
 SweepResults SweepStore::read(const fs::path& file, const SweepDefinition& def, SweepStoreReadReport* report) {
-  const FileContent fc = read_file_content(file);
+  const FileContent fc = read_file_content(file, kFormatLine);
   if (!fc.header) throw InputError(fmt::format("{} is not a sweep store (no valid header)", file.string()));
   if (fc.header->study_hash != fnv1a64(sweep_definition_text(def)))
     throw InputError(fmt::format("{} holds a different study definition", file.string()));

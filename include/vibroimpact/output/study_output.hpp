@@ -34,6 +34,11 @@ namespace vibroimpact {
 
 using StudyOutputOptions = FigureOutputOptions;
 
+/// The coverage in one sentence, e.g. "20 random starts: a basin of 5 % share is missed with
+/// probability 0.358 (one of 13.9 % with 5 %); 2 attractors reached by one start only (Good-Turing
+/// unseen share 0.1)".
+std::string coverage_text(const SearchCoverage& coverage);
+
 /// regime.json text.
 std::string regime_json(const CaseFile& file, const AttractorSearch& search, const AttractorSearchOptions& options);
 
@@ -45,7 +50,8 @@ WrittenOutput write_regime_outputs(const std::filesystem::path& dir, const CaseF
 /// sweep.csv text, points in index order, attractors in find_attractors() order. Columns:
 ///   point,<key 1>[,<key 2>],attractor,regime,k,basin_share,impacts_per_cycle,
 ///   max_impact_force_n,max_support_force_n,sigma,sigma_reference,frame_amplitude_m,
-///   load_amplitude_m,mean_impact_velocity_mps,transient_periods,settled,method
+///   load_amplitude_m,mean_impact_velocity_mps,transient_periods,settled,method,
+///   point_dangerous_basin_share (dangerous_basin_share() of the row's point)
 /// Parameter values in SI; sigma from resolve_sigma(). Missing points are left out.
 std::string sweep_csv(const SweepDefinition& def, const SweepResults& results);
 

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Private to output/: the durable, checksummed record file under the sweep store
+// (sweep_store.hpp has the format), shared by every store of that format (sweep_store.cpp,
+// basin_store.cpp). A store is a header (its own format line, the case and study texts and
+// their hashes, the unit count) and then one "<json> #<FNV-1a 64>" line per record.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <unistd.h>
+
+namespace vibroimpact::store_file {
+
+struct Header {
+  std::string format_line;  // e.g. "# vibroimpact sweep store, format 1"
+  std::uint64_t case_hash = 0, study_hash = 0;
+  std::size_t points = 0;  // units of the study (points; rows of a basin map)
+  std::vector<std::string> vary, case_lines, study_lines;
+};
+
+struct FileContent {
+  std::optional<Header> header;
+  std::vector<std::string> record_lines;  // complete lines after the header (with '\n')
+  bool torn_tail = false;
+  std::uintmax_t valid_bytes = 0;  // offset just after the last complete line
+};
+
+std::vector<std::string> lines_of(const std::string& text);
+std::string header_text(const Header& h);
+/// The file's header (when its first line is `format_line` and the header is complete) and
+/// its complete record lines. Throws InputError when the file cannot be read.
+FileContent read_file_content(const std::filesystem::path& file, std::string_view format_line);
+/// The same case: the same text, or the same values with other comments.
+bool same_case(const Header& stored, const Header& now);
+/// The first few lines that differ, for a refused resume.
+std::string describe_differences(const std::vector<std::string>& was, const std::vector<std::string>& now);
+/// Writes all of data. Throws OutputError.
+void write_all(int fd, std::string_view data, const std::filesystem::path& file);
+void sync_directory(const std::filesystem::path& dir);
+/// Opens the store for appending (the study's lock, lock_study(), is held by then). Throws
+/// OutputError.
+int open_for_append(const std::filesystem::path& file);
+/// Takes the study's exclusive lock, FILE.lock beside the store, before the store is looked
+/// at; returns its descriptor. Throws InputError when another running study holds it.
+int lock_study(const std::filesystem::path& file);
+/// Closes a lock descriptor unless released to a store.
+struct LockGuard {
+  int fd;
+  ~LockGuard() {
+    if (fd >= 0) ::close(fd);
+  }
+  int release() { return std::exchange(fd, -1); }
+};
+/// Writes `text` as the whole of `file`: a temporary file of this process (created
+/// exclusively), synced when `sync`, renamed over `file`. The caller holds the study's lock.
+void replace_file(const std::filesystem::path& file, std::string_view text, bool sync);
+
+}  // namespace vibroimpact::store_file

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "../src/formats/toml_document.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/formats/case_enum_names.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
@@ -282,6 +283,23 @@ TEST(CaseFileErrors, TomlSyntaxError) {
   expect_case_error(replace(kMinimal, "[support]", "[support"), "", 8, "TOML syntax error");
   expect_case_error(replace(kMinimal, "initial_mass = \"5000 kg\"", "initial_mass = \"5000 kg"), "", 7,
                     "TOML syntax error");
+}
+
+// A table header that cannot begin with a key made toml++ 3.3 abort on an assertion (found by
+// the case-file fuzzer, tests/fuzz/findings): it must be an ordinary syntax error with its line.
+TEST(CaseFileErrors, MalformedTableHeaderIsASyntaxError) {
+  for (const char* header : {"[/support]", "[.support]", "[#]", "[+x]", "[=x]", "[,x]", "[[ /x]]"})
+    expect_case_error(replace(kMinimal, "[support]", header), "", 8, "TOML syntax error");
+}
+
+// The scan that finds such headers must not mistake brackets inside values, strings or
+// comments for headers (valid TOML that toml++ parses).
+TEST(TomlDocument, BracketsInValuesAreNotHeaders) {
+  EXPECT_EQ(first_malformed_table_header("a = [\n  [ # nested array\n    +1 ],\n  [-2],\n]\n[b]\n"), 0);
+  EXPECT_EQ(first_malformed_table_header("s = \"\"\"\n[/x]\n\"\"\"\"\nt = '''\n[.y]\n'''\n"), 0);
+  EXPECT_EQ(first_malformed_table_header("# [/x]\nk = \"[/x]\" # [.z]\n[ 'q' ]\n"), 0);
+  EXPECT_EQ(first_malformed_table_header("a = 1\n\n  [/x]\n"), 3);
+  EXPECT_NO_THROW(parse_toml_document("a = [\n  [ # c\n    +1 ],\n]\n", "t.toml"));
 }
 
 TEST(CaseFileErrors, ImpossibleValuesNameTheirKey) {

@@ -16,6 +16,7 @@
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
+#include "../formats/toml_document.hpp"
 #include "vibroimpact/formats/key_suggestion.hpp"
 #include "vibroimpact/formats/units.hpp"
 
@@ -272,11 +273,7 @@ DesignVariable parse_variable(const toml::table& t, const SpecParser& p, long li
 }
 
 toml::table parse_document(std::string_view text, const std::string& source_name) {
-  try {
-    return toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw CaseFileError(source_name, static_cast<long>(e.source().begin.line), "", std::string(e.description()));
-  }
+  return parse_toml_document(text, source_name);
 }
 
 std::string read_text(const std::filesystem::path& path) { return read_input_file(path, "design spec"); }

@@ -19,6 +19,7 @@
 #include "vibroimpact/formats/mass_table_csv.hpp"
 #include "vibroimpact/formats/text_file.hpp"
 #include "vibroimpact/formats/units.hpp"
+#include "toml_document.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -432,13 +433,7 @@ std::string trim(std::string_view s) {
 }  // namespace
 
 CaseFile parse_case_toml(std::string_view text, std::string source_name) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw CaseFileError(source_name, static_cast<long>(e.source().begin.line), "",
-                        fmt::format("TOML syntax error: {}", e.description()));
-  }
+  toml::table doc = parse_toml_document(text, source_name);
   return CaseReader(std::move(doc), std::move(source_name)).read();
 }
 

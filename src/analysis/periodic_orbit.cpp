@@ -12,15 +12,6 @@
 namespace vibroimpact {
 namespace {
 
-constexpr std::array<std::size_t, 4> kCoordinates{kW1, kV1, kW2, kV2};
-
-/// The coordinates the orbit is solved for: all four, or the load's two when the frame's
-/// motion is prescribed (w1, v1 are then functions of time, not of the state).
-std::vector<std::size_t> free_coordinates(const Case& c) {
-  if (c.excitation.kind == ExcitationKind::PrescribedMotion) return {kW2, kV2};
-  return {kCoordinates.begin(), kCoordinates.end()};
-}
-
 /// Scale of coordinate i (displacement or velocity).
 double coordinate_scale(std::size_t i, const PointScale& s) {
   return i == kW1 || i == kW2 ? s.length_m : s.velocity_mps;
@@ -74,11 +65,69 @@ std::optional<MachineState> flow_map(const Case& c, const MachineState& start, i
   return r.final_state;
 }
 
+namespace {
+
+/// dP^k/dx by forward differences around x (image = P^k(x)); nullopt when a run fails.
+std::optional<Eigen::MatrixXd> difference_jacobian(const Case& c, const MachineState& x, const MachineState& image,
+                                                   int k, const std::vector<std::size_t>& coords,
+                                                   const PointScale& scale, const ShootingOptions& o,
+                                                   int& periods_simulated) {
+  const auto n = static_cast<Eigen::Index>(coords.size());
+  Eigen::MatrixXd jacobian(n, n);
+  const Eigen::VectorXd x0 = coordinates_of(x, coords);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double step = o.relative_perturbation * coordinate_scale(coords[static_cast<std::size_t>(j)], scale);
+    Eigen::VectorXd xp = x0;
+    xp[j] += step;
+    const std::optional<MachineState> perturbed = flow_map(c, with_coordinates(c, x, coords, xp), k, nullptr, o.solver);
+    periods_simulated += k;
+    if (!perturbed) return std::nullopt;
+    jacobian.col(j) = (coordinates_of(*perturbed, coords) - coordinates_of(image, coords)) / step;
+  }
+  return jacobian;
+}
+
+/// The stroboscopic points of a run from x: x and the first k - 1 images.
+std::vector<StroboscopicPoint> orbit_points(const MachineState& x, const FlowSensitivity& run) {
+  std::vector<StroboscopicPoint> points{stroboscopic_point(x)};
+  for (std::size_t i = 0; i + 1 < run.stroboscope.size(); ++i) points.push_back(stroboscopic_point(run.stroboscope[i]));
+  return points;
+}
+
+void set_multipliers(PeriodicOrbit& orbit) {
+  orbit.floquet_multipliers = multipliers_of(orbit.monodromy);
+  orbit.max_multiplier_modulus = 0.0;
+  for (const auto& mu : orbit.floquet_multipliers)
+    orbit.max_multiplier_modulus = std::max(orbit.max_multiplier_modulus, std::abs(mu));
+  orbit.stable = orbit.converged && orbit.max_multiplier_modulus < 1.0;
+}
+
+}  // namespace
+
+std::vector<std::complex<double>> multipliers_of(const Eigen::MatrixXd& monodromy) {
+  std::vector<std::complex<double>> mu;
+  if (monodromy.size() == 0) return mu;
+  Eigen::EigenSolver<Eigen::MatrixXd> eigen(monodromy, false);
+  for (Eigen::Index i = 0; i < monodromy.rows(); ++i) mu.push_back(eigen.eigenvalues()[i]);
+  std::sort(mu.begin(), mu.end(), [](std::complex<double> a, std::complex<double> b) {
+    return std::abs(a) != std::abs(b) ? std::abs(a) > std::abs(b) : a.imag() > b.imag();
+  });
+  return mu;
+}
+
+std::string stability_verdict(const PeriodicOrbit& orbit) {
+  if (!orbit.converged) return "not converged";
+  if (orbit.stable) return "stable";
+  const std::complex<double> mu = orbit.floquet_multipliers.front();  // largest modulus
+  if (std::abs(mu.imag()) > 1e-9 * std::abs(mu)) return "unstable (complex pair outside the unit circle)";
+  return mu.real() > 0.0 ? "unstable (saddle: a multiplier beyond +1)" : "unstable (flip: a multiplier beyond -1)";
+}
+
 PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int k, const PointScale& scale,
                                   const ShootingOptions& o) {
   PeriodicOrbit orbit;
   orbit.multiplicity = k;
-  const std::vector<std::size_t> coords = free_coordinates(c);
+  const std::vector<std::size_t> coords = orbit_coordinates(c);
   const auto n = static_cast<Eigen::Index>(coords.size());
   MachineState x = guess;
   auto fail = [&](const std::string& why) {
@@ -86,34 +135,30 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
     orbit.message = why;
     return orbit;
   };
-  Eigen::MatrixXd jacobian(n, n);
   for (int iteration = 0; iteration <= o.max_iterations; ++iteration) {
-    std::vector<StroboscopicPoint> points;
-    const std::optional<MachineState> mapped = flow_map(c, x, k, &points, o.solver);
+    const FlowSensitivity run = flow_sensitivity(c, x, k, o.solver);
     orbit.periods_simulated += k;
-    if (!mapped) return fail("the flow map failed (solver or divergence)");
-    const MachineState& image = *mapped;
+    if (run.status != RunStatus::Finished) return fail("the flow map failed (solver or divergence)");
+    const MachineState& image = run.final_state;
     const Eigen::VectorXd x0 = coordinates_of(x, coords);
     const Eigen::VectorXd residual = coordinates_of(image, coords) - x0;
     orbit.residual = scaled_norm(residual, coords, scale);
+    orbit.monodromy = run.jacobian;
+    orbit.events = run.events;
+    orbit.state = x;
     if (orbit.residual <= o.tolerance && iteration > 0) {
       orbit.converged = true;
-      orbit.state = x;
-      orbit.points = std::move(points);
+      orbit.points = orbit_points(x, run);
       break;
     }
     if (iteration == o.max_iterations)
-      return fail("no convergence in " + std::to_string(o.max_iterations) + " iterations");
-    // Forward-difference Jacobian of P^k, one k-period run per coordinate.
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double step = o.relative_perturbation * coordinate_scale(coords[static_cast<std::size_t>(j)], scale);
-      Eigen::VectorXd xp = x0;
-      xp[j] += step;
-      const std::optional<MachineState> perturbed =
-          flow_map(c, with_coordinates(c, x, coords, xp), k, nullptr, o.solver);
-      orbit.periods_simulated += k;
-      if (!perturbed) return fail("the flow map failed on a perturbed state");
-      jacobian.col(j) = (coordinates_of(*perturbed, coords) - coordinates_of(image, coords)) / step;
+      return fail("no convergence in " + std::to_string(o.max_iterations) + " iterations (residual " +
+                  std::to_string(orbit.residual) + ")");
+    Eigen::MatrixXd jacobian = run.jacobian;
+    if (o.jacobian == JacobianMethod::FiniteDifference) {
+      const auto fd = difference_jacobian(c, x, image, k, coords, scale, o, orbit.periods_simulated);
+      if (!fd) return fail("the flow map failed on a perturbed state");
+      jacobian = *fd;
     }
     const Eigen::MatrixXd a = jacobian - Eigen::MatrixXd::Identity(n, n);
     Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
@@ -125,17 +170,10 @@ PeriodicOrbit find_periodic_orbit(const Case& c, const MachineState& guess, int 
     x = with_coordinates(c, x, coords, x0 + dx);
     orbit.iterations = iteration + 1;
   }
-  // The multipliers of the last Jacobian (taken one Newton step from the solution).
-  Eigen::EigenSolver<Eigen::MatrixXd> eigen(jacobian, false);
-  orbit.max_multiplier_modulus = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    orbit.floquet_multipliers.push_back(eigen.eigenvalues()[i]);
-    orbit.max_multiplier_modulus = std::max(orbit.max_multiplier_modulus, std::abs(eigen.eigenvalues()[i]));
-  }
-  orbit.stable = orbit.max_multiplier_modulus < 1.0;
+  set_multipliers(orbit);
   std::ostringstream s;
   s << "Newton on P^" << k << " converged in " << orbit.iterations << " iterations (residual " << orbit.residual
-    << "), max |Floquet multiplier| " << orbit.max_multiplier_modulus;
+    << "), max |Floquet multiplier| " << orbit.max_multiplier_modulus << ": " << stability_verdict(orbit);
   orbit.message = s.str();
   return orbit;
 }

@@ -5,17 +5,20 @@
 // P is the flow map over one excitation period, from a state at a stroboscopic instant to
 // the state one period later (simulate_from). A k-periodic orbit is a fixed point of P^k:
 //   F(x) = P^k(x) - x = 0,   x = (w1, v1, w2, v2)   (w2, v2 only when w1 is prescribed).
-// Newton's method solves it: (J - I) dx = -F(x), with J = dP^k/dx by forward differences
-// (one extra k-period run per coordinate). At the solution the eigenvalues of J are the
-// orbit's Floquet multipliers: the orbit is stable (an attractor) when all lie inside the
-// unit circle. The map is only piecewise smooth (an impact that appears or vanishes under a
-// perturbation is a grazing bifurcation); there the difference Jacobian is meaningless,
-// Newton does not converge, and the result says so.
+// Newton's method solves it: (J - I) dx = -F(x), with J = dP^k/dx from the variational
+// equations and the saltation matrices of every mode switch (analysis/monodromy.hpp), or, as
+// a cross-check, by forward differences (one extra k-period run per coordinate). Newton
+// converges to unstable orbits as well as to stable ones. At the solution J is the monodromy
+// matrix and its eigenvalues are the orbit's Floquet multipliers: the orbit is stable (an
+// attractor) when all lie inside the unit circle. The map is only piecewise smooth (an impact
+// that appears or vanishes under a perturbation is a grazing bifurcation); there J is not
+// defined, Newton may not converge, and the result says so.
 #include <complex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "vibroimpact/analysis/monodromy.hpp"
 #include "vibroimpact/analysis/period_detection.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/model/run_settings.hpp"
@@ -23,8 +26,15 @@
 
 namespace vibroimpact {
 
+/// How Newton's method gets dP^k/dx.
+enum class JacobianMethod {
+  Variational,       // variational equations with saltation matrices (one run per iteration)
+  FiniteDifference,  // forward differences of P^k (n + 1 runs per iteration): a cross-check
+};
+
 struct ShootingOptions {
   SolverOptions solver{};  // the integrator's settings for every flow-map run
+  JacobianMethod jacobian = JacobianMethod::Variational;
   int max_iterations = 6;
   double tolerance = 1e-5;              // scaled distance |P^k(x) - x| accepted as a fixed point
   double relative_perturbation = 1e-3;  // difference step, times the point scale
@@ -40,11 +50,21 @@ struct PeriodicOrbit {
   double residual = 0.0;                                  // scaled |P^k(x) - x| at the returned state
   MachineState state;                                     // on the orbit, at a stroboscopic instant
   std::vector<StroboscopicPoint> points;                  // the k stroboscopic points, in time order
-  std::vector<std::complex<double>> floquet_multipliers;  // eigenvalues of dP^k/dx
+  Eigen::MatrixXd monodromy;                              // dP^k/dx at `state`, over orbit_coordinates
+  std::vector<std::complex<double>> floquet_multipliers;  // eigenvalues of the monodromy matrix
   double max_multiplier_modulus = 0.0;
   bool stable = false;  // converged and every |multiplier| < 1
+  OrbitEvents events;   // along the k periods from `state` (impacts, Fmax, grazing margins)
   std::string message;
 };
+
+/// "stable", "unstable (saddle: a multiplier beyond +1)", "unstable (flip: beyond -1)",
+/// "unstable (complex pair outside the unit circle)" or "not converged".
+std::string stability_verdict(const PeriodicOrbit& orbit);
+
+/// Eigenvalues of a square matrix (Floquet multipliers of a monodromy matrix), sorted by
+/// decreasing modulus.
+std::vector<std::complex<double>> multipliers_of(const Eigen::MatrixXd& monodromy);
 
 /// P^periods: the state `periods` excitation periods after `start` (which must be at a
 /// stroboscopic instant), and in `samples` the start and the intermediate stroboscopic

@@ -4,7 +4,11 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <variant>
 
+#include <fmt/format.h>
+
+#include "vibroimpact/analysis/harmonic_orbit.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/sigma_reference.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
@@ -167,18 +171,41 @@ std::vector<Attractor> merge_attractors(std::vector<RegimeReport> reports, doubl
   return attractors;
 }
 
-/// sigma (sigma_reference.hpp): the coexisting harmonic regime, else the caller's force, else none.
-void set_sigma(AttractorSearch& search, const std::optional<double>& reference_force_n) {
+/// The case whose harmonic orbit is sigma's reference: the analysed one (mass frozen as the
+/// regime analysis freezes it).
+Case orbit_case(const Case& c, const RegimeOptions& o) {
+  Case out = c;
+  if (!std::holds_alternative<ConstantMass>(c.load_mass) && o.mass_handling == MassHandling::FrozenMass)
+    out.load_mass = ConstantMass{o.frozen_mass_kg.value_or(initial_mass(c.load_mass))};
+  return out;
+}
+
+/// sigma (sigma_reference.hpp): the coexisting harmonic regime, else the point's own harmonic
+/// orbit (stable or not), else the caller's force, else none.
+void set_sigma(const Case& c, AttractorSearch& search, const AttractorSearchOptions& options) {
   SigmaReference reference;
+  HarmonicOrbitResult orbit;
   if (const Attractor* harmonic = coexisting_harmonic(search.attractors)) {
     reference = {harmonic->report.max_impact_force_n, "coexisting harmonic regime (k = 1)"};
     search.harmonic_force_n = reference.force_n;
-  } else if (reference_force_n) {
-    reference = {*reference_force_n, "given reference force (no stable harmonic regime coexists)"};
+  } else if (options.harmonic_orbit_reference &&
+             (orbit = find_harmonic_orbit(orbit_case(c, options.regime), search.attractors,
+                                          harmonic_orbit_options(options.regime.solver)))
+                 .found) {
+    const std::string stability = orbit.orbit.stable ? "stable" : "unstable";
+    reference = {orbit.max_impact_force_n,
+                 fmt::format("harmonic orbit (k = 1) of this point, {}, max |multiplier| {:.4f}", stability,
+                             orbit.orbit.max_multiplier_modulus)};
+    search.harmonic_force_n = reference.force_n;
+    search.note = fmt::format("no start reached a harmonic regime; sigma uses this point's {} harmonic orbit ({})",
+                              stability, orbit.how);
+  } else if (options.reference_force_n) {
+    reference = {*options.reference_force_n, "given reference force (no stable harmonic regime coexists)"};
     search.note = "no stable harmonic regime coexists; sigma uses the given reference force";
   } else {
-    reference.source = "none: no stable harmonic regime coexists";
-    search.note = "no stable harmonic regime coexists: sigma is undefined (NaN) here";
+    reference.source = "none: no harmonic regime or orbit found";
+    search.note = "no harmonic regime or orbit found: sigma is undefined (NaN) here";
+    if (!orbit.how.empty()) search.note += " (" + orbit.how + ")";
   }
   apply_sigma_reference(search.attractors, reference);
 }
@@ -198,7 +225,7 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
     if (x.report.multiplicity != y.report.multiplicity) return x.report.multiplicity < y.report.multiplicity;
     return x.report.max_impact_force_n < y.report.max_impact_force_n;
   });
-  set_sigma(search, options.reference_force_n);
+  set_sigma(c, search, options);
   return search;
 }
 

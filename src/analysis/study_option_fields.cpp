@@ -122,6 +122,14 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
                     line<A>("reference force", [](const A& a) {
                       return a.reference_force_n ? fmt::format("{} N", *a.reference_force_n) : std::string("none");
                     })));
+  f.push_back(field("search.harmonic_orbit_reference", &A::harmonic_orbit_reference, kDimensionless,
+                    "sigma's reference where no stable harmonic regime coexists: the point's own harmonic orbit "
+                    "(Newton, stable or not)",
+                    {}, line<A>("harmonic orbit reference")));
+  f.push_back(field("search.neighbour_sigma_reference", &A::neighbour_sigma_reference, kDimensionless,
+                    "studies: where a point has no harmonic orbit, use the nearest harmonic point along the first "
+                    "axis (another design; warned)",
+                    {}, line<A>("neighbour sigma reference")));
   f.push_back(field("search.threads", &A::threads, kDimensionless, "worker threads (0: all cores), 1", {},
                     excluded<A>("results do not depend on the thread count")));
   f.push_back(field("search.sequential_starts", &A::sequential_starts, kDimensionless,

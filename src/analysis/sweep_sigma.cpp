@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The sigma reference of a study (sigma_reference.hpp): a point's own harmonic regime, else
-// the harmonic regime of the nearest point along axis 0 in the same row, else none.
+// The sigma reference of a study (sigma_reference.hpp): a point's own harmonic regime or
+// orbit, else (only with search.neighbour_sigma_reference) the harmonic regime of the nearest
+// point along axis 0 in the same row, named as another design's, else none.
 #include <cmath>
 #include <limits>
 
@@ -39,8 +40,19 @@ struct PointReference {
   std::optional<std::size_t> point;
 };
 
-PointReference point_reference(const SweepAxis& axis0, const SweepResults& results, std::size_t p) {
-  if (const auto& own = results.points[p]->harmonic_force_n) return {{*own, "coexisting harmonic regime (k = 1)"}, p};
+PointReference point_reference(const SweepDefinition& def, const SweepResults& results, std::size_t p) {
+  const SweepAxis& axis0 = def.axes[0];
+  const SweepPointResult& point = *results.points[p];
+  if (const auto& own = point.harmonic_force_n) {
+    // The point's own reference, as find_attractors stated it (harmonic regime or orbit).
+    std::string source = "coexisting harmonic regime (k = 1)";
+    for (const auto& a : point.attractors)
+      if (!a.sigma_reference.empty() && !a.sigma_reference.starts_with("none")) source = a.sigma_reference;
+    return {{*own, source}, p};
+  }
+  if (!def.search.neighbour_sigma_reference)
+    return {{std::numeric_limits<double>::quiet_NaN(), "none: no harmonic regime or orbit at this point"},
+            std::nullopt};
   const std::optional<std::size_t> q = nearest_harmonic_point(axis0, results, p);
   if (!q)
     return {{std::numeric_limits<double>::quiet_NaN(),
@@ -48,7 +60,9 @@ PointReference point_reference(const SweepAxis& axis0, const SweepResults& resul
             std::nullopt};
   const std::size_t row = p - p % axis0.values.size();
   return {{*results.points[*q]->harmonic_force_n,
-           fmt::format("no harmonic regime here; harmonic regime of point {} ({} = {}), nearest along {}", *q,
+           fmt::format("warning: another design's reference: no harmonic regime or orbit here; harmonic "
+                       "regime of point {} ({} = {}), nearest along {} (search.neighbour_sigma_reference)",
+                       *q,
                        axis0.key, axis_value_text(axis0.values[*q - row]), axis0.key)},
           q};
 }
@@ -60,7 +74,7 @@ std::vector<std::vector<ResolvedSigma>> resolve_sigma(const SweepDefinition& def
   if (def.axes.empty()) return out;
   for (std::size_t p = 0; p < results.points.size(); ++p) {
     if (!results.points[p]) continue;
-    const PointReference ref = point_reference(def.axes[0], results, p);
+    const PointReference ref = point_reference(def, results, p);
     for (const auto& a : results.points[p]->attractors) {
       ResolvedSigma s;
       s.reference = ref.reference.source;

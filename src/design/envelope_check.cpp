@@ -40,7 +40,12 @@ std::optional<double> single_spring_reference(const Case& point_case, const Attr
 /// single-spring machine when that is the reference (one more regime run, counted in `runs`).
 SigmaReference point_sigma_reference(const Case& c, const AttractorSearchOptions& so,
                                      const EnvelopeCheckOptions& options, AttractorSearch& search, int& runs) {
-  if (search.harmonic_force_n) return {*search.harmonic_force_n, "coexisting harmonic regime"};
+  if (search.harmonic_force_n) {
+    // find_attractors' own reference: the coexisting harmonic regime or this point's orbit.
+    const std::string source =
+        search.attractors.empty() ? std::string("coexisting harmonic regime") : search.attractors.front().sigma_reference;
+    return {*search.harmonic_force_n, source};
+  }
   if (!options.single_spring_sigma_reference || c.support.extra_count == 0)
     return {kNaN, "none (no harmonic regime coexists)"};
   ++runs;

@@ -249,8 +249,15 @@ WrittenOutput write_sweep_outputs(const fs::path& dir, const CaseFile& base, con
     write_text(dir / "bifurcation_impacts.csv", bifurcation_impacts_csv(def, results), w);
     write_text(dir / "bifurcation_steps.csv", bifurcation_steps_csv(def, results), w);
   }
-  if (!out.plots) return w;
   const auto sigma = resolve_sigma(def, results);
+  std::size_t neighbour_referenced = 0;
+  for (const auto& point : sigma)
+    for (const auto& s : point) neighbour_referenced += s.reference_point.has_value() && s.reference.starts_with("warning");
+  if (neighbour_referenced > 0)
+    w.warnings.push_back(fmt::format("sigma of {} attractors uses another design's harmonic regime (nearest along {}, "
+                                     "search.neighbour_sigma_reference): not the paper's sigma",
+                                     neighbour_referenced, def.axes[0].key));
+  if (!out.plots) return w;
   ReportContent report;
   report.title = "Parameter study — " + base.machine.name;
   report.case_toml_text = case_to_toml(base);

@@ -155,6 +155,12 @@ struct AttractorSearchOptions {
   unsigned threads = 0;                     // 0: all cores
   double identity_tolerance = 1e-3;         // scaled distance under which two attractors are one
   std::optional<double> reference_force_n;  // sigma reference if no harmonic regime coexists
+  /// sigma's reference where no stable harmonic regime coexists: the point's own harmonic
+  /// orbit, stable or not, by Newton (analysis/harmonic_orbit.hpp).
+  bool harmonic_orbit_reference = true;
+  /// Studies only: where a point has no harmonic orbit either, the harmonic regime of the
+  /// nearest point along the first axis (another design: named in a warning).
+  bool neighbour_sigma_reference = false;
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).

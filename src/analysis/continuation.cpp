@@ -94,10 +94,13 @@ class Branch {
     const int k = o_.multiplicity;
     e.run = flow_sensitivity(case_at(p), x, k, o_.shooting.solver);
     if (e.run.status != RunStatus::Finished) return e;
-    const double h = 1e-6 * std::max(std::abs(p), parameter_scale_);
-    const MachineState xh = state_of(unknowns(x, p + h), templ);
-    const std::optional<MachineState> shifted = flow_map(case_at(p + h), xh, k, nullptr, o_.shooting.solver);
-    if (!shifted) return e;
+    // dP^k/dp by a central difference of two plain runs (alike in step control, so that
+    // their integration errors cancel in the difference).
+    const double h = 1e-5 * std::max(std::abs(p), parameter_scale_);
+    const MachineState x_plus = state_of(unknowns(x, p + h), templ), x_minus = state_of(unknowns(x, p - h), templ);
+    const std::optional<MachineState> plus = flow_map(case_at(p + h), x_plus, k, nullptr, o_.shooting.solver);
+    const std::optional<MachineState> minus = flow_map(case_at(p - h), x_minus, k, nullptr, o_.shooting.solver);
+    if (!plus || !minus) return e;
     e.f.resize(n_);
     e.j.resize(n_, n_ + 1);
     for (Index i = 0; i < n_; ++i) {
@@ -107,7 +110,7 @@ class Branch {
       for (Index j = 0; j < n_; ++j)
         e.j(i, j) = (e.run.jacobian(i, j) - (i == j ? 1.0 : 0.0)) * scale_[static_cast<std::size_t>(j)] / si;
       // d(P - x)/dp: x's own dependence on p (a prescribed frame) is not among the unknowns.
-      e.j(i, n_) = (shifted->x[ci] - e.run.final_state.x[ci]) / h * parameter_scale_ / si;
+      e.j(i, n_) = (plus->x[ci] - minus->x[ci]) / (2.0 * h) * parameter_scale_ / si;
     }
     e.ok = true;
     return e;
@@ -130,14 +133,17 @@ class Branch {
   }
 
   /// Newton on (F = 0, t . (u - predicted) = 0) from `predicted`.
-  std::optional<Solved> correct(const VectorXd& predicted, const VectorXd& t, const MachineState& templ) {
+  /// tolerance_factor > 1 near a grazing, where the flow map's noise floor rises (an event
+  /// at a vanishing crossing speed is located less precisely).
+  std::optional<Solved> correct(const VectorXd& predicted, const VectorXd& t, const MachineState& templ,
+                                double tolerance_factor = 1.0) {
     ++solves;
     VectorXd u = predicted;
     for (int it = 0; it <= o_.max_corrector_iterations; ++it) {
       Evaluation e = evaluate(u, templ);
       if (!e.ok) return std::nullopt;
       const double residual = e.f.lpNorm<Eigen::Infinity>();
-      if (residual <= o_.shooting.tolerance && it > 0) return finish(u, e, t, templ, it);
+      if (residual <= tolerance_factor * o_.shooting.tolerance && it > 0) return finish(u, e, t, templ, it);
       if (it == o_.max_corrector_iterations) return std::nullopt;
       MatrixXd a(n_ + 1, n_ + 1);
       a.topRows(n_) = e.j;
@@ -148,7 +154,7 @@ class Branch {
       Eigen::FullPivLU<MatrixXd> lu(a);
       if (!lu.isInvertible()) return std::nullopt;
       const VectorXd du = lu.solve(rhs);
-      if (!du.allFinite() || du.lpNorm<Eigen::Infinity>() > 10.0 * std::max(o_.max_step, 1e-3)) return std::nullopt;
+      if (!du.allFinite()) return std::nullopt;
       u += du;
     }
     return std::nullopt;
@@ -245,7 +251,8 @@ BifurcationPoint locate(Branch& branch, BifurcationKind kind, const Solved& a, c
   for (int i = 0; i < 60; ++i) {
     if (std::abs(branch.parameter(at_hi.u) - branch.parameter(at_lo.u)) <= 2.0 * tolerance) break;
     const double mid = 0.5 * (lo + hi);
-    const std::optional<Solved> s = branch.correct(a.u + mid * a.tangent, a.tangent, templ);
+    const double factor = kind == BifurcationKind::Grazing ? 30.0 : 1.0;
+    const std::optional<Solved> s = branch.correct(a.u + mid * a.tangent, a.tangent, templ, factor);
     if (!s) break;
     if (differs(*s)) {
       hi = mid;

@@ -17,5 +17,6 @@ void add_sweep_command(CLI::App& app);     // sweep_command.cpp
 void add_identify_command(CLI::App& app);  // identify_command.cpp
 void add_design_command(CLI::App& app);    // design_command.cpp
 void add_plot_command(CLI::App& app);      // plot_command.cpp
+void add_continue_command(CLI::App& app);  // continue_command.cpp
 
 }  // namespace vibroimpact::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   vibroimpact::cli::add_design_command(app);
   vibroimpact::cli::add_regime_command(app);
   vibroimpact::cli::add_sweep_command(app);
+  vibroimpact::cli::add_continue_command(app);
 
   try {
     app.parse(argc, argv);

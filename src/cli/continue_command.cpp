@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: MIT
+// `vibroimpact continue CASE.toml --param KEY=FROM:TO [--k K] [-o DIR] [--quiet]`: the
+// k-periodic orbit followed in one numeric case key by pseudo-arclength continuation, stable
+// or not, with its bifurcations (analysis/continuation.hpp). Writes branch.csv,
+// bifurcations.csv and, with gnuplot, the branch over a brute-force bifurcation diagram and
+// the multipliers in the complex plane.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "case_input.hpp"
+#include "commands.hpp"
+#include "progress_line.hpp"
+#include "vibroimpact/analysis/continuation.hpp"
+#include "vibroimpact/analysis/harmonic_orbit.hpp"
+#include "vibroimpact/analysis/period_detection.hpp"
+#include "vibroimpact/errors.hpp"
+#include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
+#include "vibroimpact/formats/units.hpp"
+#include "vibroimpact/plot/render.hpp"
+#include "vibroimpact/simulation/simulate.hpp"
+
+namespace vibroimpact::cli {
+namespace {
+
+struct ContinueCommandOptions {
+  CaseInput input;
+  std::string param;  // KEY=FROM:TO
+  int k = 1;
+  std::filesystem::path output_dir;
+  int max_points = 500;
+  double max_step = 0.25;
+  int transient_periods = 300;
+  int brute_force_values = 40;
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+struct ParameterRange {
+  std::string key;
+  double from = 0.0, to = 0.0;
+};
+
+ParameterRange parse_param(const std::string& text, const CaseFile& file) {
+  const auto eq = text.find('=');
+  const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || colon == std::string::npos)
+    throw InputError::about_text("--param", text, "expected KEY=FROM:TO, e.g. support.offset=0mm:60mm");
+  ParameterRange r;
+  r.key = text.substr(0, eq);
+  if (!find_case_key(r.key) || is_run_setting_key(r.key))
+    throw InputError::about_text("--param", text, fmt::format("'{}' is not a numeric machine key", r.key));
+  const Dimension d = case_key_dimension(file, r.key);
+  r.from = parse_value_as(text.substr(eq + 1, colon - eq - 1), d);
+  r.to = parse_value_as(text.substr(colon + 1), d);
+  if (!(r.from != r.to)) throw InputError::about_text("--param", text, "FROM and TO must differ");
+  return r;
+}
+
+/// The start: the case at FROM simulated for the transient, then (k = 1) the harmonic orbit
+/// search when Newton from there fails.
+MachineState start_guess(const Case& at_from, const ContinueCommandOptions& o, const SolverOptions& solver) {
+  SimulateOptions so;
+  so.solver = solver;
+  so.output.timeseries = false;
+  so.record_impacts = false;
+  const double t_end = o.transient_periods * at_from.excitation.period_s();
+  const SimulationResult r = simulate_from(at_from, initial_state(at_from), t_end, so);
+  if (o.k == 1) {
+    ShootingOptions shooting = HarmonicOrbitOptions::default_shooting();
+    shooting.solver = solver;
+    const double omega = 2.0 * std::numbers::pi * at_from.excitation.frequency_hz;
+    const PeriodicOrbit direct = find_periodic_orbit(at_from, r.final_state, 1, PointScale{1e-3, 1e-3 * omega}, shooting);
+    if (direct.converged) return direct.state;
+    const HarmonicOrbitResult h = find_harmonic_orbit(at_from, {}, harmonic_orbit_options(solver));
+    if (h.found) return h.orbit.state;
+  }
+  return r.final_state;
+}
+
+std::string branch_csv(const ContinuationResult& r, const std::string& key, const Case& c) {
+  std::ostringstream s;
+  s << "point," << key << ",w1_m,v1_mps,w2_m,v2_mps";
+  const std::size_t n = orbit_coordinates(c).size();
+  for (std::size_t i = 0; i < n; ++i) s << ",mu" << i + 1 << "_re,mu" << i + 1 << "_im";
+  s << ",max_multiplier_modulus,stable,max_impact_force_n,max_support_force_n,impacts,stage_switches,"
+       "min_impact_velocity_mps,step\n";
+  for (std::size_t p = 0; p < r.branch.size(); ++p) {
+    const BranchPoint& b = r.branch[p];
+    const PeriodicOrbit& o = b.orbit;
+    s << fmt::format("{},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}", p, b.parameter, o.state.x[kW1], o.state.x[kV1],
+                     o.state.x[kW2], o.state.x[kV2]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto mu = i < o.floquet_multipliers.size() ? o.floquet_multipliers[i] : std::complex<double>(NAN, NAN);
+      s << fmt::format(",{:.9g},{:.9g}", mu.real(), mu.imag());
+    }
+    const double v = o.events.min_impact_velocity_mps;
+    s << fmt::format(",{:.9g},{},{:.9g},{:.9g},{},{},{},{:.4g}\n", o.max_multiplier_modulus, o.stable ? 1 : 0,
+                     o.events.max_contact_force_n, o.events.max_support_force_n, o.events.impacts,
+                     o.events.stage_switches, std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("nan"), b.step);
+  }
+  return s.str();
+}
+
+std::string bifurcations_csv(const ContinuationResult& r, const std::string& key) {
+  std::ostringstream s;
+  s << "kind," << key << ",uncertainty,w1_m,w2_m,max_multiplier_modulus,detail\n";
+  for (const BifurcationPoint& b : r.bifurcations)
+    s << fmt::format("{},{:.12g},{:.3g},{:.12g},{:.12g},{:.9g},\"{}\"\n", to_string(b.kind), b.parameter,
+                     b.uncertainty, b.orbit.state.x[kW1], b.orbit.state.x[kW2], b.orbit.max_multiplier_modulus,
+                     b.detail);
+  return s.str();
+}
+
+/// Brute force: stroboscopic points after a transient at evenly spaced parameter values,
+/// each run continuing from the previous end state. (parameter, coordinate) pairs.
+std::pair<std::vector<double>, std::vector<double>> brute_force(const Case& base, const ParameterRange& range,
+                                                                const ContinueCommandOptions& o,
+                                                                const SolverOptions& solver, std::size_t coordinate) {
+  std::vector<double> px, py;
+  MachineState state = initial_state(base);
+  for (int i = 0; i < o.brute_force_values; ++i) {
+    const double p = range.from + (range.to - range.from) * i / std::max(1, o.brute_force_values - 1);
+    Case c = base;
+    set_case_value(c, range.key, p);
+    SimulateOptions so;
+    so.solver = solver;
+    so.output.timeseries = false;
+    so.record_impacts = false;
+    so.stroboscope_period_s = c.excitation.period_s();
+    so.stroboscope_offset_s = state.t_s;
+    state.mode = consistent_contact_mode(c, state.x);
+    const double t_end = state.t_s + (100 + 24 * o.k) * c.excitation.period_s();
+    const SimulationResult r = simulate_from(c, state, t_end, so);
+    if (r.status != RunStatus::Finished) {
+      state = initial_state(c);
+      continue;
+    }
+    for (std::size_t s = r.stroboscope.size() > 24u * o.k ? r.stroboscope.size() - 24u * o.k : 0;
+         s < r.stroboscope.size(); ++s) {
+      px.push_back(p);
+      py.push_back(r.stroboscope[s].x[coordinate]);
+    }
+    state = r.final_state;
+  }
+  return {px, py};
+}
+
+std::vector<plot::Figure> figures(const Case& c, const ParameterRange& range, const ContinuationResult& r,
+                                  const std::pair<std::vector<double>, std::vector<double>>& brute) {
+  const bool kinematic = c.excitation.kind == ExcitationKind::PrescribedMotion;
+  const std::size_t coordinate = kinematic ? kW2 : kW1;
+  plot::Panel branch;
+  branch.x = plot::axis(range.key + " (SI)", plot::DisplayUnit::None);
+  branch.y = plot::axis(kinematic ? "stroboscopic w₂" : "stroboscopic w₁", plot::DisplayUnit::Millimetre);
+  branch.series.push_back(plot::points("brute force (simulation)", brute.first, brute.second, plot::colours::grey));
+  // Stable solid, unstable dashed: one series per stability, NaN breaks the other's stretches.
+  std::vector<double> x, stable_y, unstable_y;
+  for (const BranchPoint& b : r.branch) {
+    x.push_back(b.parameter);
+    const double y = b.orbit.state.x[coordinate];
+    stable_y.push_back(b.orbit.stable ? y : NAN);
+    unstable_y.push_back(b.orbit.stable ? NAN : y);
+  }
+  plot::Series stable = plot::line("stable orbit", x, stable_y, plot::colours::blue);
+  plot::Series unstable = plot::line("unstable orbit", x, unstable_y, plot::colours::red);
+  stable.decimate = unstable.decimate = false;
+  unstable.dashed = true;
+  branch.series.push_back(stable);
+  branch.series.push_back(unstable);
+  std::vector<double> bx, by;
+  for (const BifurcationPoint& b : r.bifurcations) {
+    bx.push_back(b.parameter);
+    by.push_back(b.orbit.state.x[coordinate]);
+  }
+  plot::Series marks = plot::points("bifurcations", bx, by, plot::colours::black);
+  marks.point_size = 1.5;
+  marks.point_type = 9;
+  branch.series.push_back(marks);
+  plot::Panel plane;
+  plane.x = plot::axis("Re μ", plot::DisplayUnit::None);
+  plane.y = plot::axis("Im μ", plot::DisplayUnit::None);
+  std::vector<double> cx, cy;
+  for (int i = 0; i <= 200; ++i) {
+    cx.push_back(std::cos(2.0 * std::numbers::pi * i / 200.0));
+    cy.push_back(std::sin(2.0 * std::numbers::pi * i / 200.0));
+  }
+  plot::Series circle = plot::line("unit circle", cx, cy, plot::colours::grey);
+  circle.decimate = false;
+  plane.series.push_back(circle);
+  std::vector<double> mx, my;
+  for (const BranchPoint& b : r.branch)
+    for (const auto& mu : b.orbit.floquet_multipliers) {
+      mx.push_back(mu.real());
+      my.push_back(mu.imag());
+    }
+  plane.series.push_back(plot::points("Floquet multipliers along the branch", mx, my, plot::colours::blue));
+  const std::string title = fmt::format(" — {} ({} = {:g} .. {:g})", c.name, range.key, range.from, range.to);
+  plot::Figure branch_figure, plane_figure;
+  branch_figure.name = "continuation_branch";
+  branch_figure.title = "Branch over brute force" + title;
+  branch_figure.caption = "stable orbit solid, unstable dashed, bifurcations marked; grey: simulation";
+  branch_figure.panels = {branch};
+  plane_figure.name = "continuation_multipliers";
+  plane_figure.title = "Floquet multipliers" + title;
+  plane_figure.caption = "multipliers of every branch point; outside the unit circle: unstable";
+  plane_figure.panels = {plane};
+  return {branch_figure, plane_figure};
+}
+
+void print_summary(const ContinuationResult& r, const std::string& key, const std::filesystem::path& dir) {
+  std::printf("continuation in %s: %zu branch points, %d orbits computed; %s\n", key.c_str(), r.branch.size(),
+              r.orbits_computed, r.stop_reason.c_str());
+  for (const BifurcationPoint& b : r.bifurcations)
+    std::printf("  %-16s %s = %.9g +- %.2g  (%s)\n", to_string(b.kind), key.c_str(), b.parameter, b.uncertainty,
+                b.detail.c_str());
+  std::printf("  output: %s\n", dir.string().c_str());
+}
+
+void run_continue(const ContinueCommandOptions& o) {
+  const CaseFile file = load_case(o.input);
+  const ParameterRange range = parse_param(o.param, file);
+  if (o.k < 1 || o.k > 64) throw InputError::about_text("--k", std::to_string(o.k), "must be in 1..64");
+  Case at_from = file.machine;
+  set_case_value(at_from, range.key, range.from);
+  validate(at_from);
+  std::filesystem::path dir = o.output_dir;
+  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_continue";
+  std::filesystem::create_directories(dir);
+  ContinuationOptions co;
+  co.key = range.key;
+  co.from = range.from;
+  co.to = range.to;
+  co.multiplicity = o.k;
+  co.max_points = o.max_points;
+  co.max_step = o.max_step;
+  co.shooting = HarmonicOrbitOptions::default_shooting();
+  co.shooting.solver = file.solver;
+  ProgressLine progress("continue", ProgressLine::Options{.enabled = !o.quiet});
+  co.progress = [&](std::size_t points) {
+    progress.update(static_cast<double>(points) / o.max_points, fmt::format("{} points", points));
+    return true;
+  };
+  const ContinuationResult r = continue_orbit(file.machine, start_guess(at_from, o, file.solver), co);
+  progress.finish();
+  write_file_atomically(dir / "branch.csv", branch_csv(r, range.key, file.machine));
+  write_file_atomically(dir / "bifurcations.csv", bifurcations_csv(r, range.key));
+  if (!o.no_plots) {
+    const std::size_t coordinate = file.machine.excitation.kind == ExcitationKind::PrescribedMotion ? kW2 : kW1;
+    const auto brute = brute_force(file.machine, range, o, file.solver, coordinate);
+    const plot::PlotResult written = plot::write_figures(figures(file.machine, range, r, brute), dir);
+    for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
+  }
+  if (!o.quiet) print_summary(r, range.key, dir);
+  if (r.branch.empty()) throw CLI::RuntimeError(1);
+}
+
+}  // namespace
+
+void add_continue_command(CLI::App& app) {
+  auto o = std::make_shared<ContinueCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "continue", "Follow a periodic orbit, stable or not, in one case key; find its bifurcations");
+  command->footer(
+      "Pseudo-arclength continuation of the k-periodic orbit (Newton on P^k(x) = x with the\n"
+      "monodromy from the variational equations) from KEY = FROM towards TO. Detects folds,\n"
+      "period doubling, Neimark-Sacker and grazing, each located by bisection. Writes branch.csv,\n"
+      "bifurcations.csv and the figures continuation_branch and continuation_multipliers.\n"
+      "Exit status: 0 done; 1 no orbit at the start; 2 bad input.");
+  add_case_input_options(*command, o->input);
+  command->add_option("--param", o->param, "KEY=FROM:TO, e.g. support.offset=0mm:60mm (units as in the case file)")
+      ->required();
+  command->add_option("--k", o->k, "multiplicity k of the orbit (default 1)");
+  command->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>_continue)");
+  command->add_option("--max-points", o->max_points, "branch points budget (default 500)");
+  command->add_option("--max-step", o->max_step, "largest scaled arclength step (default 0.25)");
+  command->add_option("--transient", o->transient_periods, "periods simulated at FROM for the start guess (default 300)");
+  command->add_option("--brute-force-values", o->brute_force_values,
+                      "parameter values of the brute-force diagram (default 40)");
+  command->add_flag("--no-plots", o->no_plots, "write no figures (and skip the brute-force diagram)");
+  command->add_flag("--quiet", o->quiet, "no progress and no summary");
+  command->callback([o] { run_continue(*o); });
+}
+
+}  // namespace vibroimpact::cli

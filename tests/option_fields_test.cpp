@@ -40,6 +40,7 @@ std::string identity_before_field_lists(const SweepDefinition& def) {
   line("analysis periods", r.analysis_periods);
   line("chaos test periods", r.chaos_test_periods);
   line("chaos threshold", r.chaos_threshold);
+  line("lyapunov periods", r.lyapunov_periods);  // added with the Lyapunov exponents (issue 12)
   line("capture tolerance", r.capture_tolerance);
   line("extrapolation", r.extrapolate ? fmt::format("trigger {} max jump {} max multiplier {}", r.extrapolation_trigger,
                                                     r.max_extrapolation_jump, r.max_extrapolated_multiplier)
@@ -56,6 +57,10 @@ std::string identity_before_field_lists(const SweepDefinition& def) {
   line("identity tolerance", def.search.identity_tolerance);
   line("reference force",
        def.search.reference_force_n ? fmt::format("{} N", *def.search.reference_force_n) : std::string("none"));
+  // Added with sigma from the same point's harmonic orbit (issue 12): a study of before
+  // (neighbouring-design sigma) does not resume as one of now.
+  line("harmonic orbit reference", def.search.harmonic_orbit_reference);
+  line("neighbour sigma reference", def.search.neighbour_sigma_reference);
   line("bifurcation", def.bifurcation.enabled);
   line("bifurcation sample periods", def.bifurcation.sample_periods);
   return s;

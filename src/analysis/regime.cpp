@@ -5,7 +5,12 @@
 #include <cmath>
 #include <numbers>
 
+#include <variant>
+
+#include <fmt/format.h>
+
 #include "regime_classification.hpp"
+#include "vibroimpact/analysis/lyapunov.hpp"
 #include "regime_setup.hpp"
 #include "steady_window.hpp"
 #include "transient_settling.hpp"
@@ -63,6 +68,22 @@ RegimeReport captured_report(const RegimeSetup& setup, const SettledTransient& t
   return report;
 }
 
+/// The largest Lyapunov exponent of an irregular regime at a constant (or frozen) mass,
+/// along the motion from the end of the steady window.
+void add_lyapunov_exponent(const RegimeSetup& setup, RegimeReport& report) {
+  const bool irregular = report.regime == RegimeClass::Chaotic || report.regime == RegimeClass::QuasiPeriodic;
+  if (!irregular || setup.options.lyapunov_periods <= 0 || !std::holds_alternative<ConstantMass>(setup.c.load_mass))
+    return;
+  LyapunovOptions o;
+  o.solver = setup.options.solver;
+  o.transient_periods = 0;
+  o.periods = setup.options.lyapunov_periods;
+  const LyapunovSpectrum s = lyapunov_exponents(setup.c, report.end_state, o);
+  if (s.status != RunStatus::Finished || s.exponents_per_s.empty()) return;
+  report.largest_lyapunov_per_s = s.largest_per_s;
+  report.detail += fmt::format("; largest Lyapunov exponent {:.4g} 1/s ({} periods)", s.largest_per_s, s.periods);
+}
+
 }  // namespace
 
 RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, const RegimeOptions& o,
@@ -93,6 +114,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
 
   // 3. Steady window: record impacts, forces, amplitudes and the portrait over k periods.
   record_steady_window(setup, found.steady_start, report);
+  add_lyapunov_exponent(setup, report);
   return report;
 }
 

@@ -49,6 +49,10 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
   f.push_back(field("regime.chaos_threshold", &R::chaos_threshold, kDimensionless,
                     "0-1 test statistic K above which a regime is chaotic, 1", in_range(0, 1),
                     line<R>("chaos threshold")));
+  FieldBounds lyapunov = at_least(0);
+  f.push_back(field("regime.lyapunov_periods", &R::lyapunov_periods, kDimensionless,
+                    "periods averaged for the largest Lyapunov exponent of an irregular regime (0: none), 1",
+                    lyapunov, line<R>("lyapunov periods")));
   f.push_back(field("regime.capture_tolerance", &R::capture_tolerance, kDimensionless,
                     "scaled distance at which a start has reached a known attractor (0: no capture), 1", at_least(0),
                     line<R>("capture tolerance")));

@@ -112,6 +112,7 @@ std::string regime_json(const CaseFile& file, const AttractorSearch& search, con
                     {"transient_periods", rep.transient_periods},
                     {"period_residual", number(rep.period_residual)},
                     {"zero_one_k", number(rep.zero_one_k)},
+                    {"largest_lyapunov_per_s", number(rep.largest_lyapunov_per_s)},
                     {"window_periods", rep.window_periods},
                     {"impacts_in_window", rep.impacts_in_window},
                     {"stroboscope_w1_v1_w2_v2", strobe}});

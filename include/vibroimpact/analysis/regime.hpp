@@ -15,6 +15,7 @@
 // the shake-out; with MassHandling::DriftCompensated the real variable-mass run is analysed
 // with the drift-compensated period test. RegimeReport::method says which.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ struct RegimeOptions {
   /// runs on the second half of the transient's samples (fast, for large maps).
   int chaos_test_periods = 1000;
   double chaos_threshold = 0.5;        // K above this: chaotic
+  /// Periods of Benettin/QR averaging for the largest Lyapunov exponent of an irregular
+  /// regime (analysis/lyapunov.hpp), reported beside the 0-1 test; 0: not computed.
+  int lyapunov_periods = 100;
   double stroboscope_phase_rad = 0.0;  // samples at omega t = 2 pi n + phase
   int portrait_samples_per_period = 200;
   MassHandling mass_handling = MassHandling::FrozenMass;
@@ -82,6 +86,8 @@ struct RegimeReport {
   bool settled = false;                  // the repeat test passed before max_transient_periods
   double period_residual = 0.0;          // the test's residual at k
   double zero_one_k = 0.0;               // 0-1 test statistic, when run
+  /// Largest Lyapunov exponent of an irregular regime, 1/s (NaN: not computed).
+  double largest_lyapunov_per_s = std::numeric_limits<double>::quiet_NaN();
   // Steady window (analysis_periods), all SI:
   int window_periods = 0;
   int impacts_in_window = 0;

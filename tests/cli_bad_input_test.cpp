@@ -193,3 +193,33 @@ TEST(CliVersion, PrintsTheVersion) {
 
 }  // namespace
 }  // namespace vibroimpact
+
+namespace vibroimpact {
+namespace {
+
+// `continue` refuses a malformed or unknown --param with a message naming it.
+TEST(CliBadInput, ContinueParamIsChecked) {
+  TempDir dir;
+  dir.write("case.toml", kGood);
+  expect_clean_failure(run_cli(dir, "continue case.toml --quiet --no-plots -o c --param support.ofset=1mm:2mm"),
+                       "'support.ofset' is not a numeric machine key");
+  expect_clean_failure(run_cli(dir, "continue case.toml --quiet --no-plots -o c --param support.stiffness=5e6"),
+                       "expected KEY=FROM:TO");
+  expect_clean_failure(run_cli(dir, "continue case.toml --quiet --no-plots -o c --param support.stiffness=1:1"),
+                       "FROM and TO must differ");
+}
+
+// A short continuation in the excitation amplitude runs and writes its files.
+TEST(CliBadInput, ContinueWritesTheBranch) {
+  TempDir dir;
+  dir.write("case.toml", kGood);
+  const CliRun r = run_cli(dir, "continue case.toml --quiet --no-plots -o c --max-points 5 "
+                                "--param \"excitation.amplitude=293kN:280kN\"");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string branch = read_text_file(dir.path() / "c" / "branch.csv");
+  EXPECT_EQ(branch.rfind("point,excitation.amplitude,w1_m", 0), 0u) << branch;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "c" / "bifurcations.csv"));
+}
+
+}  // namespace
+}  // namespace vibroimpact

@@ -54,6 +54,9 @@ void run_regime(const RegimeCommandOptions& o) {
   const Case& c = file.machine;
   AttractorSearchOptions search_options = attractor_search_options(o.study);
   search_options.regime.solver = file.solver;
+  // The largest Lyapunov exponent beside the 0-1 test (off by default in studies: it costs
+  // about as much as a start's whole transient).
+  if (!o.study.field_texts.contains("regime.lyapunov_periods")) search_options.regime.lyapunov_periods = 100;
   std::filesystem::path dir = o.output_dir;
   if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_regime";
   const AttractorSearch search = find_attractors(c, search_options);

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cstdint>
+
 #include "field_flags.hpp"
 #include "vibroimpact/analysis/study_option_fields.hpp"
 #include "vibroimpact/errors.hpp"
@@ -45,6 +47,13 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
     if (f.kind == FieldKind::Choice) opt->check(CLI::IsMember(f.choices));
     opt->type_name(f.kind == FieldKind::Integer ? "INT" : f.kind == FieldKind::Choice ? "CHOICE" : "VALUE");
   }
+  command.add_flag_function(
+      "--neighbour-sigma-reference", [&o](std::int64_t) { o.field_texts["search.neighbour_sigma_reference"] = "true"; },
+      "Studies: where a point has no harmonic orbit, take sigma's reference from the nearest harmonic point along "
+      "the first axis (another design; warned)");
+  command.add_flag_function(
+      "--no-harmonic-orbit-reference", [&o](std::int64_t) { o.field_texts["search.harmonic_orbit_reference"] = "false"; },
+      "Do not seek the point's own harmonic orbit (Newton) as sigma's reference");
   command.add_flag("-q,--quiet", o.quiet, "No progress line on stderr");
   command.add_flag("--no-plots", o.no_plots, "Do not draw figures or report.html");
   command.add_flag("--no-extrapolation", o.no_extrapolation,

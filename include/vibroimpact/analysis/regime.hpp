@@ -48,8 +48,9 @@ struct RegimeOptions {
   int chaos_test_periods = 1000;
   double chaos_threshold = 0.5;        // K above this: chaotic
   /// Periods of Benettin/QR averaging for the largest Lyapunov exponent of an irregular
-  /// regime (analysis/lyapunov.hpp), reported beside the 0-1 test; 0: not computed.
-  int lyapunov_periods = 100;
+  /// regime (analysis/lyapunov.hpp), reported beside the 0-1 test; 0: not computed (the
+  /// default of studies and design checks; `vibroimpact regime` uses 100 unless told).
+  int lyapunov_periods = 0;
   double stroboscope_phase_rad = 0.0;  // samples at omega t = 2 pi n + phase
   int portrait_samples_per_period = 200;
   MassHandling mass_handling = MassHandling::FrozenMass;

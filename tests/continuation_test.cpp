@@ -89,7 +89,7 @@ TEST(Continuation, BouncingBallPeriodDoublingAtTheExactAmplitude) {
   const ContinuationResult r = continue_orbit(c, start, ball_options(1.3, 1.7));
   const BifurcationPoint* pd = first_of(r, BifurcationKind::PeriodDoubling);
   ASSERT_NE(pd, nullptr) << r.stop_reason;
-  EXPECT_NEAR(gamma_of(pd->parameter), flip, 1e-4);
+  EXPECT_NEAR(gamma_of(pd->parameter), flip, 1e-4) << "uncertainty " << gamma_of(pd->uncertainty) << " " << pd->detail;
   EXPECT_EQ(first_of(r, BifurcationKind::Fold), nullptr);
   // Stable before, unstable after, as brute force sees it: a simulation from a perturbed point
   // of the branch returns to it where the branch is stable and leaves it where it is not

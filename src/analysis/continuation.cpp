@@ -239,6 +239,9 @@ std::string describe(BifurcationKind kind, const Solved& a, const Solved& b) {
 }
 
 /// Bisection along the step from a (tangent t_a) to b, which lies at arclength h from a.
+/// Its correctors accept a 10x (grazing: 30x) looser residual than the branch's: the location
+/// is as accurate as the bracket, and near a bifurcation the residual meets the flow map's
+/// noise floor sooner (an event at a vanishing crossing speed is located less precisely).
 BifurcationPoint locate(Branch& branch, BifurcationKind kind, const Solved& a, const Solved& b, double h,
                         const MachineState& templ, const ContinuationOptions& o) {
   double lo = 0.0, hi = h;
@@ -251,7 +254,7 @@ BifurcationPoint locate(Branch& branch, BifurcationKind kind, const Solved& a, c
   for (int i = 0; i < 60; ++i) {
     if (std::abs(branch.parameter(at_hi.u) - branch.parameter(at_lo.u)) <= 2.0 * tolerance) break;
     const double mid = 0.5 * (lo + hi);
-    const double factor = kind == BifurcationKind::Grazing ? 30.0 : 1.0;
+    const double factor = kind == BifurcationKind::Grazing ? 30.0 : 10.0;
     const std::optional<Solved> s = branch.correct(a.u + mid * a.tangent, a.tangent, templ, factor);
     if (!s) break;
     if (differs(*s)) {

@@ -57,6 +57,10 @@ OptionFieldList<RegimeOptions> build_regime_fields() {
   f.push_back(field("regime.chaos_threshold", &R::chaos_threshold, kDimensionless,
                     "0-1 test statistic K above which a regime is chaotic, 1", in_range(0, 1),
                     line<R>("chaos threshold")));
+  FieldBounds lyapunov = at_least(0);
+  f.push_back(field("regime.lyapunov_periods", &R::lyapunov_periods, kDimensionless,
+                    "periods averaged for the largest Lyapunov exponent of an irregular regime (0: none), 1",
+                    lyapunov, line<R>("lyapunov periods")));
   f.push_back(field("regime.capture_tolerance", &R::capture_tolerance, kDimensionless,
                     "scaled distance at which a start has reached a known attractor (0: no capture), 1", at_least(0),
                     line<R>("capture tolerance")));
@@ -136,6 +140,14 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
   f.push_back(field("search.coverage_share", &A::coverage_share, kDimensionless,
                     "basin share the search's coverage speaks of: the probability that one so large is unseen, 1",
                     in_open_range(0, 1), excluded<A>("a summary of the results, not a setting of the search")));
+  f.push_back(field("search.harmonic_orbit_reference", &A::harmonic_orbit_reference, kDimensionless,
+                    "sigma's reference where no stable harmonic regime coexists: the point's own harmonic orbit "
+                    "(Newton, stable or not)",
+                    {}, line<A>("harmonic orbit reference")));
+  f.push_back(field("search.neighbour_sigma_reference", &A::neighbour_sigma_reference, kDimensionless,
+                    "studies: where a point has no harmonic orbit, use the nearest harmonic point along the first "
+                    "axis (another design; warned)",
+                    {}, line<A>("neighbour sigma reference")));
   f.push_back(field("search.threads", &A::threads, kDimensionless, "worker threads (0: all cores), 1", {},
                     excluded<A>("results do not depend on the thread count")));
   f.push_back(field("search.sequential_starts", &A::sequential_starts, kDimensionless,

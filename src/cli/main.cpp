@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   vibroimpact::cli::add_regime_command(app);
   vibroimpact::cli::add_sweep_command(app);
   vibroimpact::cli::add_basins_command(app);
+  vibroimpact::cli::add_continue_command(app);
 
   try {
     app.parse(argc, argv);

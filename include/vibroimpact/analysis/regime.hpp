@@ -15,6 +15,7 @@
 // the shake-out; with MassHandling::DriftCompensated the real variable-mass run is analysed
 // with the drift-compensated period test. RegimeReport::method says which.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ struct RegimeOptions {
   /// runs on the second half of the transient's samples (fast, for large maps).
   int chaos_test_periods = 1000;
   double chaos_threshold = 0.5;        // K above this: chaotic
+  /// Periods of Benettin/QR averaging for the largest Lyapunov exponent of an irregular
+  /// regime (analysis/lyapunov.hpp), reported beside the 0-1 test; 0: not computed (the
+  /// default of studies and design checks; `vibroimpact regime` uses 100 unless told).
+  int lyapunov_periods = 0;
   double stroboscope_phase_rad = 0.0;  // samples at omega t = 2 pi n + phase
   int portrait_samples_per_period = 200;
   MassHandling mass_handling = MassHandling::FrozenMass;
@@ -82,6 +87,8 @@ struct RegimeReport {
   bool settled = false;                  // the repeat test passed before max_transient_periods
   double period_residual = 0.0;          // the test's residual at k
   double zero_one_k = 0.0;               // 0-1 test statistic, when run
+  /// Largest Lyapunov exponent of an irregular regime, 1/s (NaN: not computed).
+  double largest_lyapunov_per_s = std::numeric_limits<double>::quiet_NaN();
   // Steady window (analysis_periods), all SI:
   int window_periods = 0;
   int impacts_in_window = 0;
@@ -190,6 +197,12 @@ struct AttractorSearchOptions {
   double identity_tolerance = 1e-3;         // scaled distance under which two attractors are one
   std::optional<double> reference_force_n;  // sigma reference if no harmonic regime coexists
   double coverage_share = 0.05;             // the basin share the coverage speaks of (SearchCoverage), 1
+  /// sigma's reference where no stable harmonic regime coexists: the point's own harmonic
+  /// orbit, stable or not, by Newton (analysis/harmonic_orbit.hpp).
+  bool harmonic_orbit_reference = true;
+  /// Studies only: where a point has no harmonic orbit either, the harmonic regime of the
+  /// nearest point along the first axis (another design: named in a warning).
+  bool neighbour_sigma_reference = false;
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).

@@ -7,9 +7,10 @@ namespace vibroimpact {
 // sizes (x86-64, libstdc++) change when one is added, and stop the build until this file
 // encodes it and states the new size.
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-static_assert(sizeof(RegimeReport) == 424, "RegimeReport changed: encode its new fields in attractor_search_bytes.cpp");
-static_assert(sizeof(Attractor) == 504, "Attractor changed: encode its new fields in attractor_search_bytes.cpp");
-static_assert(sizeof(AttractorSearch) == 80, "AttractorSearch changed: encode its new fields here");
+static_assert(sizeof(RegimeReport) == 432, "RegimeReport changed: encode its new fields in attractor_search_bytes.cpp");
+static_assert(sizeof(Attractor) == 512, "Attractor changed: encode its new fields in attractor_search_bytes.cpp");
+static_assert(sizeof(SearchCoverage) == 56, "SearchCoverage changed: encode its new fields in attractor_search_bytes.cpp");
+static_assert(sizeof(AttractorSearch) == 136, "AttractorSearch changed: encode its new fields here");
 #endif
 
 void encode(ByteWriter& w, const MachineState& s) {
@@ -35,6 +36,7 @@ void decode(ByteReader& r, StroboscopicPoint& p) {
 void encode(ByteWriter& w, const RegimeReport& x) {
   w.put(x.regime), w.put(x.multiplicity), w.put(x.excitation_frequency_hz), w.put(x.method), w.put(x.detail);
   w.put(x.transient_periods), w.put(x.settled), w.put(x.period_residual), w.put(x.zero_one_k);
+  w.put(x.largest_lyapunov_per_s);
   w.put(x.window_periods), w.put(x.impacts_in_window), w.put(x.impacts_per_cycle), w.put(x.max_impact_force_n);
   w.put(x.max_support_force_n), w.put(x.frame_amplitude_m), w.put(x.load_amplitude_m);
   w.put(x.mean_impact_velocity_mps), w.put(x.stroboscope);
@@ -46,6 +48,7 @@ void encode(ByteWriter& w, const RegimeReport& x) {
 void decode(ByteReader& r, RegimeReport& x) {
   r.get(x.regime), r.get(x.multiplicity), r.get(x.excitation_frequency_hz), r.get(x.method), r.get(x.detail);
   r.get(x.transient_periods), r.get(x.settled), r.get(x.period_residual), r.get(x.zero_one_k);
+  r.get(x.largest_lyapunov_per_s);
   r.get(x.window_periods), r.get(x.impacts_in_window), r.get(x.impacts_per_cycle), r.get(x.max_impact_force_n);
   r.get(x.max_support_force_n), r.get(x.frame_amplitude_m), r.get(x.load_amplitude_m);
   r.get(x.mean_impact_velocity_mps), r.get(x.stroboscope);
@@ -63,11 +66,24 @@ void decode(ByteReader& r, Attractor& a) {
   r.get(a.starts_reached), r.get(a.basin_share), r.get(a.start_indices), r.get(a.sigma), r.get(a.sigma_reference);
 }
 
+void encode(ByteWriter& w, const SearchCoverage& c) {
+  w.put(c.random_starts), w.put(c.stated_share), w.put(c.miss_probability), w.put(c.singletons);
+  w.put(c.unseen_share_estimate), w.put(c.share_found_at_95), w.put(c.found_by_continuation_only);
+}
+void decode(ByteReader& r, SearchCoverage& c) {
+  r.get(c.random_starts), r.get(c.stated_share), r.get(c.miss_probability), r.get(c.singletons);
+  r.get(c.unseen_share_estimate), r.get(c.share_found_at_95), r.get(c.found_by_continuation_only);
+}
+
 void encode(ByteWriter& w, const AttractorSearch& s) {
-  w.put(s.attractors), w.put(s.starts), w.put(s.harmonic_force_n), w.put(s.note);
+  w.put(s.attractors), w.put(s.starts);
+  encode(w, s.coverage);
+  w.put(s.harmonic_force_n), w.put(s.note);
 }
 void decode(ByteReader& r, AttractorSearch& s) {
-  r.get(s.attractors), r.get(s.starts), r.get(s.harmonic_force_n), r.get(s.note);
+  r.get(s.attractors), r.get(s.starts);
+  decode(r, s.coverage);
+  r.get(s.harmonic_force_n), r.get(s.note);
 }
 
 }  // namespace vibroimpact

@@ -62,9 +62,10 @@ TEST(EnvelopeCheck, SubharmonicWindowIsReportedThereAndNowhereElse) {
       EXPECT_EQ(p.findings[0].envelope_point, p.point.index);
       EXPECT_EQ(multiplicity_code(p), 3.0);
       EXPECT_EQ(p.worst_multiplicity, 3);
-      // No harmonic regime coexists: sigma is taken against the single-spring machine, and the
-      // k = 3 regime's Fmax is well above it (the paper's finding that k = 3 is dangerous).
-      EXPECT_NE(p.sigma_reference.find("single-spring"), std::string::npos);
+      // No stable harmonic regime coexists: sigma is taken against this point's own (unstable)
+      // harmonic orbit, the paper's reference "for each particular set of the design
+      // parameters", and the k = 3 regime's Fmax is well above it (k = 3 is dangerous).
+      EXPECT_NE(p.sigma_reference.find("harmonic orbit (k = 1) of this point"), std::string::npos) << p.sigma_reference;
       EXPECT_GT(p.max_sigma, 1.05);
     } else {
       EXPECT_EQ(multiplicity_code(p), 1.0);

@@ -142,8 +142,11 @@ SweepAttractor attractor(RegimeClass r, int k, double fmax, int starts = 1) {
   return a;
 }
 
+// The neighbouring-design reference is used only when asked for (the point's own harmonic orbit
+// is the default, computed in the search): this test asks for it.
 TEST(SweepSigma, NearestHarmonicPointAlongFirstKeySameRow) {
   SweepDefinition def;
+  def.search.neighbour_sigma_reference = true;
   def.axes = {SweepAxis{"support.offset", {0.020, 0.021, 0.022, 0.023, 0.024}, "a"},
               SweepAxis{"support.extra_stiffness", {1.0, 2.0}, "b"}};
   SweepResults r = SweepResults::empty_for(def);
@@ -181,8 +184,8 @@ TEST(SweepSigma, NearestHarmonicPointAlongFirstKeySameRow) {
   }
   // The CSV says the same.
   const std::string csv = sweep_csv(def, r);
-  EXPECT_NE(csv.find("\"no harmonic regime here; harmonic regime of point 0 (support.offset = 0.02), nearest along "
-                     "support.offset\""),
+  EXPECT_NE(csv.find("warning: another design's reference: no harmonic regime or orbit here; harmonic regime of "
+                     "point 0 (support.offset = 0.02)"),
             std::string::npos)
       << csv;
   EXPECT_NE(csv.find(",nan,none: no harmonic regime here nor anywhere along support.offset,"), std::string::npos)

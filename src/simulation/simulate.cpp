@@ -155,16 +155,17 @@ SimulationResult simulate_from(const Case& c, const MachineState& start, double 
   const auto wall_start = std::chrono::steady_clock::now();
   check_run_cost(c, options.solver, t_end_s - start.t_s);
   SimulationResult result;
-  if (options.output.timeseries && options.output.sample_rate_hz > 0.0 && !options.on_timeseries_row) {
+  if (options.output.timeseries && options.output.sample_rate_hz > 0.0) {
     const double rows = (t_end_s - start.t_s) * options.output.sample_rate_hz + 2.0;
-    // Memory budget of the recorded series: 9 columns of 8 bytes per row.
+    // Budget of the recorded series, kept in memory (9 columns of 8 bytes per row) or streamed
+    // to disk through on_timeseries_row (about 130 bytes of CSV per row): bounded either way.
     if (!(rows <= kMaxTimeSeriesRows))
       throw InvalidCase(
           "output.sample_rate",
           fmt::format("{:.4g} Hz over {:.4g} s asks for {:.3g} time-series rows ({:.3g} GB), more than "
                       "the {:.0e} rows a run may record; lower output.sample_rate",
                       options.output.sample_rate_hz, t_end_s - start.t_s, rows, rows * 72e-9, kMaxTimeSeriesRows));
-    if (rows > 0.0 && rows < 5e7) {
+    if (!options.on_timeseries_row && rows > 0.0 && rows < 5e7) {
       const auto n = static_cast<std::size_t>(rows);
       TimeSeries& s = result.series;
       for (auto* v : {&s.t_s, &s.w1_m, &s.w2_m, &s.v1_mps, &s.v2_mps, &s.m2_kg, &s.contact_force_n, &s.support_force_n,

@@ -11,6 +11,8 @@
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "progress_line.hpp"
+#include "vibroimpact/analysis/plausibility.hpp"
+#include "vibroimpact/analysis/run_measures.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/result_writers.hpp"
@@ -25,6 +27,7 @@ struct SimulateCommandOptions {
   std::filesystem::path output_dir;  // empty: out/<case stem>
   bool quiet = false;
   bool no_plots = false;
+  bool strict = false;  // a plausibility warning makes the exit status 1
 };
 
 // Ctrl-C asks the running simulation to stop; it then ends as Cancelled and its partial
@@ -55,21 +58,57 @@ std::string engineering(double v, const char* unit) {
   return fmt::format("{:.4g} u{}", v * 1e6, unit);
 }
 
-void print_summary(const Case& c, const SimulationResult& r, const std::filesystem::path& dir) {
+// The report's and the terminal's rows: whole-run maxima, then the steady state at the end.
+std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, const SimulationResult& r,
+                                                              const SteadyStateMeasures& m) {
+  std::vector<std::pair<std::string, std::string>> rows = {
+      {"status", std::string(to_string(r.status)) + (r.status_message.empty() ? "" : ": " + r.status_message)},
+      {"machine time", fmt::format("{:.6g} s of {:.6g} s", r.final_state.t_s, c.duration_s)},
+      {"impacts", std::to_string(r.impacts.size())},
+      {"max contact force, whole run", engineering(r.max_contact_force_n, "N")},
+      {"max support force, whole run", engineering(r.max_support_force_n, "N")}};
+  if (m.available) {
+    const double g = kStandardGravity_mps2;
+    rows.insert(rows.end(),
+                {{"steady window", m.note},
+                 {"regime at the end", m.regime},
+                 {"impacts per period", fmt::format("{:.4g}", m.impacts_per_period)},
+                 {"steady max contact force", engineering(m.max_contact_force_n, "N")},
+                 {"steady max support force", engineering(m.max_support_force_n, "N")},
+                 {"steady frame amplitude", fmt::format("{:.4g} mm", m.frame_amplitude_m * 1e3)},
+                 {"steady load amplitude", fmt::format("{:.4g} mm", m.load_amplitude_m * 1e3)},
+                 {"grid acceleration", fmt::format("{:.4g} m/s^2 = {:.3g} g (amplitude; peak {:.3g} g)",
+                                                   m.frame_acceleration_amplitude_mps2,
+                                                   m.frame_acceleration_amplitude_mps2 / g,
+                                                   m.frame_acceleration_peak_mps2 / g)},
+                 {"load acceleration peak", fmt::format("{:.4g} m/s^2 = {:.3g} g", m.load_acceleration_peak_mps2,
+                                                        m.load_acceleration_peak_mps2 / g)},
+                 {"foundation force amplitude", engineering(m.foundation_force_amplitude_n, "N")},
+                 {"impact energy per period", engineering(m.impact_energy_per_period_j, "J")}});
+    if (m.transmissibility)
+      rows.emplace_back("transmissibility at the drive frequency", fmt::format("{:.3g}", *m.transmissibility));
+  } else {
+    rows.emplace_back("steady state", "not available: " + m.note);
+  }
+  rows.insert(rows.end(), {{"final load mass", fmt::format("{:.6g} kg", r.final_mass_kg)},
+                           {"dissipated energy", engineering(r.dissipated_energy_j, "J")}});
+  return rows;
+}
+
+void print_summary(const Case& c, const std::vector<std::pair<std::string, std::string>>& rows,
+                   const SimulationResult& r, const std::filesystem::path& dir) {
   std::printf("%s\n", c.name.c_str());
-  std::printf("  status               %s%s%s\n", to_string(r.status), r.status_message.empty() ? "" : ": ",
-              r.status_message.c_str());
-  std::printf("  machine time         %.6g s of %.6g s\n", r.final_state.t_s, c.duration_s);
-  std::printf("  impacts              %zu\n", r.impacts.size());
-  std::printf("  max contact force    %s\n", engineering(r.max_contact_force_n, "N").c_str());
-  std::printf("  max support force    %s\n", engineering(r.max_support_force_n, "N").c_str());
-  std::printf("  frame amplitude      %.4g mm\n", r.frame_amplitude_m * 1e3);
-  std::printf("  final load mass      %.6g kg\n", r.final_mass_kg);
-  std::printf("  dissipated energy    %s\n", engineering(r.dissipated_energy_j, "J").c_str());
-  std::printf("  steps                %ld (%ld rejected, %ld events)\n", r.stats.steps, r.stats.rejected_steps,
+  for (const auto& [name, value] : rows) std::printf("  %-40s %s\n", name.c_str(), value.c_str());
+  std::printf("  %-40s %ld (%ld rejected, %ld events)\n", "steps", r.stats.steps, r.stats.rejected_steps,
               r.stats.events);
-  std::printf("  wall time            %s\n", format_duration(r.wall_time_s).c_str());
-  std::printf("  output               %s\n", dir.string().c_str());
+  std::printf("  %-40s %s\n", "wall time", format_duration(r.wall_time_s).c_str());
+  std::printf("  %-40s %s\n", "output", dir.string().c_str());
+}
+
+std::vector<std::string> warning_texts(const std::vector<PlausibilityWarning>& warnings) {
+  std::vector<std::string> out;
+  for (const PlausibilityWarning& w : warnings) out.push_back(to_string(w));
+  return out;
 }
 
 void run_simulate(const SimulateCommandOptions& o) {
@@ -81,6 +120,13 @@ void run_simulate(const SimulateCommandOptions& o) {
   options.solver = file.solver;
   options.output = file.output;
   options.output.timeseries = file.output.timeseries || !o.no_plots;  // the figures need it
+  // Once per period after any ramp: the samples the steady state's multiplicity is read from.
+  if (c.excitation.frequency_hz > 0.0) {
+    options.stroboscope_period_s = c.excitation.period_s();
+    options.stroboscope_offset_s = c.excitation.ramp_end_s();
+  }
+  std::vector<std::string> warnings = warning_texts(machine_plausibility(c));
+  for (const std::string& w : warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   ProgressLine progress("simulate", ProgressLine::Options{.enabled = !o.quiet});
   options.progress = [&progress, &c](double fraction) {
     progress.update(fraction, fmt::format("t = {:.4g} s", fraction * c.duration_s));
@@ -93,7 +139,15 @@ void run_simulate(const SimulateCommandOptions& o) {
   }
   progress.finish();
 
-  write_simulation_result(dir, file, result);
+  RunExtras extras;
+  extras.steady = steady_state_measures(c, result);
+  for (const std::string& w : warning_texts(run_plausibility(c, result))) {
+    std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
+    warnings.push_back(w);
+  }
+  extras.warnings = warnings;
+  const auto rows = summary_rows(c, result, *extras.steady);
+  write_simulation_result(dir, file, result, extras);
 
   // Figures (write_simulation_figures, include/vibroimpact/plot/). A missing gnuplot is a
   // warning, never a failure: the data files are already written.
@@ -106,20 +160,14 @@ void run_simulate(const SimulateCommandOptions& o) {
       ReportContent report;
       report.title = c.name;
       report.case_toml_text = case_to_toml(file);
-      report.summary = {
-          {"status", std::string(to_string(result.status)) + ": " + result.status_message},
-          {"machine time", fmt::format("{:.6g} s of {:.6g} s", result.final_state.t_s, c.duration_s)},
-          {"impacts", std::to_string(result.impacts.size())},
-          {"max contact force", engineering(result.max_contact_force_n, "N")},
-          {"max support force", engineering(result.max_support_force_n, "N")},
-          {"frame amplitude (last 20 % of the run)", fmt::format("{:.4g} mm", result.frame_amplitude_m * 1e3)},
-          {"final load mass", fmt::format("{:.6g} kg", result.final_mass_kg)},
-          {"dissipated energy", engineering(result.dissipated_energy_j, "J")},
-          {"solver", fmt::format("{} steps, {} rejected, {} events, {} right-hand sides", result.stats.steps,
-                                 result.stats.rejected_steps, result.stats.events, result.stats.rhs_evaluations)},
-          {"wall time", format_duration(result.wall_time_s)}};
+      report.summary = rows;
+      report.summary.emplace_back(
+          "solver", fmt::format("{} steps, {} rejected, {} events, {} right-hand sides", result.stats.steps,
+                                result.stats.rejected_steps, result.stats.events, result.stats.rhs_evaluations));
+      report.summary.emplace_back("wall time", format_duration(result.wall_time_s));
       report.figures = report_figures(plots);
-      report.warnings = plots.warnings;
+      report.warnings = warnings;
+      report.warnings.insert(report.warnings.end(), plots.warnings.begin(), plots.warnings.end());
       if (result.status != RunStatus::Finished) report.warnings.push_back("run ended early: " + result.status_message);
       const WrittenReport written = write_html_report(dir, report);
       for (const std::string& warning : written.warnings)
@@ -129,10 +177,14 @@ void run_simulate(const SimulateCommandOptions& o) {
     }
   }
 
-  print_summary(c, result, dir);
+  print_summary(c, rows, result, dir);
   if (g_interrupted.load())
     std::fprintf(stderr, "vibroimpact: interrupted; partial results written to %s\n", dir.string().c_str());
   if (result.status != RunStatus::Finished) throw CLI::RuntimeError(1);
+  if (o.strict && !warnings.empty()) {
+    std::fprintf(stderr, "vibroimpact: %zu plausibility warning(s) and --strict: exit status 1\n", warnings.size());
+    throw CLI::RuntimeError(1);
+  }
 }
 
 }  // namespace
@@ -144,11 +196,12 @@ void add_simulate_command(CLI::App& app) {
       "Writes timeseries.csv, impacts.csv, summary.json, case.toml and figures (PNG, SVG) to the\n"
       "output folder, and prints a summary. Ctrl-C stops the run and writes what was computed.\n"
       "Exit status: 0 finished; 1 the run ended early (diverged, step-size underflow, step budget,\n"
-      "interrupted); 2 bad input or unwritable output.");
+      "interrupted), or a plausibility warning with --strict; 2 bad input or unwritable output.");
   add_case_input_options(*command, options->input);
   command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>)");
   command->add_flag("-q,--quiet", options->quiet, "No progress line on stderr");
   command->add_flag("--no-plots", options->no_plots, "Do not draw figures");
+  command->add_flag("--strict", options->strict, "Exit with status 1 when a plausibility warning was given");
   command->callback([options] { run_simulate(*options); });
 }
 

@@ -80,7 +80,51 @@ void write_impacts_csv(const std::filesystem::path& file, const std::vector<Impa
   write_buffer(file, buf);
 }
 
-std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r) {
+namespace {
+
+nlohmann::ordered_json lines_json(const std::vector<SpectralLine>& lines) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const SpectralLine& l : lines)
+    a.push_back({{"order", l.order < 0 ? fmt::format("f/{}", -l.order) : fmt::format("{}f", l.order)},
+                 {"frequency_hz", number(l.frequency_hz)},
+                 {"amplitude", number(l.amplitude)}});
+  return a;
+}
+
+nlohmann::ordered_json steady_json(const SteadyStateMeasures& m) {
+  nlohmann::ordered_json j;
+  j["available"] = m.available;
+  j["window"] = m.note;
+  if (!m.available) return j;
+  j["window_start_s"] = number(m.window_start_s);
+  j["window_end_s"] = number(m.window_end_s);
+  j["window_periods"] = m.window_periods;
+  j["regime"] = m.regime;
+  j["multiplicity"] = m.multiplicity ? nlohmann::ordered_json(*m.multiplicity) : nlohmann::ordered_json(nullptr);
+  j["impacts_in_window"] = m.impacts_in_window;
+  j["impacts_per_period"] = number(m.impacts_per_period);
+  j["max_contact_force_n"] = number(m.max_contact_force_n);
+  j["max_support_force_n"] = number(m.max_support_force_n);
+  j["frame_amplitude_m"] = number(m.frame_amplitude_m);
+  j["load_amplitude_m"] = number(m.load_amplitude_m);
+  j["frame_acceleration_amplitude_mps2"] = number(m.frame_acceleration_amplitude_mps2);
+  j["frame_acceleration_amplitude_g"] = number(m.frame_acceleration_amplitude_mps2 / kStandardGravity_mps2);
+  j["frame_acceleration_peak_mps2"] = number(m.frame_acceleration_peak_mps2);
+  j["load_acceleration_peak_mps2"] = number(m.load_acceleration_peak_mps2);
+  j["load_acceleration_peak_g"] = number(m.load_acceleration_peak_mps2 / kStandardGravity_mps2);
+  j["foundation_force_amplitude_n"] = number(m.foundation_force_amplitude_n);
+  j["impact_energy_per_period_j"] = number(m.impact_energy_per_period_j);
+  j["mean_impact_velocity_mps"] = number(m.mean_impact_velocity_mps);
+  j["excitation_force_amplitude_n"] = number(m.excitation_force_amplitude_n);
+  j["transmissibility"] = m.transmissibility ? number(*m.transmissibility) : nlohmann::ordered_json(nullptr);
+  j["frame_acceleration_lines_mps2"] = lines_json(m.frame_acceleration_lines);
+  j["foundation_force_lines_n"] = lines_json(m.foundation_force_lines);
+  return j;
+}
+
+}  // namespace
+
+std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r, const RunExtras& extras) {
   const std::string case_toml = case_to_toml(c);
   nlohmann::ordered_json j;
   j["case_name"] = c.machine.name;
@@ -98,6 +142,8 @@ std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r
                  {"rhs_evaluations", r.stats.rhs_evaluations},
                  {"events", r.stats.events}};
   j["wall_time_s"] = number(r.wall_time_s);
+  if (extras.steady) j["steady_state"] = steady_json(*extras.steady);
+  j["warnings"] = extras.warnings;
   const MachineState& f = r.final_state;
   j["final_state"] = {{"t_s", number(f.t_s)},
                       {"w1_m", number(f.x[kW1])},
@@ -112,12 +158,23 @@ std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r
   return j.dump(2) + "\n";
 }
 
-void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result) {
-  write_file_atomically(file, simulation_summary_json(c, result));
+void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result,
+                        const RunExtras& extras) {
+  write_file_atomically(file, simulation_summary_json(c, result, extras));
+}
+
+void write_spectra_csv(const std::filesystem::path& file, const SteadyStateMeasures& m) {
+  fmt::memory_buffer buf;
+  fmt::format_to(std::back_inserter(buf), "frequency_hz,frame_acceleration_mps2,foundation_force_n\n");
+  const auto& a = m.frame_acceleration_spectrum;
+  const auto& f = m.foundation_force_spectrum;
+  for (std::size_t i = 0; i < a.frequency_hz.size() && i < f.amplitude.size(); ++i)
+    append_row(buf, {a.frequency_hz[i], a.amplitude[i], f.amplitude[i]});
+  write_buffer(file, buf);
 }
 
 std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const CaseFile& c,
-                                                           const SimulationResult& result) {
+                                                           const SimulationResult& result, const RunExtras& extras) {
   std::vector<std::filesystem::path> written;
   if (c.output.timeseries) {
     write_timeseries_csv(dir / "timeseries.csv", result.series);
@@ -127,8 +184,12 @@ std::vector<std::filesystem::path> write_simulation_result(const std::filesystem
   written.push_back(dir / "impacts.csv");
   write_file_atomically(dir / "case.toml", case_to_toml(c));
   written.push_back(dir / "case.toml");
+  if (extras.steady && extras.steady->available) {
+    write_spectra_csv(dir / "spectra.csv", *extras.steady);
+    written.push_back(dir / "spectra.csv");
+  }
   // The summary last: its presence means the folder is complete.
-  write_summary_json(dir / "summary.json", c, result);
+  write_summary_json(dir / "summary.json", c, result, extras);
   written.push_back(dir / "summary.json");
   return written;
 }

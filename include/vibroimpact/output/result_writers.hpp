@@ -12,12 +12,19 @@
 //                   amplitude, final mass, dissipated energy, solver statistics, wall time,
 //                   final state, the case as TOML text ("case_toml") and as JSON ("case")
 //   case.toml       the complete case file (case_to_toml), to re-run or edit
+//   spectra.csv     frequency_hz,frame_acceleration_mps2,foundation_force_n: amplitude spectra of
+//                   the steady window (RunExtras::steady, analysis/run_measures.hpp), when given
+// summary.json's top-level forces are whole-run maxima (start-up transient included); its
+// "steady_state" object holds the last window's values and "warnings" the plausibility
+// warnings (analysis/plausibility.hpp), when RunExtras gives them.
 // `c` is the case file the run was made from: its machine and the [solver] / [output]
 // settings the run used.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vibroimpact/analysis/run_measures.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
@@ -27,13 +34,22 @@ namespace vibroimpact {
 void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& series);
 void write_impacts_csv(const std::filesystem::path& file, const std::vector<ImpactRecord>& impacts);
 
+/// What a run folder holds beside the result itself: the steady-state measures and warnings.
+struct RunExtras {
+  std::optional<SteadyStateMeasures> steady;
+  std::vector<std::string> warnings;  // "key 'K': why" (plausibility), as printed on stderr
+};
+
 /// The summary document (JSON text, 2-space indent). NaN and infinities are written null.
-std::string simulation_summary_json(const CaseFile& c, const SimulationResult& result);
-void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result);
+std::string simulation_summary_json(const CaseFile& c, const SimulationResult& result, const RunExtras& extras = {});
+void write_summary_json(const std::filesystem::path& file, const CaseFile& c, const SimulationResult& result,
+                        const RunExtras& extras = {});
+void write_spectra_csv(const std::filesystem::path& file, const SteadyStateMeasures& steady);
 
 /// Writes all the files above into `dir` (created if missing); returns the paths written.
 /// Throws OutputError (formats/atomic_file.hpp) when a file cannot be written.
 std::vector<std::filesystem::path> write_simulation_result(const std::filesystem::path& dir, const CaseFile& c,
-                                                           const SimulationResult& result);
+                                                           const SimulationResult& result,
+                                                           const RunExtras& extras = {});
 
 }  // namespace vibroimpact

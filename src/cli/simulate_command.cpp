@@ -16,6 +16,7 @@
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/result_writers.hpp"
+#include "vibroimpact/plot/run_measure_figures.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -153,7 +154,9 @@ void run_simulate(const SimulateCommandOptions& o) {
   // warning, never a failure: the data files are already written.
   if (!o.no_plots) {
     try {
-      const plot::PlotResult plots = plot::write_simulation_figures(c, result, dir);
+      plot::PlotResult plots = plot::write_simulation_figures(c, result, dir);
+      const std::vector<plot::Figure> measure_figures = plot::run_measure_figures(c, result, *extras.steady);
+      if (plots.gnuplot_found) plots.append(plot::write_figures(measure_figures, dir));
       for (const std::string& warning : plots.warnings)
         std::fprintf(stderr, "vibroimpact: warning: %s\n", warning.c_str());
       // One self-contained page with the case, the key numbers, the figures and the warnings.

@@ -14,6 +14,7 @@ double si_to_display_factor(DisplayUnit unit) {
     case DisplayUnit::Kilojoule:
     case DisplayUnit::KilonewtonPerMetre: return 1e-3;
     case DisplayUnit::Degree: return 180.0 / std::numbers::pi;
+    case DisplayUnit::StandardGravity: return 1.0 / 9.80665;
     default: return 1.0;
   }
 }
@@ -38,6 +39,8 @@ const char* unit_symbol(DisplayUnit unit) {
     case DisplayUnit::NewtonSecondPerMetre: return "N·s/m";
     case DisplayUnit::Radian: return "rad";
     case DisplayUnit::Degree: return "°";
+    case DisplayUnit::MetrePerSecondSquared: return "m/s²";
+    case DisplayUnit::StandardGravity: return "g";
   }
   return "";
 }

@@ -25,6 +25,8 @@ enum class DisplayUnit {
   NewtonSecondPerMetre,  // from N s/m (the paper's H = 127680 N s/m)
   Radian,                // from rad
   Degree,                // from rad
+  MetrePerSecondSquared,  // from m/s^2
+  StandardGravity,        // from m/s^2: g = 9.80665 m/s^2
 };
 
 /// Multiply a value in the SI base unit by this factor to get it in `unit`.

@@ -181,10 +181,12 @@ TEST(SweepSigma, NearestHarmonicPointAlongFirstKeySameRow) {
   }
   // The CSV says the same.
   const std::string csv = sweep_csv(def, r);
-  EXPECT_NE(csv.find("\"no harmonic regime here; harmonic regime of point 0 (support.offset = 0.02), nearest along "
-                     "support.offset\""),
+  // Free text is written without commas or quotes, so that numpy.genfromtxt splits it right.
+  EXPECT_NE(csv.find(",no harmonic regime here; harmonic regime of point 0 (support.offset = 0.02); nearest along "
+                     "support.offset,"),
             std::string::npos)
       << csv;
+  EXPECT_EQ(csv.find('"'), std::string::npos) << csv;
   EXPECT_NE(csv.find(",nan,none: no harmonic regime here nor anywhere along support.offset,"), std::string::npos)
       << csv;
 }

@@ -86,20 +86,27 @@ std::vector<MachineState> initial_states(const Case& c, const InitialConditionSe
   return states;
 }
 
+namespace {
+// Fmax and frame amplitude within 2 %.
+bool same_loads(const RegimeReport& a, const RegimeReport& b) {
+  const double fa = a.max_impact_force_n, fb = b.max_impact_force_n;
+  return std::abs(fa - fb) <= 0.02 * std::max({fa, fb, 1.0}) &&
+         std::abs(a.frame_amplitude_m - b.frame_amplitude_m) <= 0.02 * std::max(a.frame_amplitude_m, 1e-6);
+}
+}  // namespace
+
 bool same_attractor(const RegimeReport& a, const RegimeReport& b, double tolerance) {
   if (a.regime != b.regime) return false;
   if (a.regime == RegimeClass::Diverged || a.regime == RegimeClass::Failed) return true;
   if (a.regime != RegimeClass::Periodic) {
     // Irregular or impact-free regimes: the same loads, or stroboscopic clouds that overlap
     // (the maximum of a chaotic force over a short window is too noisy to tell alone).
-    const double fa = a.max_impact_force_n, fb = b.max_impact_force_n;
-    const bool same_loads =
-        std::abs(fa - fb) <= 0.02 * std::max({fa, fb, 1.0}) &&
-        std::abs(a.frame_amplitude_m - b.frame_amplitude_m) <= 0.02 * std::max(a.frame_amplitude_m, 1e-6);
-    return same_loads || clouds_overlap(a.stroboscope, b.stroboscope,
+    return same_loads(a, b) || clouds_overlap(a.stroboscope, b.stroboscope,
                                         2.0 * std::numbers::pi * std::max(a.excitation_frequency_hz, 1e-9));
   }
   if (a.multiplicity != b.multiplicity) return false;
+  // A drifting mass: each start's window ends at its own mass, its points shifted by the drift.
+  if (a.mass_drifts || b.mass_drifts) return same_loads(a, b);
   const std::size_t k = a.stroboscope.size();
   if (k == 0 || b.stroboscope.size() != k) return k == b.stroboscope.size();
   std::vector<StroboscopicPoint> both = a.stroboscope;

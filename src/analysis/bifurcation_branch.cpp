@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Bifurcation branches: continuation along the one axis of a study, step by step.
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <numeric>
+
+#include <fmt/format.h>
 
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
@@ -93,6 +97,33 @@ BifurcationStep compute_bifurcation_step(const CaseFile& base, const SweepDefini
   if (rep.regime == RegimeClass::Diverged || rep.regime == RegimeClass::Failed) return r;
   record_branch_window(c, o, def.bifurcation.sample_periods, rep.end_state, r);
   return r;
+}
+
+namespace {
+std::string step_text(const BifurcationStep& s) {
+  const std::string regime =
+      s.regime == RegimeClass::Periodic ? fmt::format("k = {}", s.multiplicity) : std::string(to_string(s.regime));
+  return fmt::format("{}, Fmax {:.1f} kN", regime, s.max_impact_force_n * 1e-3);
+}
+}  // namespace
+
+std::vector<BranchDifference> branch_differences(const std::vector<BifurcationStep>& up,
+                                                 const std::vector<BifurcationStep>& down,
+                                                 double relative_force_tolerance) {
+  std::map<std::size_t, const BifurcationStep*> up_at;
+  for (const auto& s : up) up_at[s.value_index] = &s;
+  std::vector<BranchDifference> out;
+  for (const auto& d : down) {
+    const auto it = up_at.find(d.value_index);
+    if (it == up_at.end()) continue;
+    const BifurcationStep& u = *it->second;
+    const bool regime = u.regime != d.regime || (u.regime == RegimeClass::Periodic && u.multiplicity != d.multiplicity);
+    const double fu = u.max_impact_force_n, fd = d.max_impact_force_n;
+    const bool force = std::abs(fu - fd) > relative_force_tolerance * std::max({std::abs(fu), std::abs(fd), 1.0});
+    if (regime || force) out.push_back({d.value_index, d.value, step_text(u), step_text(d), regime});
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.value_index < b.value_index; });
+  return out;
 }
 
 }  // namespace vibroimpact

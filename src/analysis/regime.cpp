@@ -71,6 +71,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   const RegimeSetup setup = prepare_regime(case_in, start_in, o);
   RegimeReport report;
   report.excitation_frequency_hz = case_in.excitation.frequency_hz;
+  report.mass_drifts = setup.test == PeriodTest::DriftCompensated;
 
   // 1. Transient: run until the stroboscopic sequence repeats (or a known attractor captures it).
   SettledTransient transient = settle_transient(setup, known);

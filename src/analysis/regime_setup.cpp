@@ -6,6 +6,10 @@
 #include <sstream>
 #include <variant>
 
+#include <fmt/format.h>
+
+#include "vibroimpact/errors.hpp"
+
 namespace vibroimpact {
 
 PointScale RegimeSetup::tail_scale(const std::vector<StroboscopicPoint>& points) const {
@@ -26,6 +30,13 @@ SimulateOptions RegimeSetup::stroboscope_only(double first_sample_s) const {
 RegimeSetup prepare_regime(const Case& case_in, const MachineState& start, const RegimeOptions& o) {
   RegimeSetup setup(case_in, start, o);
   Case& c = setup.c;
+  // A frozen mass only means something for a variable-mass law: on a constant mass it would be
+  // ignored while recorded as used.
+  if (o.frozen_mass_kg && std::holds_alternative<ConstantMass>(c.load_mass))
+    throw InvalidOption("regime.frozen_mass",
+                        fmt::format("the case's load mass is constant ({} kg): a frozen mass applies to a variable-mass "
+                                    "law only; to analyse another mass set load.initial_mass instead",
+                                    std::get<ConstantMass>(c.load_mass).mass_kg));
   if (!std::holds_alternative<ConstantMass>(c.load_mass)) {
     if (o.mass_handling == MassHandling::FrozenMass) {
       const double m = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));

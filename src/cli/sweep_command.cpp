@@ -85,15 +85,12 @@ void print_summary(const SweepDefinition& def, const SweepResults& results, cons
   std::printf("\n  dominant regime (largest basin) per point:\n");
   for (const auto& [name, count] : classes) std::printf("    %-16s %zu\n", name.c_str(), count);
   if (def.bifurcation.enabled) {
-    std::size_t differ = 0;
-    std::map<std::size_t, int> up_k;
-    for (const auto& s : results.up) up_k[s.value_index] = s.regime == RegimeClass::Periodic ? s.multiplicity : -1;
-    for (const auto& s : results.down) {
-      const int k = s.regime == RegimeClass::Periodic ? s.multiplicity : -1;
-      if (up_k.count(s.value_index) && up_k[s.value_index] != k) ++differ;
-    }
-    std::printf("  bifurcation: %zu up and %zu down steps; the branches differ in regime at %zu values%s\n",
-                results.up.size(), results.down.size(), differ, differ ? " (hysteresis)" : "");
+    const std::vector<BranchDifference> differ = branch_differences(results.up, results.down);
+    std::printf("  bifurcation: %zu up and %zu down steps; the branches differ (class, k or Fmax) at %zu values%s\n",
+                results.up.size(), results.down.size(), differ.size(), differ.empty() ? "" : " (hysteresis):");
+    for (const BranchDifference& d : differ)
+      std::printf("    %s = %.6g: up %s, down %s\n", def.axes.front().key.c_str(), d.value, d.up.c_str(),
+                  d.down.c_str());
   }
   std::printf("  output: %s\n", dir.string().c_str());
 }
@@ -130,7 +127,13 @@ void run_sweep_command(const SweepCommandOptions& o) {
   }
 
   const std::size_t starts = static_cast<std::size_t>(o.study.starts);
-  ProgressLine progress(fmt::format("sweep ({} points x {} starts)", def.point_count(), starts),
+  // The counter runs over every task: the points, and the up and down continuation steps.
+  const std::string tasks =
+      def.bifurcation.enabled
+          ? fmt::format("{} points x {} starts + {} up and {} down bifurcation steps = {} tasks", def.point_count(),
+                        starts, def.point_count(), def.point_count(), 3 * def.point_count())
+          : fmt::format("{} points x {} starts", def.point_count(), starts);
+  ProgressLine progress(fmt::format("sweep ({})", tasks),
                         ProgressLine::Options{.enabled = !o.study.quiet});
   SweepRunOptions run;
   run.threads = o.study.threads;

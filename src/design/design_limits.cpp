@@ -21,6 +21,7 @@ void DesignLimits::validate() const {
   positive("max_startup_support_force", max_startup_support_force_n);
   positive("max_startup_displacement", max_startup_displacement_m);
   positive("max_damage_per_hour", max_damage_per_hour);
+  positive("min_grid_acceleration", min_grid_acceleration_g);
 }
 
 const char* to_string(FindingKind kind) {
@@ -35,6 +36,7 @@ const char* to_string(FindingKind kind) {
     case FindingKind::StartupSupportForce: return "startup_support_force";
     case FindingKind::StartupDisplacement: return "startup_displacement";
     case FindingKind::FatigueDamage: return "fatigue_damage";
+    case FindingKind::GridAcceleration: return "grid_acceleration";
   }
   return "unknown";
 }

@@ -53,6 +53,10 @@ OptionFieldList<DesignLimits> build_limits() {
                     "peak |w1 - w1 static| in run-up / run-down (unset: no limit), m", positive()));
   f.push_back(field("limits.max_damage_per_hour", &L::max_damage_per_hour, kDimensionless,
                     "Miner's damage per operating hour, any component (unset: no limit), 1", positive()));
+  f.push_back(field("limits.min_grid_acceleration", &L::min_grid_acceleration_g, kDimensionless,
+                    "performance: grid acceleration (2 pi nu)^2 A1 of every reachable impacting regime, in g "
+                    "(unset: no limit), 1",
+                    positive()));
   return f;
 }
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 
@@ -108,8 +110,7 @@ DesignRecommendation recommend_design(const Case& current, const DesignSearchOpt
     for (std::size_t v = 0; v < vars.size(); ++v) {
       const std::size_t j = rest % rec.grid_shape[v];
       rest /= rec.grid_shape[v];
-      cand.values.push_back(vars[v].min + (vars[v].max - vars[v].min) * static_cast<double>(j) /
-                                              static_cast<double>(rec.grid_shape[v] - 1));
+      cand.values.push_back(design_grid_value(vars[v], j));
     }
     cand.distance_to_current = distance(normalised(vars, cand.values), u_current);
     Case d = apply_design(current, vars, cand.values);
@@ -218,6 +219,16 @@ DesignRecommendation recommend_design(const Case& current, const DesignSearchOpt
   }
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return rec;
+}
+
+double design_grid_value(const DesignVariable& v, std::size_t j) {
+  const auto last = static_cast<std::size_t>(v.points - 1);
+  if (j == 0) return v.min;
+  if (j >= last) return v.max;
+  const double exact = v.min + (v.max - v.min) * static_cast<double>(j) / static_cast<double>(last);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", exact);
+  return std::strtod(text, nullptr);
 }
 
 }  // namespace vibroimpact

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -120,6 +121,27 @@ double multiplicity_code(const EnvelopePointCheck& p) {
   return k;
 }
 
+namespace {
+// The least grid acceleration (2 pi nu)^2 A1 over the impacting attractors against its minimum:
+// the machine must shake out in every regime it can reach.
+template <class Add>
+void check_grid_acceleration(const AttractorSearch& search, double min_g, Add&& add) {
+  constexpr double g = 9.80665;
+  double least = INFINITY;
+  for (const auto& a : search.attractors) {
+    const RegimeReport& r = a.report;
+    if (r.regime == RegimeClass::NoImpacts || r.regime == RegimeClass::Diverged || r.regime == RegimeClass::Failed)
+      continue;
+    const double w = 2.0 * std::numbers::pi * r.excitation_frequency_hz;
+    least = std::min(least, w * w * r.frame_amplitude_m / g);
+  }
+  if (std::isfinite(least) && least < min_g)
+    add(FindingKind::GridAcceleration,
+        fmt::format("grid acceleration {:.3f} g below the required {:.3f} g (shake-out intensity)", least, min_g), least,
+        min_g);
+}
+}  // namespace
+
 std::vector<Finding> envelope_point_findings(const EnvelopePoint& p, const AttractorSearch& search,
                                              const DesignLimits& limits) {
   std::vector<Finding> findings;
@@ -190,6 +212,7 @@ std::vector<Finding> envelope_point_findings(const EnvelopePoint& p, const Attra
           fmt::format("frame amplitude {:.2f} mm exceeds {:.2f} mm", v * 1e3, *limits.max_frame_amplitude_m * 1e3), v,
           *limits.max_frame_amplitude_m);
   }
+  if (limits.min_grid_acceleration_g) check_grid_acceleration(search, *limits.min_grid_acceleration_g, add);
   return findings;
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -27,6 +28,35 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
     if (at == std::string_view::npos) return parts;
     s.remove_prefix(at + 1);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A value text without a unit: a plain number ("45", "4.5e-2").
+bool is_bare_number(std::string_view text) {
+  const std::string s(trim(text));
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+// A bare number is SI: "20mm:45:16" means 20 mm to 45 m. Values of a dimensional key either
+// all carry a unit or none does.
+template <class Parts, class Fail>
+void refuse_mixed_units(const Parts& parts, const Dimension& dim, Fail&& fail) {
+  if (si_unit(dim) == "1") return;
+  std::string bare, with_unit;
+  for (const auto part : parts) {
+    if (trim(part).empty()) continue;
+    (is_bare_number(part) ? bare : with_unit) = std::string(trim(part));
+  }
+  if (!bare.empty() && !with_unit.empty())
+    throw fail(fmt::format("'{}' carries a unit and '{}' does not: a bare number is SI ({} {}); give both a unit, "
+                           "e.g. '{}' with the unit of '{}'",
+                           with_unit, bare, bare, si_unit(dim), bare, with_unit));
 }
 
 }  // namespace
@@ -60,9 +90,11 @@ SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c) {
       throw fail(fmt::format("{} '{}': {}", what, text, e.why()));
     }
   };
+  axis.unit = si_unit(dim);
   if (rhs.find(':') != std::string_view::npos) {
     const auto parts = split(rhs, ':');
     if (parts.size() != 3) throw fail("a range is FROM:TO:COUNT (three fields separated by ':')");
+    refuse_mixed_units(std::vector<std::string_view>{parts[0], parts[1]}, dim, fail);
     const double from = value(parts[0], "FROM");
     const double to = value(parts[1], "TO");
     long count = 0;
@@ -88,7 +120,9 @@ SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c) {
       axis.values.push_back(v);
     }
   } else {
-    for (const auto part : split(rhs, ',')) axis.values.push_back(value(part, "value"));
+    const auto parts = split(rhs, ',');
+    refuse_mixed_units(parts, dim, fail);
+    for (const auto part : parts) axis.values.push_back(value(part, "value"));
     std::vector<double> sorted = axis.values;
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw fail("the list repeats a value");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/output/study_output.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -21,15 +22,16 @@ using ojson = nlohmann::ordered_json;
 
 ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
-/// A CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
+/// A free-text CSV field that every plain reader splits right (numpy.genfromtxt does not
+/// understand quoting): commas become ';', quotes '\'', line breaks spaces; never quoted.
 std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
+  std::string out = s;
+  for (char& c : out) {
+    if (c == ',') c = ';';
+    else if (c == '"') c = '\'';
+    else if (c == '\n' || c == '\r') c = ' ';
   }
-  return out + "\"";
+  return out;
 }
 
 std::string num(double v) { return fmt::format("{}", v); }  // shortest round trip; nan, inf
@@ -48,11 +50,27 @@ std::string short_number(double v, const char* fmtspec = "{:.4g}") {
   return std::isfinite(v) ? fmt::format(fmt::runtime(fmtspec), v) : "n/a";
 }
 
+// "support.offset" in m -> "support.offset_m"; "N*s/m" -> "_n_s_per_m" (the suffix convention of
+// the other columns: SI unit in the name, so plain CSV readers keep it).
+std::string axis_column(const SweepAxis& a) {
+  if (a.unit.empty() || a.unit == "1") return a.key;
+  std::string suffix;
+  for (const char c : a.unit) {
+    if (c == '/') suffix += "_per_";
+    else if (c == '*' || c == ' ') suffix += '_';
+    else if (c == '^') continue;
+    else if (c == '.') suffix += 'p';
+    else if (c == '-') suffix += "minus";
+    else suffix += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return a.key + "_" + suffix;
+}
+
 std::string header_keys(const SweepDefinition& def) {
   std::string s;
   for (const auto& a : def.axes) {
     s += ',';
-    s += a.key;
+    s += axis_column(a);
   }
   return s;
 }
@@ -205,7 +223,7 @@ namespace {
 template <class Row>
 std::string branch_csv(const SweepDefinition& def, const SweepResults& results, const char* columns, Row row) {
   fmt::memory_buffer b;
-  fmt::format_to(std::back_inserter(b), "direction,step,{},{}\n", def.axes.at(0).key, columns);
+  fmt::format_to(std::back_inserter(b), "direction,step,{},{}\n", axis_column(def.axes.at(0)), columns);
   for (const auto* branch : {&results.up, &results.down})
     for (const auto& s : *branch) row(b, fmt::format("{},{},{}", to_string(s.direction), s.step, num(s.value)), s);
   return fmt::to_string(b);

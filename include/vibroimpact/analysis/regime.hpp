@@ -99,6 +99,9 @@ struct RegimeReport {
   /// report is then a copy of that attractor's, with this start's transient), or -1.
   int captured_by = -1;
   int extrapolations = 0;  // jumps to an extrapolated limit during the transient
+  /// The load mass drifted during the analysis (MassHandling::DriftCompensated): each start
+  /// ends at its own mass, so equal attractors are told by their loads, not their points.
+  bool mass_drifts = false;
 };
 
 /// First stroboscopic instant of the case at or after t, and after any frequency ramp:
@@ -180,7 +183,9 @@ bool clouds_overlap(const std::vector<StroboscopicPoint>& a, const std::vector<S
 
 /// True when the two reports describe the same attractor: same class and k, and for periodic
 /// ones the stroboscopic points coincide up to a cyclic shift; for irregular ones the loads
-/// agree within 2 % or the stroboscopic clouds overlap (clouds_overlap).
+/// agree within 2 % or the stroboscopic clouds overlap (clouds_overlap). Under a drifting mass
+/// (RegimeReport::mass_drifts) periodic ones of one k are one when Fmax and the frame
+/// amplitude agree within 2 %: the starts end at different masses, so their points differ.
 bool same_attractor(const RegimeReport& a, const RegimeReport& b, double tolerance);
 
 }  // namespace vibroimpact

@@ -127,6 +127,19 @@ struct BifurcationStep {
 /// The order of the axis values along a branch: Up = ascending values, Down = descending.
 std::vector<std::size_t> branch_order(const SweepAxis& axis, BranchDirection d);
 
+/// An axis value where the up and down branches reached different attractors (hysteresis):
+/// another class, another k, or Fmax differing by more than `relative_force_tolerance`
+/// (two different k = 3 attractors, 140.8 and 125.7 kN, are told apart by their Fmax).
+struct BranchDifference {
+  std::size_t value_index = 0;
+  double value = 0.0;                  // SI
+  std::string up, down;                // "k = 3, Fmax 140.8 kN"
+  bool differs_in_regime = false;      // class or k
+};
+std::vector<BranchDifference> branch_differences(const std::vector<BifurcationStep>& up,
+                                                 const std::vector<BifurcationStep>& down,
+                                                 double relative_force_tolerance = 0.02);
+
 /// One continuation step: the regime analysis from `start` (or, for the first step of a branch,
 /// the case's static equilibrium when `start` is empty), then sample_periods more periods
 /// recorded. The start state is carried over to the step's case: time moved to the next

@@ -5,7 +5,8 @@
 // A design is safe when, everywhere in its operating envelope, every regime reachable from
 // the initial-condition set is the harmonic impacting regime (periodic, k = 1), and the loads
 // stay under the limits that are given: impact force Fmax, support force, sigma = Fmax(k) /
-// Fmax(1), frame amplitude, the start-up / run-down peaks, Miner's damage per operating hour.
+// Fmax(1), frame amplitude, the start-up / run-down peaks, Miner's damage per operating hour,
+// and the machine keeps doing its job: the grid acceleration stays above its minimum.
 // Unset limits are not checked.
 #include <cstddef>
 #include <limits>
@@ -24,6 +25,10 @@ struct DesignLimits {
   std::optional<double> max_startup_support_force_n;  // peak support force in run-up / run-down, N
   std::optional<double> max_startup_displacement_m;   // peak |w1 - w1 static| in run-up / run-down, m
   std::optional<double> max_damage_per_hour;          // Miner's damage per operating hour, any component
+  /// Performance: the grid acceleration (2 pi nu)^2 A1 (A1 the frame amplitude) of every
+  /// reachable impacting regime must reach this many g (g = 9.80665 m/s^2), 1. The shake-out
+  /// intensity: a detuned design that no longer shakes the mould out hard enough fails.
+  std::optional<double> min_grid_acceleration_g;
 
   /// Throws InvalidCase naming the field ("limits.<field>") for a non-positive limit.
   void validate() const;
@@ -40,6 +45,7 @@ enum class FindingKind {
   StartupSupportForce,
   StartupDisplacement,
   FatigueDamage,
+  GridAcceleration,  // performance: the grid acceleration falls below its minimum
 };
 const char* to_string(FindingKind kind);
 

@@ -36,6 +36,11 @@ struct DesignVariable {
   void validate(const Case& c) const;
 };
 
+/// Grid point j of a variable: min + (max - min) j / (points - 1), rounded to 12 significant
+/// digits so that a grid from "20 mm" to "50 mm" holds 0.036, not 0.036000000000000004 (the
+/// values are design choices written into recommended_case.toml; the ends are exact).
+double design_grid_value(const DesignVariable& v, std::size_t j);
+
 enum class RecommendationChoice { LargestMargin, NearestToCurrent };
 const char* to_string(RecommendationChoice c);
 

@@ -16,6 +16,8 @@ PACKAGES=(
   libbenchmark-dev       # benchmarks
   gnuplot-nox            # plots (pngcairo + svg terminals)
   python3 python3-numpy python3-scipy   # independent reference implementation in tests
+  python3-pandas         # test: every CSV loads with pandas.read_csv
+  chromium               # test: report.html opened in a headless browser (ctest label "browser")
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -42,6 +42,20 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME architecture.layer_order
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})
 
+# The reports in a real browser (Debian's headless chromium, DevTools protocol over a pipe):
+# every image loads, nothing is fetched from the network, no console error; screenshots in
+# build/release/browser_reports/. About 2 min; label "browser" (left out of the sanitizer run).
+add_test(NAME browser.reports
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_reports.py $<TARGET_FILE:vibroimpact>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_reports)
+set_tests_properties(browser.reports PROPERTIES LABELS browser TIMEOUT 900 SKIP_RETURN_CODE 77)
+# Every CSV loads with numpy.genfromtxt(names=True, delimiter=',') and pandas.read_csv (Debian's
+# python3-numpy and python3-pandas), units in the headers.
+add_test(NAME csv.plain_readers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/csv/check_csv_loading.py $<TARGET_FILE:vibroimpact>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/csv_loading)
+set_tests_properties(csv.plain_readers PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # The installed package works for an outside project: install into a fresh prefix, then build
 # and run tests/consumer with find_package(vibroimpact) against it.
 add_test(NAME package.consumer

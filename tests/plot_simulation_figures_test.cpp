@@ -66,6 +66,7 @@ Case synthetic_case() {
   Case c;
   c.name = "paper case: linear m2(t) — 'quoted' & <escaped> `not run`";
   c.duration_s = 120.0;
+  c.load_mass = LinearMassLoss{5000.0, 2500.0, 120.0};
   return c;
 }
 
@@ -121,6 +122,17 @@ TEST(SimulationFigures, EveryFigureIsAValidNonBlankPngAndSvg) {
     expect_valid_svg(f.svg, width, 700);
   }
   EXPECT_EQ(result.files.size(), 2 * expected.size());
+}
+
+// A constant mass has no load-mass figure (it was drawn as an empty-looking flat line).
+TEST(SimulationFigures, ConstantMassHasNoLoadMassFigure) {
+  Case c = synthetic_case();
+  c.load_mass = ConstantMass{5000.0};
+  for (const Figure& f : simulation_figures(c, synthetic_result())) EXPECT_NE(f.name, "load_mass");
+  bool contact_from_zero = false;
+  for (const Figure& f : simulation_figures(c, synthetic_result()))
+    if (f.name == "contact_force") contact_from_zero = f.panels.at(0).y.min == 0.0 && f.panels.at(1).y.min == 0.0;
+  EXPECT_TRUE(contact_from_zero) << "a contact force never pulls: its axis starts at 0";
 }
 
 TEST(SimulationFigures, RequestedSizeIsHonoured) {

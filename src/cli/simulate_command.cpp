@@ -154,7 +154,9 @@ void run_simulate(const SimulateCommandOptions& o) {
   // warning, never a failure: the data files are already written.
   if (!o.no_plots) {
     try {
-      plot::PlotResult plots = plot::write_simulation_figures(c, result, dir);
+      plot::PlotOptions plot_options;  // zooms of whole cycles of the detected k
+      plot_options.zoom_periods = plot::zoom_periods_for(extras.steady->multiplicity);
+      plot::PlotResult plots = plot::write_simulation_figures(c, result, dir, plot_options);
       const std::vector<plot::Figure> measure_figures = plot::run_measure_figures(c, result, *extras.steady);
       if (plots.gnuplot_found) plots.append(plot::write_figures(measure_figures, dir));
       for (const std::string& warning : plots.warnings)

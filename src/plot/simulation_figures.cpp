@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace vibroimpact::plot {
 namespace {
@@ -169,6 +170,9 @@ std::optional<Figure> force_figure(const TimeSeries& ts, const RunWindows& w, co
   auto panels = whole_and_zoom(y, {window_series(f.label, ts, f.column, w.whole, f.colour)},
                                {window_series(f.label, ts, f.column, w.zoom, f.colour)}, w.whole, w.zoom, w.zoom_title);
   panels[1].key = KeyPlacement::Hidden;
+  // A contact force never pulls: its axis starts at 0 rather than at a padded negative tic.
+  if (f.column == &TimeSeries::contact_force_n)
+    for (Panel& p : panels) p.y.min = 0.0;
   return make_figure(f.name, std::string(f.title) + " — " + w.case_name, f.caption, std::move(panels));
 }
 
@@ -234,6 +238,9 @@ std::optional<Figure> impact_peaks_figure(const SimulationResult& result, const 
   peaks.point_size = 0.5;
   Panel p = make_panel(std::to_string(result.impacts.size()) + " impacts", time_axis(),
                        axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
+  p.y.min = 0.0;
+  p.x.min = w.whole.begin;
+  p.x.max = w.whole.end;
   p.key = KeyPlacement::Hidden;
   return make_figure("impact_peaks", "Peak force of every impact — " + w.case_name,
                      "Peak contact force of each impact against its onset time (from the impact list, "
@@ -254,7 +261,8 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
     if (f) figures.push_back(std::move(*f));
   };
   add(displacements_figure(ts, w, options));
-  add(load_mass_figure(ts, w, options));
+  // A constant mass has nothing to show over time (its value is in the summary).
+  if (!std::holds_alternative<ConstantMass>(c.load_mass)) add(load_mass_figure(ts, w, options));
   add(contact_force_figure(ts, w));
   add(support_force_figure(ts, w));
   add(phase_portrait_figure(c, ts, w, options));

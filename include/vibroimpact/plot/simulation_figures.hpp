@@ -5,7 +5,7 @@
 //
 // Figures of write_simulation_figures (file stems; each <stem>.png and <stem>.svg):
 //   displacements      w1(t), w2(t), mm: whole run | last PlotOptions::zoom_periods periods
-//   load_mass          m2(t), kg: whole run | [0, PlotOptions::mass_zoom_s]
+//   load_mass          m2(t), kg: whole run | [0, PlotOptions::mass_zoom_s] (variable mass only)
 //   contact_force      contact force, kN: whole run | zoom
 //   support_force      support force, kN: whole run | zoom
 //   phase_portrait     frame (w1 mm, dw1/dt m/s) over the last PlotOptions::steady_fraction,

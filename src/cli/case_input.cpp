@@ -24,8 +24,8 @@ CaseFile load_case(const CaseInput& input) {
   return c;
 }
 
-std::filesystem::path default_output_dir(const std::filesystem::path& case_file) {
-  return std::filesystem::path("out") / case_file.stem();
+std::filesystem::path default_output_dir(const std::filesystem::path& case_file, std::string_view command) {
+  return std::filesystem::path("out") / case_file.stem() / command;
 }
 
 }  // namespace vibroimpact::cli

@@ -3,6 +3,7 @@
 // The case-file argument every case-based command takes: `CASE.toml [--set key=value ...]`.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vibroimpact/formats/case_file.hpp"
@@ -25,7 +26,8 @@ void add_case_input_options(CLI::App& command, CaseInput& input);
 /// InputError (every message names the file, line and key, or the --set that is wrong).
 CaseFile load_case(const CaseInput& input);
 
-/// Default output folder of a run: out/<case file stem>.
-std::filesystem::path default_output_dir(const std::filesystem::path& case_file);
+/// The one output-location rule of every command: out/<case file stem>/<command>
+/// (`plot --compare`, which has no case file: out/comparison). -o overrides it.
+std::filesystem::path default_output_dir(const std::filesystem::path& case_file, std::string_view command);
 
 }  // namespace vibroimpact::cli

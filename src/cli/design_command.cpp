@@ -66,7 +66,7 @@ void run_design(DesignCommandOptions o) {
     say(fmt::format("{} ({:.2f} s)", rec->message, rec->wall_time_s));
   }
   const std::filesystem::path dir =
-      o.output_dir.empty() ? default_output_dir(o.input.case_file) / "design" : o.output_dir;
+      o.output_dir.empty() ? default_output_dir(o.input.case_file, "design") : o.output_dir;
   DesignOutputOptions out_options;
   out_options.plots = !o.no_plots;
   const WrittenOutput written = write_design_result(dir, file, check, rec ? &*rec : nullptr, out_options);

@@ -263,7 +263,7 @@ void run_identify(const IdentifyCommandOptions& o) {
   if (!o.quiet)
     problem.options.progress = [](const std::string& line) { std::fprintf(stderr, "identify: %s\n", line.c_str()); };
   const std::filesystem::path dir =
-      o.output_dir.empty() ? default_output_dir(o.input.case_file) / "identify" : o.output_dir;
+      o.output_dir.empty() ? default_output_dir(o.input.case_file, "identify") : o.output_dir;
   const IdentificationResult result = identify(problem);
   IdentificationOutputOptions out_options;
   out_options.plots = !o.no_plots;

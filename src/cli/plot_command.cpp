@@ -23,7 +23,7 @@ namespace {
 
 struct PlotCommandOptions {
   std::vector<std::filesystem::path> compare;
-  std::filesystem::path output_dir = "comparison";
+  std::filesystem::path output_dir = "out/comparison";
   double zoom_s = 0.5;
   std::string size = "1200x700";
   bool quiet = false;
@@ -111,7 +111,7 @@ void add_plot_command(CLI::App& app) {
   command->add_option("--compare", options->compare, "Run folders to overlay (each with timeseries.csv)")
       ->required()
       ->expected(1, -1);
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: comparison)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/comparison)");
   command->add_option("--zoom", options->zoom_s, "Length of the zoom on the end of the runs, s (default 0.5)")
       ->check(CLI::PositiveNumber);
   command->add_option("--size", options->size, "Figure size in pixels, WIDTHxHEIGHT (default 1200x700)");

@@ -55,7 +55,7 @@ void run_regime(const RegimeCommandOptions& o) {
   AttractorSearchOptions search_options = attractor_search_options(o.study);
   search_options.regime.solver = file.solver;
   std::filesystem::path dir = o.output_dir;
-  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_regime";
+  if (dir.empty()) dir = default_output_dir(o.input.case_file, "regime");
   const AttractorSearch search = find_attractors(c, search_options);
   StudyOutputOptions out;
   out.plots = !o.study.no_plots;
@@ -77,7 +77,7 @@ void add_regime_command(CLI::App& app) {
       "Writes regime.json, attractor_<i>_cycle.csv, attractor_<i>_stroboscope.csv, case.toml,\n"
       "figures and report.html to the output folder. Exit status: 0 done; 2 bad input.");
   add_case_input_options(*command, options->input);
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_regime)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/regime)");
   add_study_options(*command, options->study);
   command->callback([options] { run_regime(*options); });
 }

@@ -25,7 +25,7 @@ namespace {
 
 struct SimulateCommandOptions {
   CaseInput input;
-  std::filesystem::path output_dir;  // empty: out/<case stem>
+  std::filesystem::path output_dir;  // empty: out/<case stem>/simulate
   bool quiet = false;
   bool no_plots = false;
   bool strict = false;  // a plausibility warning makes the exit status 1
@@ -115,7 +115,7 @@ std::vector<std::string> warning_texts(const std::vector<PlausibilityWarning>& w
 void run_simulate(const SimulateCommandOptions& o) {
   const CaseFile file = load_case(o.input);
   const Case& c = file.machine;
-  const std::filesystem::path dir = o.output_dir.empty() ? default_output_dir(o.input.case_file) : o.output_dir;
+  const std::filesystem::path dir = o.output_dir.empty() ? default_output_dir(o.input.case_file, "simulate") : o.output_dir;
 
   SimulateOptions options;
   options.solver = file.solver;
@@ -203,7 +203,7 @@ void add_simulate_command(CLI::App& app) {
       "Exit status: 0 finished; 1 the run ended early (diverged, step-size underflow, step budget,\n"
       "interrupted), or a plausibility warning with --strict; 2 bad input or unwritable output.");
   add_case_input_options(*command, options->input);
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/simulate)");
   command->add_flag("-q,--quiet", options->quiet, "No progress line on stderr");
   command->add_flag("--no-plots", options->no_plots, "Do not draw figures");
   command->add_flag("--strict", options->strict, "Exit with status 1 when a plausibility warning was given");

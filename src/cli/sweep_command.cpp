@@ -106,7 +106,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
   if (o.resume && o.overwrite) throw InputError("--resume and --overwrite exclude each other");
 
   std::filesystem::path dir = o.output_dir;
-  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_sweep";
+  if (dir.empty()) dir = default_output_dir(o.input.case_file, "sweep");
   const std::filesystem::path store_file = dir / "sweep.store";
   const bool can_resume = o.resume && std::filesystem::exists(store_file);
   if (!o.resume && !o.overwrite && std::filesystem::exists(store_file))
@@ -190,7 +190,7 @@ void add_sweep_command(CLI::App& app) {
       ->required()
       ->take_all()
       ->allow_extra_args(false);
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_sweep)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/sweep)");
   command->add_flag("--resume", options->resume,
                     "Continue the study in the output folder (computes only missing points)");
   command->add_flag("--overwrite", options->overwrite, "Discard a study already in the output folder and start again");

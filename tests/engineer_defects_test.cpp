@@ -103,7 +103,6 @@ TEST(VaryRange, MixedUnitsAreRefused) {
   EXPECT_THROW(parse_sweep_axis("support.offset=20mm,0.03", c), InputError);
   EXPECT_NO_THROW(parse_sweep_axis("support.offset=0.02:0.045:6", c));
   EXPECT_NO_THROW(parse_sweep_axis("support.offset=20mm:4.5cm:6", c));
-  EXPECT_EQ(parse_sweep_axis("support.offset=20mm:45mm:6", c).unit, "m");
 }
 
 TEST(SimulateCommand, StrictTurnsAPlausibilityWarningIntoExit1) {

@@ -117,9 +117,12 @@ void detect_run_multiplicity(const Case& c, const SimulationResult& r, SteadySta
         period_residuals(points, o.max_multiplicity, 0, test, scale_of(points, omega));
     m.multiplicity = smallest_lag_within(residuals, o.period_tolerance);
   }
+  // The test at lag 1 needs default_settle_window(1) + 1 samples (+ 2 drift-compensated).
+  const std::size_t needed = default_settle_window(1) + (test == PeriodTest::Repeat ? 1 : 2);
   if (m.impacts_in_window == 0) m.regime = "no impacts";
   else if (m.multiplicity) m.regime = fmt::format("periodic, k = {}", *m.multiplicity);
-  else if (points.empty()) m.regime = "not determined (no stroboscopic samples)";
+  else if (points.size() < needed)
+    m.regime = fmt::format("not determined (the window holds {} periods, the test needs {})", points.size(), needed);
   else m.regime = fmt::format("not periodic within k <= {}", o.max_multiplicity);
 }
 

@@ -90,7 +90,6 @@ SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c) {
       throw fail(fmt::format("{} '{}': {}", what, text, e.why()));
     }
   };
-  axis.unit = si_unit(dim);
   if (rhs.find(':') != std::string_view::npos) {
     const auto parts = split(rhs, ':');
     if (parts.size() != 3) throw fail("a range is FROM:TO:COUNT (three fields separated by ':')");

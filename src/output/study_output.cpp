@@ -11,6 +11,7 @@
 
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/study_figures.hpp"
 
@@ -53,9 +54,10 @@ std::string short_number(double v, const char* fmtspec = "{:.4g}") {
 // "support.offset" in m -> "support.offset_m"; "N*s/m" -> "_n_s_per_m" (the suffix convention of
 // the other columns: SI unit in the name, so plain CSV readers keep it).
 std::string axis_column(const SweepAxis& a) {
-  if (a.unit.empty() || a.unit == "1") return a.key;
+  const KeyInfo* info = find_case_key(a.key);
+  if (!info || info->unit.empty() || info->unit == "1") return a.key;
   std::string suffix;
-  for (const char c : a.unit) {
+  for (const char c : info->unit) {
     if (c == '/') suffix += "_per_";
     else if (c == '*' || c == ' ') suffix += '_';
     else if (c == '^') continue;

@@ -14,7 +14,8 @@ DiscreteLegend multiplicity_legend(int max_k) {
   for (int k = 1; k <= max_k; ++k)
     legend.classes.push_back({static_cast<double>(k), "k = " + std::to_string(k), k_colours[k - 1]});
   legend.classes.push_back({multiplicity_codes::no_period, "no period", "#a6a6a6"});
-  legend.classes.push_back({multiplicity_codes::no_impacts, "no impacts", "#f2e6d9"});
+  // Tan: visible on the white page (the former #f2e6d9 was not).
+  legend.classes.push_back({multiplicity_codes::no_impacts, "no impacts", "#c9a66b"});
   legend.classes.push_back({multiplicity_codes::diverged, "diverged", "#000000"});
   return legend;
 }

@@ -336,9 +336,12 @@ void add_class_key_entries(const DiscreteLegend& legend, const ClassesPresent& p
 void write_colour_bar_settings(const ColourBar& bar, double colour_factor, const PanelBox& box, std::ostream& body) {
   body << "set palette defined (0 '#440154', 0.13 '#482878', 0.25 '#3e4989', 0.38 '#31688e', "
           "0.5 '#26828e', 0.63 '#1f9e89', 0.75 '#35b779', 0.88 '#6ece58', 1 '#fde725')\n";
-  body << "set colorbox vertical user origin screen " << number(box.x + box.w - 0.075 * box.w - 0.02) << ", screen "
-       << number(box.y + 0.15 * box.h) << " size screen 0.015, screen " << number(0.7 * box.h) << "\n";
-  body << "set rmargin at screen " << number(box.x + box.w - 0.075 * box.w - 0.045) << "\n";
+  // The bar, its tic labels and its rotated label must fit inside the panel's box (they ran
+  // into the next panel and were clipped at the figure's edge): fixed room in screen units.
+  const double bar_x = box.x + box.w - 0.085;
+  body << "set colorbox vertical user origin screen " << number(bar_x) << ", screen " << number(box.y + 0.15 * box.h)
+       << " size screen 0.015, screen " << number(0.7 * box.h) << "\n";
+  body << "set rmargin at screen " << number(bar_x - 0.025) << "\n";
   body << "set cblabel " << gnuplot_string_literal(axis_label(bar.axis.quantity, bar.axis.unit)) << "\n";
   if (bar.axis.log) body << "set logscale cb\n";
   if (bar.axis.min || bar.axis.max) body << "set cbrange " << range(bar.axis.min, bar.axis.max, colour_factor) << "\n";

@@ -173,8 +173,8 @@ def make_reports(cli, source, work):
     with open(os.path.join(ex, "paper_design.toml")) as f:
         spec = f.read()
     spec = spec.replace('case = "paper_design_machine.toml"', f'case = "{os.path.join(ex, "paper_design_machine.toml")}"')
-    spec = spec.replace("mass_points = 16", "mass_points = 2").replace("frequency_points = 5", "frequency_points = 1")
-    spec = spec.replace("mass_points = 6", "mass_points = 2").replace("frequency_points = 3", "frequency_points = 1")
+    spec = spec.replace("mass_points = 16", "mass_points = 2").replace("frequency_points = 5", "frequency_points = 2")
+    spec = spec.replace("mass_points = 6", "mass_points = 2").replace("frequency_points = 3", "frequency_points = 2")
     spec = spec.replace("points = 16", "points = 2").replace("points = 5\n", "points = 2\n")
     with open(short_design, "w") as f:
         f.write(spec)

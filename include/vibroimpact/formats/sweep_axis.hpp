@@ -17,7 +17,6 @@ struct SweepAxis {
   std::string key;             // dotted case key, e.g. "support.offset"
   std::vector<double> values;  // SI values, distinct
   std::string spec;            // the axis as written, "support.offset=20mm:45mm:64"
-  std::string unit;            // SI unit of the values ("m", "N/m"; "1": dimensionless), for headers
 };
 
 /// Parses one axis text against the case file (for the key's dimension; a solver.* or

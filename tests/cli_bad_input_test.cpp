@@ -167,12 +167,13 @@ TEST(CliSimulate, GoodCaseWritesTheRunFolder) {
   EXPECT_EQ(read_text_file(dir.path() / "run" / "timeseries.csv").rfind("t_s,w1_m,w2_m,v1_mps,v2_mps,m2_kg,", 0), 0u);
 }
 
-TEST(CliSimulate, DefaultOutputFolderIsOutCaseStem) {
+// The one output-location rule: out/<case file stem>/<command>.
+TEST(CliSimulate, DefaultOutputFolderIsOutCaseStemCommand) {
   TempDir dir;
   dir.write("my_case.toml", kGood);
   const CliRun r = run_cli(dir, "simulate my_case.toml --quiet --no-plots");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "my_case" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "my_case" / "simulate" / "summary.json"));
 }
 
 TEST(CliSimulate, RunThatDoesNotFinishExitsOne) {

@@ -100,7 +100,7 @@ TEST(BifurcationBranches, DifferInForceAtOneK) {
 TEST(VaryRange, MixedUnitsAreRefused) {
   const CaseFile c = read_case_file(example("paper_dual_spring.toml"));
   EXPECT_THROW(parse_sweep_axis("support.offset=20mm:45:6", c), InputError);
-  EXPECT_THROW(parse_sweep_axis("support.offset=20mm,0.03", c), InputError);
+  EXPECT_THROW(parse_sweep_axis("support.offset=0.02:45mm:6", c), InputError);
   EXPECT_NO_THROW(parse_sweep_axis("support.offset=0.02:0.045:6", c));
   EXPECT_NO_THROW(parse_sweep_axis("support.offset=20mm:4.5cm:6", c));
 }

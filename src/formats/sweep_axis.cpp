@@ -43,8 +43,8 @@ bool is_bare_number(std::string_view text) {
   return end == s.c_str() + s.size();
 }
 
-// A bare number is SI: "20mm:45:16" means 20 mm to 45 m. Values of a dimensional key either
-// all carry a unit or none does.
+// A bare number is SI: "20mm:45:16" means 20 mm to 45 m. The two ends of a range of a
+// dimensional key both carry a unit or neither does.
 template <class Parts, class Fail>
 void refuse_mixed_units(const Parts& parts, const Dimension& dim, Fail&& fail) {
   if (si_unit(dim) == "1") return;
@@ -119,9 +119,8 @@ SweepAxis parse_sweep_axis(std::string_view spec, const CaseFile& c) {
       axis.values.push_back(v);
     }
   } else {
-    const auto parts = split(rhs, ',');
-    refuse_mixed_units(parts, dim, fail);
-    for (const auto part : parts) axis.values.push_back(value(part, "value"));
+    // A list may mix (each value stands alone, "12 Hz, 14Hz, 16"); a range's two ends may not.
+    for (const auto part : split(rhs, ',')) axis.values.push_back(value(part, "value"));
     std::vector<double> sorted = axis.values;
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw fail("the list repeats a value");

@@ -17,7 +17,8 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin  # MPI: sweeps over the ranks of a cluster job (optional in CMake; tests label "mpi")
   gnuplot-nox            # plots (pngcairo + svg terminals)
   python3 python3-numpy python3-scipy   # independent reference implementation in tests
-  pybind11-dev python3-dev python3-pytest python3-pandas python3-matplotlib  # the Python module and its tests
+  pybind11-dev python3-dev python3-pytest python3-pandas python3-matplotlib  # the Python module and its tests; pandas also: every CSV loads with pandas.read_csv
+  chromium               # test: report.html opened in a headless browser (ctest label "browser")
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

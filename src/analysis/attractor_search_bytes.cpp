@@ -7,8 +7,8 @@ namespace vibroimpact {
 // sizes (x86-64, libstdc++) change when one is added, and stop the build until this file
 // encodes it and states the new size.
 #if defined(__x86_64__) && defined(__GLIBCXX__)
-static_assert(sizeof(RegimeReport) == 424, "RegimeReport changed: encode its new fields in attractor_search_bytes.cpp");
-static_assert(sizeof(Attractor) == 504, "Attractor changed: encode its new fields in attractor_search_bytes.cpp");
+static_assert(sizeof(RegimeReport) == 432, "RegimeReport changed: encode its new fields in attractor_search_bytes.cpp");
+static_assert(sizeof(Attractor) == 512, "Attractor changed: encode its new fields in attractor_search_bytes.cpp");
 static_assert(sizeof(AttractorSearch) == 80, "AttractorSearch changed: encode its new fields here");
 #endif
 
@@ -41,7 +41,7 @@ void encode(ByteWriter& w, const RegimeReport& x) {
   for (const auto* v : {&x.t_s, &x.w1_m, &x.v1_mps, &x.w2_m, &x.v2_mps, &x.contact_force_n, &x.support_force_n})
     w.put(*v);
   encode(w, x.end_state);
-  w.put(x.captured_by), w.put(x.extrapolations);
+  w.put(x.captured_by), w.put(x.extrapolations), w.put(x.mass_drifts);
 }
 void decode(ByteReader& r, RegimeReport& x) {
   r.get(x.regime), r.get(x.multiplicity), r.get(x.excitation_frequency_hz), r.get(x.method), r.get(x.detail);
@@ -51,7 +51,7 @@ void decode(ByteReader& r, RegimeReport& x) {
   r.get(x.mean_impact_velocity_mps), r.get(x.stroboscope);
   for (auto* v : {&x.t_s, &x.w1_m, &x.v1_mps, &x.w2_m, &x.v2_mps, &x.contact_force_n, &x.support_force_n}) r.get(*v);
   decode(r, x.end_state);
-  r.get(x.captured_by), r.get(x.extrapolations);
+  r.get(x.captured_by), r.get(x.extrapolations), r.get(x.mass_drifts);
 }
 
 void encode(ByteWriter& w, const Attractor& a) {

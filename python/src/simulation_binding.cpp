@@ -9,6 +9,8 @@
 
 #include "bindings.hpp"
 #include "python_callbacks.hpp"
+#include "vibroimpact/analysis/plausibility.hpp"
+#include "vibroimpact/analysis/run_measures.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/result_writers.hpp"
@@ -20,6 +22,7 @@ namespace vibroimpact::python {
 struct Simulation {
   CaseFile file;
   SimulationResult result;
+  RunExtras extras;  // summary.json's steady_state and warnings, as the CLI computes them
 };
 
 namespace {
@@ -85,6 +88,16 @@ py::array_t<double> stroboscope_array(const SimulationResult& r) {
   return a;
 }
 
+// The CLI's steady-state measures and plausibility warnings (machine first, then the run's),
+// from the series kept in memory.
+RunExtras run_extras(const Case& c, const SimulationResult& r) {
+  RunExtras extras;
+  extras.steady = steady_state_measures(c, r);
+  for (const auto& list : {machine_plausibility(c), run_plausibility(c, r)})
+    for (const PlausibilityWarning& w : list) extras.warnings.push_back(to_string(w));
+  return extras;
+}
+
 // Fills SimulateOptions from the case file and the keyword arguments.
 SimulateOptions simulate_options(const CaseFile& file, py::kwargs& kw) {
   SimulateOptions o;
@@ -94,6 +107,11 @@ SimulateOptions simulate_options(const CaseFile& file, py::kwargs& kw) {
   if (auto v = take_kwarg(kw, "sample_rate_hz"); !v.is_none()) o.output.sample_rate_hz = v.cast<double>();
   if (auto v = take_kwarg(kw, "record_impacts"); !v.is_none()) o.record_impacts = v.cast<bool>();
   if (auto v = take_kwarg(kw, "steady_fraction"); !v.is_none()) o.steady_fraction = v.cast<double>();
+  // Default as `vibroimpact simulate`: once per period after any ramp (the steady state's k).
+  if (file.machine.excitation.frequency_hz > 0.0) {
+    o.stroboscope_period_s = file.machine.excitation.period_s();
+    o.stroboscope_offset_s = file.machine.excitation.ramp_end_s();
+  }
   if (auto v = take_kwarg(kw, "stroboscope_period_s"); !v.is_none()) o.stroboscope_period_s = v.cast<double>();
   if (auto v = take_kwarg(kw, "stroboscope_offset_s"); !v.is_none()) o.stroboscope_offset_s = v.cast<double>();
   if (!(o.steady_fraction > 0.0 && o.steady_fraction <= 1.0))
@@ -119,6 +137,7 @@ py::object run_simulation(const CaseFile& file, py::object start, py::object pro
     py::gil_scoped_release release;
     sim->result = from ? simulate_from(file.machine, *from, file.machine.duration_s, options)
                        : simulate(file.machine, options);
+    sim->extras = run_extras(file.machine, sim->result);
   }
   if (callbacks.has_error()) {
     // Ctrl-C or an exception in the callback: raised, the partial result attached to it.
@@ -131,7 +150,7 @@ py::object run_simulation(const CaseFile& file, py::object start, py::object pro
 }
 
 constexpr const char* kSimulateDoc = R"(simulate(case, *, start=None, progress=None, timeseries=None, sample_rate_hz=None,
-         record_impacts=True, steady_fraction=0.2, stroboscope_period_s=0.0, stroboscope_offset_s=0.0)
+         record_impacts=True, steady_fraction=0.2, stroboscope_period_s=None, stroboscope_offset_s=None)
 
 Simulates the case over [0, case.duration_s] from its initial conditions (or from `start`,
 a MachineState, to case.duration_s): the CLI's `vibroimpact simulate` without the files.
@@ -149,8 +168,9 @@ Arguments (SI units):
         the case's output.sample_rate; 0: every step)
     record_impacts: bool -- record one row per impact
     steady_fraction: float -- tail of the run for the amplitudes, 1 (0..1]
-    stroboscope_period_s, stroboscope_offset_s: float -- stroboscopic samples at
-        t = offset + n period, s (0: none)
+    stroboscope_period_s, stroboscope_offset_s: float | None -- stroboscopic samples at
+        t = offset + n period, s (0: none; default as the CLI: the excitation period, from
+        the end of any frequency ramp)
 
 Returns a Simulation: .time_series (dict of read-only arrays, columns of timeseries.csv:
 t_s, w1_m, w2_m, v1_mps, v2_mps, m2_kg, contact_force_n, support_force_n,
@@ -190,7 +210,7 @@ final mass is reached.)")
       .def_property_readonly("impacts", &impacts_view,
                              "structured read-only array (view), one row per impact, SI columns of impacts.csv")
       .def_property_readonly(
-          "summary", [](const Simulation& s) { return json_document(simulation_summary_json(s.file, s.result)); },
+          "summary", [](const Simulation& s) { return json_document(simulation_summary_json(s.file, s.result, s.extras)); },
           "summary.json of the CLI as a dict (status, maxima in N, amplitudes in m, solver statistics, case)")
       .def_property_readonly("max_contact_force_n", [](const Simulation& s) { return s.result.max_contact_force_n; })
       .def_property_readonly("max_support_force_n", [](const Simulation& s) { return s.result.max_support_force_n; })

@@ -108,8 +108,8 @@ class SweepResult:
 
 def simulate(case: Case, *, start: MachineState | None = None, progress: Callable[[float], Any] | None = None,
              timeseries: bool | None = None, sample_rate_hz: float | None = None, record_impacts: bool = True,
-             steady_fraction: float = 0.2, stroboscope_period_s: float = 0.0,
-             stroboscope_offset_s: float = 0.0) -> Simulation: ...
+             steady_fraction: float = 0.2, stroboscope_period_s: float | None = None,
+             stroboscope_offset_s: float | None = None) -> Simulation: ...
 def initial_state(case: Case) -> MachineState: ...
 def next_stroboscopic_instant(case: Case, t_s: float, phase_rad: float = 0.0) -> float: ...
 def flow_map(case: Case, start: MachineState, periods: int = 1) -> tuple[MachineState, FloatArray] | None: ...
@@ -269,6 +269,7 @@ def design(case: Case, spec: str, *, recommend: bool = True, threads: int = 0,
     max_startup_support_force: OptionValue = ...,
     max_startup_displacement: OptionValue = ...,
     max_damage_per_hour: OptionValue = ...,
+    min_grid_acceleration: OptionValue = ...,
     startup_enabled: OptionValue = ...,
     start: OptionValue = ...,
     rate: OptionValue = ...,

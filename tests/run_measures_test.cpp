@@ -10,6 +10,7 @@
 #include "vibroimpact/analysis/plausibility.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/run_measures.hpp"
+#include "vibroimpact/analysis/steady_window_collector.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/plot/run_measure_figures.hpp"
 
@@ -209,6 +210,67 @@ TEST(Plausibility, AbsurdMassesAndStiffnessesAreNamed) {
   Case stiff_support;
   stiff_support.support.base_stiffness_n_per_m = 5.28e16;
   EXPECT_TRUE(has_warning(machine_plausibility(stiff_support), "support.stiffness", "natural frequency"));
+}
+
+// Reference: the same run kept whole in memory (the measures' own input). The streamed
+// collector must hand the measures exactly the window's rows and the whole run's extremes:
+// a window started too late, or a missed row, changes a peak or a spectrum bin.
+TEST(SteadyWindowCollector, StreamedRunMeasuresAsTheFullSeries) {
+  Case c = read_case_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml").machine;
+  c.support.extra_stages[0].offset_m = 0.5;  // never engages: a run plausibility warning
+  SimulateOptions options;
+  options.stroboscope_period_s = c.excitation.period_s();
+  const SimulationResult whole = simulate(c, options);
+  SteadyWindowCollector collector(c, c.duration_s, options.output.sample_rate_hz);
+  options.on_timeseries_row = [&collector](const TimeSeriesRow& row) { collector.add(row); };
+  const SimulationResult streamed = simulate(c, options);
+  ASSERT_EQ(streamed.series.size(), 0u);
+  ASSERT_EQ(collector.stride(), 1u);
+  const std::vector<PlausibilityWarning> expected_warnings = run_plausibility(c, whole);
+  const std::vector<PlausibilityWarning> warnings = run_plausibility(c, collector.extremes());
+  ASSERT_EQ(warnings.size(), expected_warnings.size());
+  ASSERT_FALSE(warnings.empty());
+  for (std::size_t i = 0; i < warnings.size(); ++i) EXPECT_EQ(to_string(warnings[i]), to_string(expected_warnings[i]));
+  const TimeSeries window = collector.finish();
+  EXPECT_LT(window.size(), whole.series.size() / 3);  // a window, not the run
+  const SteadyStateMeasures a = steady_state_measures(c, whole);
+  const SteadyStateMeasures b = steady_state_measures(c, streamed, window);
+  ASSERT_TRUE(a.available && b.available);
+  EXPECT_EQ(a.multiplicity, b.multiplicity);
+  EXPECT_EQ(a.max_support_force_n, b.max_support_force_n);
+  EXPECT_EQ(a.frame_amplitude_m, b.frame_amplitude_m);
+  EXPECT_EQ(a.load_amplitude_m, b.load_amplitude_m);
+  EXPECT_EQ(a.frame_acceleration_peak_mps2, b.frame_acceleration_peak_mps2);
+  EXPECT_EQ(a.load_acceleration_peak_mps2, b.load_acceleration_peak_mps2);
+  EXPECT_EQ(a.foundation_force_amplitude_n, b.foundation_force_amplitude_n);
+  EXPECT_EQ(a.frame_acceleration_spectrum.amplitude, b.frame_acceleration_spectrum.amplitude);
+  EXPECT_EQ(a.foundation_force_spectrum.amplitude, b.foundation_force_spectrum.amplitude);
+}
+
+// Reference: the arithmetic of a row grid. A 640 s run at 2 kHz has a 128 s window of 256 000
+// rows: stride ceil(258 002 / 32768) = 8 (the window planned one period longer), rows 8 / 2 kHz
+// apart up to the last, never more than the cap, whatever the run's length.
+TEST(SteadyWindowCollector, LongWindowIsStrideDecimatedToTheCap) {
+  Case c;  // the paper's machine, 16 Hz
+  c.duration_s = 640.0;
+  const double rate_hz = 2000.0;
+  SteadyWindowCollector collector(c, c.duration_s, rate_hz);
+  EXPECT_EQ(collector.stride(), 8u);
+  const long rows = static_cast<long>(c.duration_s * rate_hz);
+  for (long i = 0; i <= rows; ++i) {
+    TimeSeriesRow row;
+    row.t_s = static_cast<double>(i) / rate_hz;
+    row.w1_m = std::sin(row.t_s);
+    row.w2_m = row.w1_m + (i == 1000 ? 0.25 : 0.0);
+    collector.add(row);
+  }
+  EXPECT_DOUBLE_EQ(collector.extremes().max_penetration_m, 0.25);
+  EXPECT_EQ(collector.extremes().rows, static_cast<std::size_t>(rows + 1));
+  const TimeSeries kept = collector.finish();
+  ASSERT_LE(kept.size(), SteadyWindowCollector::kMaxRows);
+  EXPECT_LE(kept.t_s.front(), 512.0);
+  EXPECT_GE(kept.t_s.back(), 640.0 - 8 / rate_hz);
+  for (std::size_t i = 1; i < kept.size(); ++i) ASSERT_NEAR(kept.t_s[i] - kept.t_s[i - 1], 8 / rate_hz, 1e-9);
 }
 
 }  // namespace

@@ -161,6 +161,7 @@ void run_simulate(const SimulateCommandOptions& o) {
   progress.finish();
 
   if (csv) csv->commit();
+  csv.reset();
   RunExtras extras;
   const RunExtremes extremes = steady_rows ? steady_rows->extremes() : RunExtremes{};
   extras.steady = steady_state_measures(c, result, steady_rows ? steady_rows->finish() : TimeSeries{});
@@ -183,10 +184,10 @@ void run_simulate(const SimulateCommandOptions& o) {
       plot::PlotOptions plot_options;  // zooms of whole cycles of the detected k
       plot_options.zoom_periods = plot::zoom_periods_for(extras.steady->multiplicity);
       const plot::FigureSeries figure_series = figure_rows->finish();
-      plot::PlotResult plots = plot::write_simulation_figures(c, result, figure_series, dir, plot_options);
-      const std::vector<plot::Figure> measure_figures =
-          plot::run_measure_figures(c, figure_series.series, *extras.steady);
-      if (plots.gnuplot_found) plots.append(plot::write_figures(measure_figures, dir));
+      figure_rows.reset();  // its buckets and ring are in figure_series now: memory for the drawing
+      // The measure figures drawn by the same gnuplot process as the others.
+      const plot::PlotResult plots = plot::write_simulation_figures(
+          c, result, figure_series, dir, plot_options, plot::run_measure_figures(c, figure_series.series, *extras.steady));
       for (const std::string& warning : plots.warnings)
         std::fprintf(stderr, "vibroimpact: warning: %s\n", warning.c_str());
       // One self-contained page with the case, the key numbers, the figures and the warnings.

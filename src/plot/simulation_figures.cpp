@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -322,6 +323,15 @@ PlotResult write_simulation_figures(const Case& c, const SimulationResult& resul
 PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
                                     const std::filesystem::path& dir, const PlotOptions& options) {
   return draw(simulation_figures(c, result, series, options), series.series, dir, options);
+}
+
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                    const std::filesystem::path& dir, const PlotOptions& options,
+                                    std::vector<Figure> more) {
+  std::vector<Figure> figures = simulation_figures(c, result, series, options);
+  if (figures.empty()) return draw(figures, series.series, dir, options);  // the "no time series" warning
+  figures.insert(figures.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  return draw(figures, series.series, dir, options);
 }
 
 TimeSeries read_timeseries_csv(const std::filesystem::path& csv_file) {

@@ -39,6 +39,11 @@ std::vector<Figure> simulation_figures(const Case& c, const SimulationResult& re
                                        const PlotOptions& options = {});
 PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
                                     const std::filesystem::path& dir, const PlotOptions& options = {});
+/// The same, with `more` figures (e.g. run_measure_figures.hpp) drawn after them by the same
+/// gnuplot process (one process per command).
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                    const std::filesystem::path& dir, const PlotOptions& options,
+                                    std::vector<Figure> more);
 
 /// One run to compare: its label in the key and its time series.
 struct LabelledRun {

@@ -73,7 +73,7 @@ void run_design(DesignCommandOptions o) {
   }
   if (!writer) return;
   const std::filesystem::path dir =
-      o.output_dir.empty() ? default_output_dir(o.input.case_file) / "design" : o.output_dir;
+      o.output_dir.empty() ? default_output_dir(o.input.case_file, "design") : o.output_dir;
   DesignOutputOptions out_options;
   out_options.plots = !o.no_plots;
   const RunFolder folder = RunFolder::begin(dir);  // one run per folder

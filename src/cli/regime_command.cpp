@@ -60,7 +60,7 @@ void run_regime(const RegimeCommandOptions& o) {
   // about as much as a start's whole transient).
   if (!o.study.field_texts.contains("regime.lyapunov_periods")) search_options.regime.lyapunov_periods = 100;
   std::filesystem::path dir = o.output_dir;
-  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_regime";
+  if (dir.empty()) dir = default_output_dir(o.input.case_file, "regime");
   const AttractorSearch search = find_attractors(c, search_options);
   StudyOutputOptions out;
   out.plots = !o.study.no_plots;
@@ -84,7 +84,7 @@ void add_regime_command(CLI::App& app) {
       "Writes regime.json, attractor_<i>_cycle.csv, attractor_<i>_stroboscope.csv, case.toml,\n"
       "figures and report.html to the output folder. Exit status: 0 done; 2 bad input.");
   add_case_input_options(*command, options->input);
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_regime)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/regime)");
   add_study_options(*command, options->study);
   command->callback([options] { run_regime(*options); });
 }

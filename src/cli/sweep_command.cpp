@@ -88,15 +88,12 @@ void print_summary(const SweepDefinition& def, const SweepResults& results, cons
   std::printf("\n  dominant regime (largest basin) per point:\n");
   for (const auto& [name, count] : classes) std::printf("    %-16s %zu\n", name.c_str(), count);
   if (def.bifurcation.enabled) {
-    std::size_t differ = 0;
-    std::map<std::size_t, int> up_k;
-    for (const auto& s : results.up) up_k[s.value_index] = s.regime == RegimeClass::Periodic ? s.multiplicity : -1;
-    for (const auto& s : results.down) {
-      const int k = s.regime == RegimeClass::Periodic ? s.multiplicity : -1;
-      if (up_k.count(s.value_index) && up_k[s.value_index] != k) ++differ;
-    }
-    std::printf("  bifurcation: %zu up and %zu down steps; the branches differ in regime at %zu values%s\n",
-                results.up.size(), results.down.size(), differ, differ ? " (hysteresis)" : "");
+    const std::vector<BranchDifference> differ = branch_differences(results.up, results.down);
+    std::printf("  bifurcation: %zu up and %zu down steps; the branches differ (class, k or Fmax) at %zu values%s\n",
+                results.up.size(), results.down.size(), differ.size(), differ.empty() ? "" : " (hysteresis):");
+    for (const BranchDifference& d : differ)
+      std::printf("    %s = %.6g: up %s, down %s\n", def.axes.front().key.c_str(), d.value, d.up.c_str(),
+                  d.down.c_str());
   }
   std::printf("  output: %s\n", dir.string().c_str());
 }
@@ -118,7 +115,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
   ReleaseRanksUnlessStarted release_ranks;  // rank 0 of a job failing before the work began
 
   std::filesystem::path dir = o.output_dir;
-  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_sweep";
+  if (dir.empty()) dir = default_output_dir(o.input.case_file, "sweep");
   const std::filesystem::path store_file = dir / "sweep.store";
   const bool can_resume = o.resume && std::filesystem::exists(store_file);
   if (!o.resume && !o.overwrite && std::filesystem::exists(store_file))
@@ -139,7 +136,13 @@ void run_sweep_command(const SweepCommandOptions& o) {
   }
 
   const std::size_t starts = static_cast<std::size_t>(o.study.starts);
-  ProgressLine progress(fmt::format("sweep ({} points x {} starts)", def.point_count(), starts),
+  // The counter runs over every task: the points, and the up and down continuation steps.
+  const std::string tasks =
+      def.bifurcation.enabled
+          ? fmt::format("{} points x {} starts + {} up and {} down bifurcation steps = {} tasks", def.point_count(),
+                        starts, def.point_count(), def.point_count(), 3 * def.point_count())
+          : fmt::format("{} points x {} starts", def.point_count(), starts);
+  ProgressLine progress(fmt::format("sweep ({})", tasks),
                         ProgressLine::Options{.enabled = !o.study.quiet});
   SweepRunOptions run;
   run.threads = o.study.threads;
@@ -206,7 +209,7 @@ void add_sweep_command(CLI::App& app) {
       ->required()
       ->take_all()
       ->allow_extra_args(false);
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_sweep)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/sweep)");
   command->add_flag("--resume", options->resume,
                     "Continue the study in the output folder (computes only missing points)");
   command->add_flag("--overwrite", options->overwrite, "Discard a study already in the output folder and start again");

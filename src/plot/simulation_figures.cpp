@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace vibroimpact::plot {
 namespace {
@@ -150,6 +152,9 @@ std::optional<Figure> force_figure(const TimeSeries& ts, const RunWindows& w, co
   auto panels = whole_and_zoom(y, {window_series(f.label, ts, f.column, w.whole, f.colour)},
                                {window_series(f.label, ts, f.column, w.zoom, f.colour)}, w.whole, w.zoom, w.zoom_title);
   panels[1].key = KeyPlacement::Hidden;
+  // A contact force never pulls: its axis starts at 0 rather than at a padded negative tic.
+  if (f.column == &TimeSeries::contact_force_n)
+    for (Panel& p : panels) p.y.min = 0.0;
   return make_figure(f.name, std::string(f.title) + " — " + w.case_name, f.caption, std::move(panels));
 }
 
@@ -244,6 +249,9 @@ std::optional<Figure> impact_peaks_figure(const SimulationResult& result, const 
   peaks.point_size = 0.5;
   Panel p = make_panel(std::to_string(result.impacts.size()) + " impacts", time_axis(),
                        axis("peak contact force", DisplayUnit::Kilonewton), {std::move(peaks)});
+  p.y.min = 0.0;
+  p.x.min = w.whole.begin;
+  p.x.max = w.whole.end;
   p.key = KeyPlacement::Hidden;
   return make_figure("impact_peaks", "Peak force of every impact — " + w.case_name,
                      "Peak contact force of each impact against its onset time (from the impact list, "
@@ -266,7 +274,8 @@ std::vector<Figure> figures_of(const Case& c, const TimeSeries& ts, const PhaseP
     if (f) figures.push_back(std::move(*f));
   };
   add(displacements_figure(ts, w, options));
-  add(load_mass_figure(ts, w, options));
+  // A constant mass has nothing to show over time (its value is in the summary).
+  if (!std::holds_alternative<ConstantMass>(c.load_mass)) add(load_mass_figure(ts, w, options));
   add(contact_force_figure(ts, w));
   add(support_force_figure(ts, w));
   add(phase_portrait_figure(phase, w, options));
@@ -314,6 +323,15 @@ PlotResult write_simulation_figures(const Case& c, const SimulationResult& resul
 PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
                                     const std::filesystem::path& dir, const PlotOptions& options) {
   return draw(simulation_figures(c, result, series, options), series.series, dir, options);
+}
+
+PlotResult write_simulation_figures(const Case& c, const SimulationResult& result, const FigureSeries& series,
+                                    const std::filesystem::path& dir, const PlotOptions& options,
+                                    std::vector<Figure> more) {
+  std::vector<Figure> figures = simulation_figures(c, result, series, options);
+  if (figures.empty()) return draw(figures, series.series, dir, options);  // the "no time series" warning
+  figures.insert(figures.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  return draw(figures, series.series, dir, options);
 }
 
 TimeSeries read_timeseries_csv(const std::filesystem::path& csv_file) {

@@ -19,7 +19,9 @@ using testing::TempDir;
 void expect_clean_failure(const CliRun& r, const std::string& fragment) {
   EXPECT_FALSE(r.signalled) << r.err;
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("vibroimpact: error: ", 0), 0u) << r.err;
+  // The error is a line of its own (plausibility warnings on the same input may come first).
+  EXPECT_TRUE(r.err.rfind("vibroimpact: error: ", 0) == 0 || r.err.find("\nvibroimpact: error: ") != std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
 }

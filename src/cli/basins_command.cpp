@@ -27,7 +27,7 @@ namespace {
 struct BasinsCommandOptions {
   CaseInput input;
   std::string plane, grid, range;
-  std::filesystem::path output_dir;  // empty: out/<case stem>_basins
+  std::filesystem::path output_dir;  // empty: out/<case stem>/basins
   unsigned threads = 0;
   bool resume = false, overwrite = false, quiet = false, no_plots = false, no_extrapolation = false;
   std::map<std::string, std::string> field_texts;  // field name -> the text given for its flag
@@ -109,7 +109,7 @@ void run_basins_command(const BasinsCommandOptions& o) {
   BasinDefinition def = definition_of(o, file.machine);
   def.options.regime.solver = file.solver;
   std::filesystem::path dir = o.output_dir;
-  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_basins";
+  if (dir.empty()) dir = default_output_dir(o.input.case_file, "basins");
   const std::filesystem::path store_file = dir / "basins.store";
   BasinStore store = open_store(o, file, def, store_file);
 
@@ -186,7 +186,7 @@ void add_basins_command(CLI::App& app) {
   command->add_option("--plane", options->plane, "The two varied start coordinates, e.g. delta,delta_v")->required();
   command->add_option("--grid", options->grid, "Cells along each axis, e.g. 200x200")->required();
   command->add_option("--range", options->range, "FROM:TO,FROM:TO of the two axes (e.g. -20mm:2mm,-0.5:0.5)");
-  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>_basins)");
+  command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/basins)");
   command->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
   command->add_flag("--resume", options->resume, "Continue the map in the output folder (computes only missing rows)");
   command->add_flag("--overwrite", options->overwrite, "Discard a map already in the output folder and start again");

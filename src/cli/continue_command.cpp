@@ -231,7 +231,7 @@ void run_continue(const ContinueCommandOptions& o) {
   set_case_value(at_from, range.key, range.from);
   validate(at_from);
   std::filesystem::path dir = o.output_dir;
-  if (dir.empty()) dir = default_output_dir(o.input.case_file).string() + "_continue";
+  if (dir.empty()) dir = default_output_dir(o.input.case_file, "continue");
   std::filesystem::create_directories(dir);
   ContinuationOptions co;
   co.key = range.key;
@@ -277,7 +277,7 @@ void add_continue_command(CLI::App& app) {
   command->add_option("--param", o->param, "KEY=FROM:TO, e.g. support.offset=0mm:60mm (units as in the case file)")
       ->required();
   command->add_option("--k", o->k, "multiplicity k of the orbit (default 1)");
-  command->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>_continue)");
+  command->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>/continue)");
   command->add_option("--max-points", o->max_points, "branch points budget (default 500)");
   command->add_option("--max-step", o->max_step, "largest scaled arclength step (default 0.25)");
   command->add_option("--transient", o->transient_periods, "periods simulated at FROM for the start guess (default 300)");

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "study_interrupt.hpp"
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "field_flags.hpp"
@@ -31,33 +32,6 @@ struct BasinsCommandOptions {
   unsigned threads = 0;
   bool resume = false, overwrite = false, quiet = false, no_plots = false, no_extrapolation = false;
   std::map<std::string, std::string> field_texts;  // field name -> the text given for its flag
-};
-
-// Ctrl-C / SIGTERM stop handing out rows; finished rows are in the store already.
-std::atomic<bool> g_basins_interrupted{false};
-extern "C" void on_basins_interrupt(int) { g_basins_interrupted.store(true); }
-
-class InterruptScope {
- public:
-  InterruptScope() {
-    g_basins_interrupted.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_basins_interrupt;
-    sa.sa_flags = SA_RESETHAND;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_int_);
-    sigaction(SIGTERM, &sa, &previous_term_);
-  }
-  ~InterruptScope() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
-
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
 };
 
 BasinDefinition definition_of(const BasinsCommandOptions& o, const Case& c) {
@@ -117,7 +91,7 @@ void run_basins_command(const BasinsCommandOptions& o) {
                         ProgressLine::Options{.enabled = !o.quiet});
   BasinRunOptions run;
   run.threads = o.threads;
-  run.cancel = &g_basins_interrupted;
+  run.cancel = &g_study_interrupted;
   run.on_record = [&store](const BasinRecord& r) { store.append(r); };
   run.on_progress = [&progress](std::size_t done, std::size_t total) {
     progress.update(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0,
@@ -126,7 +100,7 @@ void run_basins_command(const BasinsCommandOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   BasinResults results;
   {
-    InterruptScope interrupt;
+    StudyInterruptScope interrupt;
     results = run_basins(file.machine, def, store.loaded(), run);
   }
   progress.finish();

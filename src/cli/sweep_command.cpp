@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "study_interrupt.hpp"
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "progress_line.hpp"
@@ -36,34 +37,6 @@ struct SweepCommandOptions {
   bool bifurcation = false;
   int bifurcation_periods = 24;
   StudyCommandOptions study;
-};
-
-// Ctrl-C stops handing out work; finished points are in the store already. A signal handler
-// can only reach a flag like this one. A second Ctrl-C kills the process (SA_RESETHAND).
-std::atomic<bool> g_sweep_interrupted{false};
-extern "C" void on_sweep_interrupt(int) { g_sweep_interrupted.store(true); }
-
-class InterruptScope {
- public:
-  InterruptScope() {
-    g_sweep_interrupted.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_sweep_interrupt;
-    sa.sa_flags = SA_RESETHAND;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_int_);
-    sigaction(SIGTERM, &sa, &previous_term_);
-  }
-  ~InterruptScope() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
-
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
 };
 
 std::string bar(std::size_t done, std::size_t total) {
@@ -109,8 +82,8 @@ void run_sweep_command(const SweepCommandOptions& o) {
   if (o.resume && o.overwrite) throw InputError("--resume and --overwrite exclude each other");
   const distributed::JobPlace& place = distributed::job();
   if (place.mpi && place.rank != 0) {
-    InterruptScope interrupt;
-    return run_sweep_worker_rank(base, def, o.study.threads, &g_sweep_interrupted);
+    StudyInterruptScope interrupt;
+    return run_sweep_worker_rank(base, def, o.study.threads, &g_study_interrupted);
   }
   ReleaseRanksUnlessStarted release_ranks;  // rank 0 of a job failing before the work began
 
@@ -146,7 +119,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
                         ProgressLine::Options{.enabled = !o.study.quiet});
   SweepRunOptions run;
   run.threads = o.study.threads;
-  run.cancel = &g_sweep_interrupted;
+  run.cancel = &g_study_interrupted;
   run.on_record = [&store](const SweepRecord& r) { store.append(r); };
   run.on_progress = [&progress](std::size_t done, std::size_t total) {
     progress.update(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0,
@@ -156,7 +129,7 @@ void run_sweep_command(const SweepCommandOptions& o) {
   SweepResults results;
   distributed::WorkPoolReport load;  // under MPI: the load balance
   {
-    InterruptScope interrupt;
+    StudyInterruptScope interrupt;
     if (place.mpi) {
       release_ranks.starting();
       DistributedSweepRun distributed_run =

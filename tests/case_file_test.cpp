@@ -316,6 +316,24 @@ TEST(TomlDocument, NonAsciiOutsideStringsIsASyntaxError) {
   EXPECT_NO_THROW(parse_toml_document("name = \"\xc4\x99\" # \xc4\x99\n", "t.toml"));
 }
 
+// The same defect reached through a malformed header whose quotes toml++ reads its own way
+// (`["""...`, the fuzzer's reproducer in tests/fuzz/findings), past the pre-check. It is mended
+// where toml++ is compiled (src/formats/toml_implementation.cpp). Every code point of the
+// defective block U+00A1..U+0499 put in place of the reproducer's U+00B7 must give a syntax
+// error; without the mend the sanitizer build stops here ("unreachable program point").
+TEST(TomlDocument, NonAsciiInsideAMalformedHeaderIsASyntaxError) {
+  const std::string reproducer =
+      testing::read_text_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/tests/fuzz/findings/toml_non_ascii_unreachable_in_header");
+  const std::size_t middle_dot = reproducer.find("\xc2\xb7");
+  ASSERT_NE(middle_dot, std::string::npos);
+  for (char32_t code_point = 0xA1; code_point <= 0x499; ++code_point) {
+    std::string document = reproducer;
+    const char utf8[2] = {static_cast<char>(0xC0 | (code_point >> 6)), static_cast<char>(0x80 | (code_point & 0x3F))};
+    document.replace(middle_dot, 2, utf8, 2);
+    EXPECT_THROW(parse_toml_document(document, "t.toml"), CaseFileError) << "U+" << std::hex << unsigned(code_point);
+  }
+}
+
 TEST(CaseFileErrors, ImpossibleValuesNameTheirKey) {
   expect_case_error(replace(kMinimal, "law = \"kelvin_voigt\"\nstiffness = \"2e7 N/m\"\ndamping = \"127680 N*s/m\"",
                             "law = \"restitution\"\nrestitution = 1.5"),

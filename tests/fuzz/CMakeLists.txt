@@ -13,11 +13,8 @@ set(root ${PROJECT_SOURCE_DIR}/src)
 file(GLOB VIBROIMPACT_FUZZ_SOURCES CONFIGURE_DEPENDS
   ${root}/formats/*.cpp ${root}/model/*.cpp ${root}/distributed/*.cpp ${root}/simulation/*.cpp
   ${root}/analysis/*.cpp ${root}/design/*.cpp)
-# toml++ comes from Debian's shared library here, as before it was compiled into the library:
-# compiled in and instrumented, its parser 3.3 reaches __builtin_unreachable on non-ASCII
-# characters in malformed documents within seconds (a known defect of that version, narrowed by
-# parse_toml_document()'s pre-check; docs/robustness.md), which would stop every run there.
-list(FILTER VIBROIMPACT_FUZZ_SOURCES EXCLUDE REGEX "/toml_implementation\\.cpp$")
+# toml++ is compiled in (src/formats/toml_implementation.cpp, with its 3.3 defect mended there),
+# so the fuzzers see toml++'s parser instrumented as well.
 list(APPEND VIBROIMPACT_FUZZ_SOURCES ${root}/output/sweep_store.cpp ${root}/output/record_file.cpp
   ${root}/identification/measurement_csv.cpp ${root}/identification/measured_data.cpp)
 add_library(vibroimpact_fuzz_readers STATIC ${VIBROIMPACT_FUZZ_SOURCES})

@@ -5,6 +5,7 @@
 # with a time limit. A crash (signal), an internal error (exit 3) or a hang (past LIMIT s,
 # default 20) fails the script; exit 0, 1 or 2 with a message are accepted outcomes.
 #   scripts/mutate-cases.sh VIBROIMPACT_CLI [N] [LIMIT_S] [SEED]
+# Environment: JOBS (mutants run at once, default: the number of cores).
 set -uo pipefail
 cli=${1:?usage: mutate-cases.sh VIBROIMPACT_CLI [N] [LIMIT_S] [SEED]}
 count=${2:-1000} limit=${3:-20} seed=${4:-1}
@@ -41,15 +42,24 @@ for i in range(count):
     text = re.sub(r'^duration = .*$', 'duration = "%s s"' % rng.choice(["0.3", "0.5", "1"]), text, count=1, flags=re.M)
     (work / ("mutant%04d.toml" % i)).write_text(text)
 PY
+# JOBS mutants at a time (default: one per core), each in its own output folder; the outcomes
+# are then read in mutant order, so the report does not depend on JOBS.
+run_one() {
+  timeout -s KILL "$limit" "$cli" simulate "$1" --quiet --no-plots -o "${1%.toml}.out" >/dev/null 2>"$1.err"
+  echo $? >"$1.rc"
+  rm -rf "${1%.toml}.out"
+}
+export -f run_one
+export cli limit
+printf '%s\0' "$work"/mutant*.toml | xargs -0 -n 1 -P "${JOBS:-$(nproc)}" bash -c 'run_one "$1"' run_one
 fail=0 hung=0 crashed=0 internal=0
 declare -A outcome
 for f in "$work"/mutant*.toml; do
-  timeout -s KILL "$limit" "$cli" simulate "$f" --quiet --no-plots -o "$work/out" >/dev/null 2>"$work/err"
-  rc=$?
+  rc=$(cat "$f.rc")
   outcome[$rc]=$(( ${outcome[$rc]:-0} + 1 ))
   if [ "$rc" -eq 137 ]; then hung=$((hung + 1)); echo "HANG (> ${limit} s): $f"; cp "$f" "$work/../" 2>/dev/null; fail=1
-  elif [ "$rc" -gt 128 ]; then crashed=$((crashed + 1)); echo "CRASH (signal $((rc - 128))): $f"; cat "$work/err"; fail=1
-  elif [ "$rc" -eq 3 ]; then internal=$((internal + 1)); echo "INTERNAL ERROR: $f"; cat "$work/err"; fail=1
+  elif [ "$rc" -gt 128 ]; then crashed=$((crashed + 1)); echo "CRASH (signal $((rc - 128))): $f"; cat "$f.err"; fail=1
+  elif [ "$rc" -eq 3 ]; then internal=$((internal + 1)); echo "INTERNAL ERROR: $f"; cat "$f.err"; fail=1
   fi
 done
 summary=""

@@ -5,9 +5,22 @@
 #  1. release (-O3) with warnings as errors: every test, the examples, the consumer project;
 #  2. sanitize (ASan + UBSan, -O1, halt on the first finding), warnings as errors: the test
 #     suite again, without the shipped example runs (label "example", see README "Habits").
+# Each phase prints its time; README "Habits" has the budget of a cold run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/install-deps.sh
+SECONDS=0
+phase_start=0
+phase() {  # prints the time of the phase that just ended, and the total
+  echo "test.sh: $1 in $((SECONDS - phase_start)) s (total ${SECONDS} s)"
+  phase_start=$SECONDS
+}
+./scripts/install-deps.sh build
+phase "build dependencies"
+# The packages only the tests and the fuzz phase use (gnuplot, chromium, octave, clang) are
+# downloaded and unpacked while the release build compiles; ctest waits for them.
+mkdir -p build
+./scripts/install-deps.sh run >build/install-deps-run.log 2>&1 &
+run_deps=$!
 jobs=$(nproc)
 # A compiler cache makes a second run on the same machine (CI after a session) rebuild only
 # what changed; paths are taken relative to the checkout, so any clone of it shares the cache.
@@ -16,27 +29,32 @@ if command -v ccache >/dev/null; then
   export CCACHE_BASEDIR="$PWD"
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
-SECONDS=0
 
 cmake --preset release -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset release -j"$jobs"
+phase "release build"
+wait "$run_deps" || { cat build/install-deps-run.log; echo "test.sh: install-deps.sh run failed"; exit 1; }
+tail -1 build/install-deps-run.log
+phase "waiting for the test dependencies"
 ctest --preset release
-echo "test.sh: release build and tests in ${SECONDS} s"
+phase "release tests"
 
 cmake --preset sanitize -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset sanitize -j"$jobs"
+phase "sanitizer build"
 ctest --preset sanitize
-echo "test.sh: release and sanitizer builds and tests in ${SECONDS} s"
+phase "sanitizer tests"
 
-# 3. The case-file mutation test (no crash, no hang, no internal error) on the release binary.
+# 3. The case-file mutation test (no crash, no hang, no internal error) on the release binary,
+#    one mutant per core at a time.
 ./scripts/mutate-cases.sh build/release/vibroimpact "${MUTANTS:-1000}" 20
-echo "test.sh: builds, tests and mutants in ${SECONDS} s"
+phase "mutants"
 
 # 4. A short libFuzzer run of each input reader (clang, ASan + UBSan; builds only the fuzz
 #    targets and the layers they read with): a crash, hang or out-of-memory input fails CI and
 #    prints the reproducer's path. FUZZ_SECONDS=0 skips the phase.
-fuzz_start=$SECONDS
 if [ "${FUZZ_SECONDS:-30}" -gt 0 ]; then
   ./scripts/fuzz.sh "${FUZZ_SECONDS:-30}"
 fi
-echo "test.sh: fuzz phase in $((SECONDS - fuzz_start)) s; everything in ${SECONDS} s"
+phase "fuzz build and runs"
+echo "test.sh: everything in ${SECONDS} s"

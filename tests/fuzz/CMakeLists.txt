@@ -18,6 +18,11 @@ file(GLOB VIBROIMPACT_FUZZ_SOURCES CONFIGURE_DEPENDS
 # characters in malformed documents within seconds (a known defect of that version, narrowed by
 # parse_toml_document()'s pre-check; docs/robustness.md), which would stop every run there.
 list(FILTER VIBROIMPACT_FUZZ_SOURCES EXCLUDE REGEX "/toml_implementation\\.cpp$")
+# Continuation (one- and two-parameter, branch switching) and basin maps: no reader reaches
+# them (no fuzz target links one of their objects), and they are among the slowest files to
+# compile instrumented. A reader that comes to need one fails to link here, naming it.
+list(FILTER VIBROIMPACT_FUZZ_SOURCES EXCLUDE REGEX
+  "/analysis/(continuation|two_parameter_continuation|branch_switching|orbit_equations|basins|basin_[a-z_]+)\\.cpp$")
 list(APPEND VIBROIMPACT_FUZZ_SOURCES ${root}/output/sweep_store.cpp ${root}/output/record_file.cpp
   ${root}/identification/measurement_csv.cpp ${root}/identification/measured_data.cpp)
 add_library(vibroimpact_fuzz_readers STATIC ${VIBROIMPACT_FUZZ_SOURCES})

@@ -24,9 +24,11 @@ run_deps=$!
 jobs=$(nproc)
 # A compiler cache makes a second run on the same machine (CI after a session) rebuild only
 # what changed; paths are taken relative to the checkout, so any clone of it shares the cache.
+# Depend mode keys on the compiler's own -MD list instead of running the preprocessor a second
+# time: a miss (every file of a cold run) costs little more than the compile itself.
 launcher=()
 if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="$PWD"
+  export CCACHE_BASEDIR="$PWD" CCACHE_DEPEND=${CCACHE_DEPEND:-1}
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 

@@ -6,7 +6,7 @@
 # The targets link their own copy of the readers' layers, not vibroimpact_lib: the readers
 # (formats, design spec, measurement CSV, sweep store) need only the layers at or below design
 # (docs/architecture.md) and a few files above it (the sweep store and its record file, the
-# measurement CSV), about 70 of the library's 115 sources, so
+# measurement CSV), 68 of the library's 115 sources, so
 # `cmake --build --preset fuzz` compiles only those (scripts/fuzz.sh, CI's fuzz phase).
 set(VIBROIMPACT_FUZZ_TARGETS case_file units measurement_csv mass_table_csv design_spec sweep_record)
 set(root ${PROJECT_SOURCE_DIR}/src)

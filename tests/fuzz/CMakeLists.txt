@@ -6,7 +6,7 @@
 # The targets link their own copy of the readers' layers, not vibroimpact_lib: the readers
 # (formats, design spec, measurement CSV, sweep store) need only the layers at or below design
 # (docs/architecture.md) and a few files above it (the sweep store and its record file, the
-# measurement CSV), about 70 of the library's 115 sources, so
+# measurement CSV), 68 of the library's 115 sources, so
 # `cmake --build --preset fuzz` compiles only those (scripts/fuzz.sh, CI's fuzz phase).
 set(VIBROIMPACT_FUZZ_TARGETS case_file units measurement_csv mass_table_csv design_spec sweep_record)
 set(root ${PROJECT_SOURCE_DIR}/src)
@@ -15,6 +15,11 @@ file(GLOB VIBROIMPACT_FUZZ_SOURCES CONFIGURE_DEPENDS
   ${root}/analysis/*.cpp ${root}/design/*.cpp)
 # toml++ is compiled in (src/formats/toml_implementation.cpp, with its 3.3 defect mended there),
 # so the fuzzers see toml++'s parser instrumented as well.
+# Continuation (one- and two-parameter, branch switching) and basin maps: no reader reaches
+# them (no fuzz target links one of their objects), and they are among the slowest files to
+# compile instrumented. A reader that comes to need one fails to link here, naming it.
+list(FILTER VIBROIMPACT_FUZZ_SOURCES EXCLUDE REGEX
+  "/analysis/(continuation|two_parameter_continuation|branch_switching|orbit_equations|basins|basin_[a-z_]+)\\.cpp$")
 list(APPEND VIBROIMPACT_FUZZ_SOURCES ${root}/output/sweep_store.cpp ${root}/output/record_file.cpp
   ${root}/identification/measurement_csv.cpp ${root}/identification/measured_data.cpp)
 add_library(vibroimpact_fuzz_readers STATIC ${VIBROIMPACT_FUZZ_SOURCES})

@@ -24,6 +24,13 @@ OptionFieldList<BasinOptions> build_basin_fields() {
   f.push_back(field("basins.force_tolerance", &B::force_tolerance, kDimensionless,
                     "relative Fmax difference allowed within one periodic attractor, 1", positive(),
                     line("force tolerance")));
+  f.push_back(field("basins.track_tolerance", &B::track_tolerance, kDimensionless,
+                    "scaled distance within which a cell follows a seed cell's transient and takes its attractor "
+                    "(0: capture by the seeds' orbits only), 1",
+                    at_least(0), line("track tolerance")));
+  f.push_back(field("basins.track_periods", &B::track_periods, kDimensionless,
+                    "consecutive periods a cell must follow one seed transient within track_tolerance, 1",
+                    in_range(1, 10000), line("track periods")));
   return f;
 }
 

@@ -3,7 +3,9 @@
 // the caller as records, stopped on cancellation or on a failed unit.
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <mutex>
+#include <numbers>
 
 #include "vibroimpact/analysis/basins.hpp"
 #include "vibroimpact/util/parallel_for.hpp"
@@ -66,23 +68,53 @@ BasinCell compute_seed_cell(const BasinCellAnalyser& analyser, const BasinDefini
 }
 
 /// The distinct attractors of the seed cells, in seed order.
+/// Every seed cell's transient (if any) becomes a track of the attractor it reached.
 BasinSeeds seeds_of(const BasinCellAnalyser& analyser, const std::vector<BasinCell>& seed_cells) {
   BasinSeeds seeds;
   for (const BasinCell& cell : seed_cells) {
-    const bool known = std::any_of(seeds.attractors.begin(), seeds.attractors.end(),
-                                   [&](const BasinCell& a) { return analyser.same(a, cell); });
-    if (!known) seeds.attractors.push_back(cell);
+    const auto known = std::find_if(seeds.attractors.begin(), seeds.attractors.end(),
+                                    [&](const BasinCell& a) { return analyser.same(a, cell); });
+    const auto index = static_cast<int>(known - seeds.attractors.begin());
+    if (known == seeds.attractors.end()) {
+      seeds.attractors.push_back(cell);
+      seeds.attractors.back().transient.clear();
+    }
+    if (!cell.transient.empty()) seeds.tracks.push_back({index, cell.transient});
   }
   return seeds;
 }
 
-BasinRow compute_row(const BasinCellAnalyser& analyser, const BasinDefinition& def,
-                     const std::vector<BasinCell>& known, std::size_t iy) {
+BasinRow compute_row(const BasinCellAnalyser& analyser, const BasinDefinition& def, const BasinSeeds& seeds,
+                     std::size_t iy) {
   BasinRow row;
   row.row = iy;
   row.cells.reserve(def.x.count);
-  for (std::size_t ix = 0; ix < def.x.count; ++ix) row.cells.push_back(analyser.analyse(ix, iy, known));
+  if (analyser.knowing) {
+    const auto analyse = analyser.knowing(seeds);
+    for (std::size_t ix = 0; ix < def.x.count; ++ix) row.cells.push_back(analyse(ix, iy));
+  } else {
+    for (std::size_t ix = 0; ix < def.x.count; ++ix) row.cells.push_back(analyser.analyse(ix, iy, seeds.attractors));
+  }
   return row;
+}
+
+std::vector<RegimeReport> known_reports(const std::vector<BasinCell>& seeds, double frequency_hz) {
+  std::vector<RegimeReport> known;
+  known.reserve(seeds.size());
+  for (const BasinCell& s : seeds) known.push_back(report_of(s, frequency_hz));
+  return known;
+}
+
+/// A cell of the seed pass (knowing nothing): its result, and its transient up to where its
+/// own orbit would capture it, the track that captures other cells.
+BasinCell seed_pass_cell(const Case& c, const MachineState& start, const RegimeOptions& o) {
+  std::vector<StroboscopicPoint> transient;
+  const RegimeReport r = analyse_regime(c, start, o, {}, RegimeCaptureExtras{.transient = &transient});
+  BasinCell cell = cell_of(r);
+  if (r.regime == RegimeClass::Periodic || r.regime == RegimeClass::NoImpacts)
+    cell.transient = track_before_capture(transient, r, 2.0 * std::numbers::pi * c.excitation.frequency_hz,
+                                          o.capture_tolerance);
+  return cell;
 }
 
 }  // namespace
@@ -100,7 +132,7 @@ BasinSeeds basin_seeds_of(const Case& c, const BasinDefinition& def, const std::
 }
 
 BasinRow compute_basin_row(const Case& c, const BasinDefinition& def, const BasinSeeds& seeds, std::size_t iy) {
-  return compute_row(machine_cell_analyser(c, def), def, seeds.attractors, iy);
+  return compute_row(machine_cell_analyser(c, def), def, seeds, iy);
 }
 
 bool same_basin_attractor(const BasinCell& a, const BasinCell& b, double excitation_frequency_hz,
@@ -129,11 +161,19 @@ bool BasinResults::complete(const BasinDefinition& def) const {
 
 BasinCellAnalyser machine_cell_analyser(const Case& c, const BasinDefinition& def) {
   BasinCellAnalyser a;
-  a.analyse = [&c, &def, o = cell_regime_options(def)](std::size_t ix, std::size_t iy, const std::vector<BasinCell>& seeds) {
-    std::vector<RegimeReport> known;
-    known.reserve(seeds.size());
-    for (const BasinCell& s : seeds) known.push_back(report_of(s, c.excitation.frequency_hz));
-    return cell_of(analyse_regime(c, def.cell_state(c, ix, iy), o, known));
+  const bool tracks = def.options.track_tolerance > 0.0 && def.options.regime.capture_tolerance > 0.0;
+  a.analyse = [&c, &def, tracks, o = cell_regime_options(def)](std::size_t ix, std::size_t iy,
+                                                               const std::vector<BasinCell>& seeds) {
+    if (seeds.empty() && tracks) return seed_pass_cell(c, def.cell_state(c, ix, iy), o);
+    return cell_of(analyse_regime(c, def.cell_state(c, ix, iy), o, known_reports(seeds, c.excitation.frequency_hz)));
+  };
+  a.knowing = [&c, &def, o = cell_regime_options(def)](const BasinSeeds& seeds) {
+    auto known = std::make_shared<const std::vector<RegimeReport>>(known_reports(seeds.attractors, c.excitation.frequency_hz));
+    auto index = std::make_shared<const KnownTrackIndex>(seeds.tracks, *known, 2.0 * std::numbers::pi * c.excitation.frequency_hz,
+                                                         def.options.track_tolerance, def.options.track_periods);
+    return [&c, &def, o, known, index](std::size_t ix, std::size_t iy) {
+      return cell_of(analyse_regime(c, def.cell_state(c, ix, iy), o, *known, RegimeCaptureExtras{.tracks = index.get()}));
+    };
   };
   a.same = [f = c.excitation.frequency_hz, options = def.options](const BasinCell& x, const BasinCell& y) {
     return same_basin_attractor(x, y, f, options);
@@ -159,7 +199,6 @@ BasinResults run_basins(const BasinCellAnalyser& analyser, const BasinDefinition
     if (run.on_record) run.on_record(record);
     done.seeds = std::move(record.seeds);
   }
-  const std::vector<BasinCell>& known = done.seeds->attractors;
   std::vector<std::size_t> missing;
   for (std::size_t iy = 0; iy < done.rows.size(); ++iy)
     if (!done.rows[iy]) missing.push_back(iy);
@@ -170,7 +209,7 @@ BasinResults run_basins(const BasinCellAnalyser& analyser, const BasinDefinition
     if (failed.load() || cancelled()) return;
     try {
       BasinRecord record;
-      record.row = compute_row(analyser, def, known, missing[t]);
+      record.row = compute_row(analyser, def, *done.seeds, missing[t]);
       // Outside the lock: a durable store's sync then holds up only this worker.
       if (run.on_record) run.on_record(record);
       std::lock_guard lock(mutex);

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "regime_classification.hpp"
+#include "vibroimpact/analysis/known_tracks.hpp"
 #include "vibroimpact/analysis/lyapunov.hpp"
 #include "regime_setup.hpp"
 #include "steady_window.hpp"
@@ -62,8 +63,9 @@ RegimeReport captured_report(const RegimeSetup& setup, const SettledTransient& t
   report.settled = true;
   report.end_state = t.run.final_state;
   report.detail = setup.mass_note + "captured after " + std::to_string(periods) +
-                  " periods: followed a known attractor's orbit for k + 2 periods within " +
-                  std::to_string(setup.options.capture_tolerance);
+                  (t.captured_by_track ? std::string(" periods: followed a known transient to that attractor")
+                                       : " periods: followed a known attractor's orbit for k + 2 periods within " +
+                                             std::to_string(setup.options.capture_tolerance));
   report.method = "capture by a known attractor";
   return report;
 }
@@ -88,6 +90,11 @@ void add_lyapunov_exponent(const RegimeSetup& setup, RegimeReport& report) {
 
 RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, const RegimeOptions& o,
                             const std::vector<RegimeReport>& known) {
+  return analyse_regime(case_in, start_in, o, known, RegimeCaptureExtras{});
+}
+
+RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, const RegimeOptions& o,
+                            const std::vector<RegimeReport>& known, const RegimeCaptureExtras& extras) {
   o.validate();  // a few comparisons against a run of hundreds of periods
   const RegimeSetup setup = prepare_regime(case_in, start_in, o);
   RegimeReport report;
@@ -95,7 +102,8 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   report.mass_drifts = setup.test == PeriodTest::DriftCompensated;
 
   // 1. Transient: run until the stroboscopic sequence repeats (or a known attractor captures it).
-  SettledTransient transient = settle_transient(setup, known);
+  SettledTransient transient = settle_transient(setup, known, extras.tracks);
+  if (extras.transient) *extras.transient = transient.points;
   report.extrapolations = transient.extrapolations;
   report.transient_periods = static_cast<int>(transient.points.size());
   if (!ended_as_asked(transient.run.status)) return unfinished_transient(setup, transient, report);

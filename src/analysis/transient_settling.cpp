@@ -47,10 +47,15 @@ std::optional<MachineState> extrapolation_jump(const Case& c, const MachineState
 
 }  // namespace
 
-TransientSampler::TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known) : setup_(setup) {
+TransientSampler::TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known,
+                                   const KnownTrackIndex* tracks)
+    : setup_(setup) {
   const RegimeOptions& o = setup.options;
   // Capture needs a fixed orbit to compare with: constant or frozen mass only.
-  if (o.capture_tolerance > 0.0 && setup.test == PeriodTest::Repeat) orbits_ = known_orbits(known, setup.omega_rad_s);
+  if (o.capture_tolerance > 0.0 && setup.test == PeriodTest::Repeat) {
+    orbits_ = known_orbits(known, setup.omega_rad_s);
+    if (tracks && !tracks->empty()) tracks_ = tracks;
+  }
   // Extrapolation needs a fixed map and smooth dependence on the state (soft contact).
   may_extrapolate_ = o.extrapolate && setup.test == PeriodTest::Repeat &&
                      !std::holds_alternative<NewtonRestitutionContact>(setup.c.contact);
@@ -61,7 +66,9 @@ TransientDecision TransientSampler::judge(const MachineState& s) {
   const RegimeOptions& o = setup_.options;
   points_.push_back(setup_.sample(s));
   if (!orbits_.empty())
-    if (const auto known = captured_by(points_, orbits_, o.capture_tolerance)) return CapturedByKnown{*known};
+    if (const auto known = captured_by(points_, orbits_, o.capture_tolerance)) return CapturedByKnown{*known, false};
+  if (tracks_)
+    if (const auto known = tracks_->captured_by(points_)) return CapturedByKnown{*known, true};
   const std::size_t n = points_.size();
   if (static_cast<int>(n) < o.min_transient_periods) return KeepSampling{};
   const PointScale scale = setup_.tail_scale(points_);
@@ -76,12 +83,13 @@ TransientDecision TransientSampler::judge(const MachineState& s) {
   return JumpToLimit{*to};
 }
 
-SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<RegimeReport>& known) {
+SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<RegimeReport>& known,
+                                  const KnownTrackIndex* tracks) {
   const RegimeOptions& o = setup.options;
   // Make sure the run starts after any frequency ramp: regimes are those of the working frequency.
   const double t_sample0 = next_stroboscopic_instant(setup.c, setup.start.t_s, o.stroboscope_phase_rad);
   const double t_end = t_sample0 + o.max_transient_periods * setup.period_s + 1e-9 * setup.period_s;
-  TransientSampler sampler(setup, known);
+  TransientSampler sampler(setup, known, tracks);
   TransientDecision decision = KeepSampling{};
   SimulateOptions so = setup.stroboscope_only(t_sample0);
   // The stroboscope stops the run on any decision but "keep sampling"; the loop acts on it.
@@ -101,7 +109,10 @@ SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<Re
     ++out.extrapolations;
   }
   if (const auto* repeat = std::get_if<SamplesRepeat>(&decision)) out.repeat_lag = repeat->lag;
-  if (const auto* capture = std::get_if<CapturedByKnown>(&decision)) out.captured_by = capture->index;
+  if (const auto* capture = std::get_if<CapturedByKnown>(&decision)) {
+    out.captured_by = capture->index;
+    out.captured_by_track = capture->by_track;
+  }
   out.points = std::move(sampler.points());
   return out;
 }

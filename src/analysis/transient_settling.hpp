@@ -13,6 +13,7 @@
 
 #include "known_orbit_capture.hpp"
 #include "regime_setup.hpp"
+#include "vibroimpact/analysis/known_tracks.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
@@ -23,8 +24,9 @@ struct SamplesRepeat {
   int lag = 0;
 };  // the smallest lag within the tolerance
 struct CapturedByKnown {
-  int index = 0;
-};  // into analyse_regime's `known`
+  int index = 0;          // into analyse_regime's `known`
+  bool by_track = false;  // by a known transient leading there, not the orbit itself
+};
 struct JumpToLimit {
   MachineState state;
 };  // the extrapolated limit, at the sample's instant
@@ -33,9 +35,10 @@ using TransientDecision = std::variant<KeepSampling, SamplesRepeat, CapturedByKn
 /// The samples of the transient and the decision each new one leads to.
 class TransientSampler {
  public:
-  TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known);
+  /// `tracks` (may be null): known transients that capture a start too (known_tracks.hpp).
+  TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known, const KnownTrackIndex* tracks);
 
-  /// Adds the sample of `s` and decides: capture first, then (after min_transient_periods)
+  /// Adds the sample of `s` and decides: capture first (by a known orbit, then a known track), then (after min_transient_periods)
   /// the repeat test, then an extrapolation jump. A jump replaces the sample by the limit.
   TransientDecision judge(const MachineState& s);
 
@@ -44,6 +47,7 @@ class TransientSampler {
  private:
   const RegimeSetup& setup_;
   std::vector<KnownOrbit> orbits_;  // empty: no capture
+  const KnownTrackIndex* tracks_ = nullptr;  // null: no capture by known transients
   bool may_extrapolate_ = false;
   std::vector<StroboscopicPoint> points_;
   std::size_t last_jump_ = 0;  // sample count at the last jump (later samples are post-jump)
@@ -55,11 +59,14 @@ struct SettledTransient {
   std::vector<StroboscopicPoint> points;  // every sample, a jump's sample replaced by its limit
   std::optional<int> repeat_lag;          // the samples repeat at this lag (before divisor checks)
   std::optional<int> captured_by;         // index into `known` of the capturing attractor
+  bool captured_by_track = false;         // by a known transient leading to it (known_tracks.hpp)
   int extrapolations = 0;                 // jumps to an extrapolated limit
 };
 
 /// Runs from setup.start until the samples repeat, a known attractor captures the run, or
-/// max_transient_periods have passed; after a jump the run goes on from the limit.
-SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<RegimeReport>& known);
+/// max_transient_periods have passed; after a jump the run goes on from the limit. `tracks`
+/// (may be null): known transients that capture the run too.
+SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<RegimeReport>& known,
+                                  const KnownTrackIndex* tracks = nullptr);
 
 }  // namespace vibroimpact

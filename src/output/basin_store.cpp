@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace store_file;
 
-constexpr const char* kFormatLine = "# vibroimpact basin store, format 1";
+constexpr const char* kFormatLine = "# vibroimpact basin store, format 2";
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double number_of(const json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
@@ -29,10 +29,24 @@ RegimeClass regime_of(const std::string& s) {
   throw std::runtime_error("unknown regime class " + s);
 }
 
+json points_json(const std::vector<StroboscopicPoint>& points) {
+  json a = json::array();
+  for (const auto& p : points) a.push_back({number(p.w1), number(p.v1), number(p.w2), number(p.v2)});
+  return a;
+}
+
+std::vector<StroboscopicPoint> points_of(const json& j) {
+  std::vector<StroboscopicPoint> points;
+  for (const auto& p : j) {
+    if (p.size() != 4) throw std::runtime_error("stroboscopic point size");
+    points.push_back({number_of(p[0]), number_of(p[1]), number_of(p[2]), number_of(p[3])});
+  }
+  return points;
+}
+
 json cell_json(const BasinCell& c) {
-  json strobe = json::array();
-  for (const auto& p : c.stroboscope) strobe.push_back({number(p.w1), number(p.v1), number(p.w2), number(p.v2)});
-  return json{{"regime", to_string(c.regime)},
+  json strobe = points_json(c.stroboscope);
+  json cell{{"regime", to_string(c.regime)},
               {"k", c.multiplicity},
               {"captured_by", c.captured_by},
               {"fmax_n", number(c.max_impact_force_n)},
@@ -43,6 +57,8 @@ json cell_json(const BasinCell& c) {
               {"transient_periods", c.transient_periods},
               {"settled", c.settled},
               {"strobe", strobe}};
+  if (!c.transient.empty()) cell["transient"] = points_json(c.transient);  // seed cells only
+  return cell;
 }
 
 BasinCell cell_of(const json& j) {
@@ -57,10 +73,8 @@ BasinCell cell_of(const json& j) {
   c.period_residual = number_of(j.at("residual"));
   c.transient_periods = j.at("transient_periods").get<int>();
   c.settled = j.at("settled").get<bool>();
-  for (const auto& p : j.at("strobe")) {
-    if (p.size() != 4) throw std::runtime_error("stroboscopic point size");
-    c.stroboscope.push_back({number_of(p[0]), number_of(p[1]), number_of(p[2]), number_of(p[3])});
-  }
+  c.stroboscope = points_of(j.at("strobe"));
+  if (j.contains("transient")) c.transient = points_of(j.at("transient"));
   return c;
 }
 
@@ -76,7 +90,11 @@ std::vector<BasinCell> cells_of(const json& j) {
 }
 
 json record_json(const BasinRecord& r) {
-  if (r.seeds) return json{{"type", "seeds"}, {"attractors", cells_json(r.seeds->attractors)}};
+  if (r.seeds) {
+    json tracks = json::array();
+    for (const KnownTrack& t : r.seeds->tracks) tracks.push_back({{"attractor", t.attractor}, {"points", points_json(t.points)}});
+    return json{{"type", "seeds"}, {"attractors", cells_json(r.seeds->attractors)}, {"tracks", tracks}};
+  }
   return json{{"type", "row"}, {"row", r.row.value().row}, {"cells", cells_json(r.row->cells)}};
 }
 
@@ -84,7 +102,13 @@ BasinRecord record_of(const json& j) {
   BasinRecord r;
   const std::string type = j.at("type").get<std::string>();
   if (type == "seeds") {
-    r.seeds = BasinSeeds{cells_of(j.at("attractors"))};
+    r.seeds = BasinSeeds{cells_of(j.at("attractors")), {}};
+    for (const auto& t : j.at("tracks")) {
+      const int attractor = t.at("attractor").get<int>();
+      if (attractor < 0 || static_cast<std::size_t>(attractor) >= r.seeds->attractors.size())
+        throw std::runtime_error("track of an unknown attractor");
+      r.seeds->tracks.push_back({attractor, points_of(t.at("points"))});
+    }
   } else if (type == "row") {
     r.row = BasinRow{j.at("row").get<std::size_t>(), cells_of(j.at("cells"))};
   } else {

@@ -35,6 +35,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vibroimpact/analysis/known_tracks.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/formats/option_fields.hpp"
 #include "vibroimpact/formats/units.hpp"
@@ -88,12 +89,23 @@ RegimeOptions basin_regime_defaults();
 
 struct BasinOptions {
   RegimeOptions regime = basin_regime_defaults();  // every cell's analysis (its solver: the case file's)
-  int seed_grid = 4;                               // seed pass: cells of a seed_grid x seed_grid sub-grid, 1
+  /// Seed pass: cells of a seed_grid x seed_grid sub-grid, 1. 16 (not 4): their transients
+  /// are the tracks that capture the other cells; 256 of them take 42 % of the periods off
+  /// the rows of a 40 x 40 dual-spring map, 64 take 18 %, 16 take 6 % (docs/basins.md).
+  int seed_grid = 16;
   /// Scaled stroboscopic distance under which two cells reached one attractor (same_attractor;
   /// scaled by the orbit's own spread), 1. Looser than a regime search's: cells of a slowly
   /// contracting orbit stop at different distances from it; Fmax and k still tell attractors apart.
   double identity_tolerance = 0.2;
   double force_tolerance = 0.02;  // relative Fmax difference within one periodic attractor, 1
+  /// Capture by the seeds' transients (known_tracks.hpp): a cell whose last track_periods
+  /// stroboscopic samples follow consecutive samples of a seed cell's transient, each within
+  /// this scaled distance (max-norm over w1, v1, w2, v2, scaled by the seed orbit's spread),
+  /// takes that seed's attractor; 0: capture by the seeds' orbits only. 1
+  /// 0.02: at 0.05 (20 periods) cells of the dual-spring machine's small 125.6 kN basin
+  /// followed 140.8 kN tracks and were mislabelled.
+  double track_tolerance = 0.02;
+  int track_periods = 10;  // consecutive periods a cell must follow one seed transient, 1
 
   /// Throws InvalidOption naming the field ("regime.*", "basins.<field>"): basin_option_fields().
   void validate() const;
@@ -157,11 +169,16 @@ struct BasinCell {
   int transient_periods = 0;
   bool settled = false;
   std::vector<StroboscopicPoint> stroboscope;  // k points (window samples if no period); empty when captured
+  /// A cell analysed knowing no attractor (the seed pass) with track capture on: its transient
+  /// samples before its own orbit would capture it (track_before_capture), else empty.
+  std::vector<StroboscopicPoint> transient;
 };
 
-/// The distinct attractors of the seed pass.
+/// The distinct attractors of the seed pass, and the transients of its cells (tracks, each
+/// with the index of the attractor it reached), which capture the other cells too.
 struct BasinSeeds {
-  std::vector<BasinCell> attractors;
+  std::vector<BasinCell> attractors;  // their `transient`s empty: they are in `tracks`
+  std::vector<KnownTrack> tracks;     // in seed-cell order
 };
 
 /// One unit of work: one row of cells.
@@ -205,6 +222,9 @@ struct BasinCellAnalyser {
   std::function<BasinCell(std::size_t ix, std::size_t iy, const std::vector<BasinCell>& known)> analyse;
   /// True when two cell results are one attractor.
   std::function<bool(const BasinCell&, const BasinCell&)> same;
+  /// Optional: the analysis of a row's cells knowing the seeds, attractors and tracks (built
+  /// once per row; unset: `analyse` with seeds.attractors).
+  std::function<std::function<BasinCell(std::size_t ix, std::size_t iy)>(const BasinSeeds&)> knowing;
 };
 
 /// The machine's cells: analyse_regime from def.cell_state with capture by the known

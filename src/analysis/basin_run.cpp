@@ -98,10 +98,17 @@ BasinRow compute_row(const BasinCellAnalyser& analyser, const BasinDefinition& d
   return row;
 }
 
+/// The seeds as known attractors of the rows' cells. A seed that did not settle within the
+/// budget keeps its place but not its points: where its run stopped is no orbit, so it captures
+/// no cell, neither by its points nor by its tracks (on the 200 x 200 dual-spring map such a
+/// seed, a k = 3 run at 125.5 kN, captured 273 cells that long direct runs settle on 140.8 kN).
 std::vector<RegimeReport> known_reports(const std::vector<BasinCell>& seeds, double frequency_hz) {
   std::vector<RegimeReport> known;
   known.reserve(seeds.size());
-  for (const BasinCell& s : seeds) known.push_back(report_of(s, frequency_hz));
+  for (const BasinCell& s : seeds) {
+    known.push_back(report_of(s, frequency_hz));
+    if (!s.settled) known.back().stroboscope.clear();
+  }
   return known;
 }
 

@@ -16,7 +16,8 @@ OptionFieldList<BasinOptions> build_basin_fields() {
   OptionFieldList<B> f;
   append_nested(f, &B::regime, regime_option_fields());
   f.push_back(field("basins.seed_grid", &B::seed_grid, kDimensionless,
-                    "seed pass: the cells of a seed_grid x seed_grid sub-grid, whose attractors capture the others, 1",
+                    "seed pass: the cells of a seed_grid x seed_grid sub-grid (at most a quarter of each axis, at "
+                    "least 4), whose attractors and transients capture the others, 1",
                     in_range(1, 64), line("seed grid")));
   f.push_back(field("basins.identity_tolerance", &B::identity_tolerance, kDimensionless,
                     "scaled stroboscopic distance under which two cells reached one attractor, 1", positive(),

@@ -56,8 +56,12 @@ std::size_t seed_index(std::size_t s, std::size_t m, std::size_t n) {
   return std::min(n - 1, (2 * s + 1) * n / (2 * m));
 }
 
+/// Seed cells along an axis: seed_grid, but at most a quarter of the axis's cells (at least 4,
+/// or all of a shorter axis): seed cells are analysed alone to the end, the dearest cells of
+/// a map (a 40 x 40 map with 16 x 16 seeds cost 1.4x its map with 4 x 4 seeds).
 std::size_t seeds_along(const BasinAxis& axis, const BasinDefinition& def) {
-  return std::min<std::size_t>(static_cast<std::size_t>(def.options.seed_grid), axis.count);
+  const std::size_t cap = std::max(std::min<std::size_t>(4, axis.count), axis.count / 4);
+  return std::min<std::size_t>(static_cast<std::size_t>(def.options.seed_grid), cap);
 }
 
 /// Seed cell s (x fastest), analysed alone (no known attractors).

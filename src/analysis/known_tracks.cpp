@@ -30,9 +30,16 @@ std::uint64_t box_key(std::size_t scale, const std::array<long, 4>& box) {
   return key;
 }
 
+/// The box index of a coordinate in box units, clamped (a far point shares the edge box; the
+/// distance test still decides).
+long box_index(double u) { return static_cast<long>(std::floor(std::clamp(u, -kCoordinateLimit, kCoordinateLimit))); }
+
 std::array<long, 4> box_of(const std::array<double, 4>& u) {
-  return {std::lround(std::floor(u[0])), std::lround(std::floor(u[1])), std::lround(std::floor(u[2])),
-          std::lround(std::floor(u[3]))};
+  return {box_index(u[0]), box_index(u[1]), box_index(u[2]), box_index(u[3])};
+}
+
+bool finite(const StroboscopicPoint& p) {
+  return std::isfinite(p.w1) && std::isfinite(p.v1) && std::isfinite(p.w2) && std::isfinite(p.v2);
 }
 
 bool same_scale(const PointScale& a, const PointScale& b) {
@@ -61,7 +68,8 @@ KnownTrackIndex::KnownTrackIndex(const std::vector<KnownTrack>& tracks, const st
     const std::size_t k = orbit->points.size();
     std::size_t moving_run = 0;
     for (std::size_t j = 0; j < t.points.size(); ++j) {
-      const bool moving = j < k || scaled_distance(t.points[j], t.points[j - k], orbit->scale) > tolerance;
+      const bool moving = finite(t.points[j]) &&
+                          (j < k || scaled_distance(t.points[j], t.points[j - k], orbit->scale) > tolerance);
       moving_run = moving ? moving_run + 1 : 0;
       if (moving_run < periods_) continue;
       entries_.push_back({box_key(scale_id, box_of(box_units(t.points[j], orbit->scale, tolerance))), track_id,
@@ -87,13 +95,13 @@ bool KnownTrackIndex::follows(const std::vector<StroboscopicPoint>& samples, con
 }
 
 std::optional<int> KnownTrackIndex::captured_by(const std::vector<StroboscopicPoint>& samples) const {
-  if (entries_.empty() || samples.size() < periods_) return std::nullopt;
+  if (entries_.empty() || samples.size() < periods_ || !finite(samples.back())) return std::nullopt;
   for (std::size_t g = 0; g < scales_.size(); ++g) {
     const std::array<double, 4> u = box_units(samples.back(), scales_[g], tolerance_);
     std::array<long, 4> lo{}, hi{};
     for (std::size_t i = 0; i < 4; ++i) {
-      lo[i] = std::lround(std::floor(u[i] - 0.5));
-      hi[i] = std::lround(std::floor(u[i] + 0.5));
+      lo[i] = box_index(u[i] - 0.5);
+      hi[i] = box_index(u[i] + 0.5);
     }
     std::array<long, 4> b = lo;
     for (b[0] = lo[0]; b[0] <= hi[0]; ++b[0])

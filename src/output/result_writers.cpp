@@ -16,13 +16,16 @@
 namespace vibroimpact {
 namespace {
 
-// Appends a row of doubles in shortest round-trip form ("{}" is exact for double).
+// Appends a row of doubles in shortest round-trip form ("{}" is exact for double). Formatted
+// with the compiled "{}", as timeseries rows are (the runtime format string through a
+// back_inserter cost half as much again: spectra.csv 4.6 M -> 3.2 M instructions, callgrind).
 void append_row(fmt::memory_buffer& buf, std::initializer_list<double> values) {
+  char number[32];  // at most 24 characters ("-2.2250738585072014e-308")
   bool first = true;
   for (const double v : values) {
     if (!first) buf.push_back(',');
     first = false;
-    fmt::format_to(std::back_inserter(buf), "{}", v);
+    buf.append(number, fmt::format_to(number, FMT_COMPILE("{}"), v));
   }
   buf.push_back('\n');
 }

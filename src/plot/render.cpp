@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -77,11 +79,20 @@ void validate_figure(const Figure& f) {
   }
 }
 
+// A number of a script: 9 significant digits, printf's "%.9g" (std::to_chars with a precision
+// is that conversion, byte for byte, at a quarter of snprintf's cost), "NaN" when not finite.
+// Writes at most 16 characters ("-1.23456789e-308") at `out`; returns the end.
+char* write_number(char* out, double v) {
+  if (!std::isfinite(v)) {
+    std::memcpy(out, "NaN", 3);
+    return out + 3;
+  }
+  return std::to_chars(out, out + 32, v, std::chars_format::general, 9).ptr;
+}
+
 std::string number(double v) {
-  if (!std::isfinite(v)) return "NaN";
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
+  return std::string(buffer, write_number(buffer, v));
 }
 
 std::string range(std::optional<double> lo, std::optional<double> hi, double factor) {
@@ -511,7 +522,7 @@ struct SeriesRows {
 SeriesRows series_rows(const Panel& panel, const std::vector<double>& x, const std::vector<double>& y, double fx,
                        double fy) {
   SeriesRows out;
-  std::ostringstream rows;
+  out.text.reserve(x.size() * 24);
   for (std::size_t i = 0; i < x.size(); ++i) {
     double dx = x[i] * fx, dy = y[i] * fy;
     if (!std::isfinite(dx)) continue;
@@ -522,9 +533,13 @@ SeriesRows series_rows(const Panel& panel, const std::vector<double>& x, const s
       ++out.finite;
       out.lowest_y = std::min(out.lowest_y, dy);
     }
-    rows << number(dx) << " " << number(dy) << "\n";
+    char row[72];
+    char* end = write_number(row, dx);
+    *end++ = ' ';
+    end = write_number(end, dy);
+    *end++ = '\n';
+    out.text.append(row, end);
   }
-  out.text = rows.str();
   return out;
 }
 
@@ -654,7 +669,9 @@ void make_svg_images_crisp(const std::filesystem::path& svg) {
   std::string text;
   {
     std::ifstream in(svg, std::ios::binary);
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::ostringstream whole;  // read in blocks: a character iterator costs ~18 instructions a byte
+    whole << in.rdbuf();
+    text = std::move(whole).str();
   }
   const std::string tag = "<image ";
   if (text.find(tag) == std::string::npos) return;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "plot_image_checks.hpp"
@@ -87,6 +88,28 @@ TEST(GnuplotScript, DataIsConvertedToDisplayUnits) {
   const std::string script = gnuplot_script(f, {});
   EXPECT_NE(script.find("\n0 250\n1 125\n"), std::string::npos);
   EXPECT_NE(script.find("set ylabel 'F, kN'"), std::string::npos);
+}
+
+// The data rows hold each number as C's printf("%.9g") writes it (the reference here is
+// snprintf itself; the script is written with std::to_chars), and a gap as NaN.
+TEST(GnuplotScript, DataNumbersArePrintfNineSignificantDigits) {
+  const std::vector<double> y{1.0 / 3.0, -2.5e-7,  123456789.5, 1e20,   6.02214076e23, 5e-324,
+                              0.1 + 0.2, 1e-5,     99999.99995, -0.0,   1.5e15,        std::nan("")};
+  std::vector<double> x(y.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.1 * static_cast<double>(i);
+  Figure f = simple_figure();
+  f.panels[0].series[0] = line("y", x, y);
+  f.panels[0].x = axis("x", DisplayUnit::None);
+  f.panels[0].y = axis("y", DisplayUnit::None);
+  const std::string script = gnuplot_script(f, {});
+  std::string rows;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    char row[80];
+    if (std::isfinite(y[i])) std::snprintf(row, sizeof row, "%.9g %.9g\n", x[i], y[i]);
+    else std::snprintf(row, sizeof row, "%.9g NaN\n", x[i]);
+    rows += row;
+  }
+  EXPECT_NE(script.find("<< EOD\n" + rows + "EOD\n"), std::string::npos) << rows << "\nnot in\n" << script;
 }
 
 TEST(GnuplotScript, MalformedFiguresThrowNamingTheProblem) {

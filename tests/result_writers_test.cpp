@@ -4,11 +4,15 @@
 #include "vibroimpact/output/result_writers.hpp"
 
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "support/test_helpers.hpp"
@@ -76,6 +80,34 @@ TEST(ResultWriters, TimeseriesRoundTripsEveryDoubleExactly) {
     EXPECT_EQ(std::stod(rows[i + 1][4]), r.series.v2_mps[i]);
     EXPECT_EQ(std::stod(rows[i + 1][7]), r.series.support_force_n[i]);
     EXPECT_EQ(std::stod(rows[i + 1][8]), r.series.dissipated_energy_j[i]);
+  }
+}
+
+// The rows are written by our own layout of fmt's shortest digits (output/shortest_number.cpp);
+// the reference is fmt's own "{}" formatting, on random bit patterns of every exponent and on
+// the values where its fixed / exponent choice or rounding turns.
+TEST(ResultWriters, TimeseriesRowsAreFmtShortestRoundTripText) {
+  std::vector<double> values{0.0,     -0.0,   1.0,    0.0005, 1e-4,   1e-5,    5000.0, 1e15, 1e16, 9999999999999998.0,
+                             1.5e300, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 123456.789, -0.1};
+  std::mt19937_64 bits(20261215);
+  while (values.size() < 90000) {
+    const std::uint64_t b = bits();
+    double v = 0;
+    std::memcpy(&v, &b, sizeof v);
+    values.push_back(std::isfinite(v) ? v : std::ldexp(static_cast<double>(b >> 11), -30));
+  }
+  values.push_back(std::numeric_limits<double>::quiet_NaN());
+  values.push_back(-std::numeric_limits<double>::infinity());
+  while (values.size() % 9 != 0) values.push_back(0.25);
+  for (std::size_t i = 0; i < values.size(); i += 9) {
+    const TimeSeriesRow row{values[i],     values[i + 1], values[i + 2], values[i + 3], values[i + 4],
+                            values[i + 5], values[i + 6], values[i + 7], values[i + 8]};
+    char text[512];
+    const std::string written(text, format_timeseries_row(text, row));
+    const std::string expected = fmt::format("{},{},{},{},{},{},{},{},{}\n", values[i], values[i + 1], values[i + 2],
+                                             values[i + 3], values[i + 4], values[i + 5], values[i + 6],
+                                             values[i + 7], values[i + 8]);
+    ASSERT_EQ(written, expected) << "row " << i / 9;
   }
 }
 

@@ -5,27 +5,26 @@
 #include <cmath>
 #include <iterator>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "shortest_number.hpp"
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 
 namespace vibroimpact {
 namespace {
 
-// Appends a row of doubles in shortest round-trip form ("{}" is exact for double). Formatted
-// with the compiled "{}", as timeseries rows are (the runtime format string through a
-// back_inserter cost half as much again: spectra.csv 4.6 M -> 3.2 M instructions, callgrind).
+// Appends a row of doubles in shortest round-trip form (fmt's "{}", exact for double), as
+// timeseries rows are written (the runtime "{}" through a back_inserter cost half as much again).
 void append_row(fmt::memory_buffer& buf, std::initializer_list<double> values) {
-  char number[32];  // at most 24 characters ("-2.2250738585072014e-308")
+  char number[detail::kMaxShortestNumberChars];
   bool first = true;
   for (const double v : values) {
     if (!first) buf.push_back(',');
     first = false;
-    buf.append(number, fmt::format_to(number, FMT_COMPILE("{}"), v));
+    buf.append(number, detail::write_shortest_number(number, v));
   }
   buf.push_back('\n');
 }
@@ -68,7 +67,7 @@ std::size_t format_timeseries_row(char* out, const TimeSeriesRow& r) {
   for (const double v : {r.t_s, r.w1_m, r.w2_m, r.v1_mps, r.v2_mps, r.m2_kg, r.contact_force_n, r.support_force_n,
                          r.dissipated_energy_j}) {
     if (p != out) *p++ = ',';
-    p = fmt::format_to(p, FMT_COMPILE("{}"), v);  // compiled: no format-string parsing per number
+    p = detail::write_shortest_number(p, v);  // fmt's "{}", a third cheaper (shortest_number.hpp)
   }
   *p++ = '\n';
   return static_cast<std::size_t>(p - out);

@@ -9,7 +9,7 @@
 // else the fixed form without a trailing ".0" ("5000", "0.0005", "12.5"); "-" for a negative
 // sign (also of -0); NaN and infinities as fmt writes them ("nan", "-inf").
 // Checked against fmt's "{}" on 40 M random bit patterns and decades (identical bytes), and by
-// tests/result_writers_test.cpp; bench/README.md has the cost.
+// tests/result_writers_test.cpp; README.md (speed of the whole command) has the cost.
 #include <cstddef>
 
 namespace vibroimpact::detail {

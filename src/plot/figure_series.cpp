@@ -176,25 +176,26 @@ FigureSeries FigureSeriesCollector::finish() {
   // The kept rows in time order, rows of equal time in the order first rows, ring, buckets,
   // last row (the first of them is drawn). Each source is in time order already (a bucket once
   // its own rows are sorted, as buckets follow each other in time), so stable merges give what
-  // one stable sort of them all gives, at a fraction of its cost.
-  const auto earlier = [](const TimeSeriesRow& a, const TimeSeriesRow& b) { return a.t_s < b.t_s; };
-  std::vector<TimeSeriesRow> kept;
+  // one stable sort of them all gives. Sorted as pointers: the rows are 72 bytes, and copying
+  // ~50 000 of them (twice, with the merge buffer) cost more page faults than the sort itself.
+  const auto earlier = [](const TimeSeriesRow* a, const TimeSeriesRow* b) { return a->t_s < b->t_s; };
+  std::vector<const TimeSeriesRow*> kept;
   kept.reserve(first_rows_.size() + ring_size_ + kBuckets * 2 * kQuantities + 1);
-  kept.insert(kept.end(), first_rows_.begin(), first_rows_.end());
+  for (const TimeSeriesRow& row : first_rows_) kept.push_back(&row);
   const auto ring_begin = static_cast<std::ptrdiff_t>(kept.size());
-  for (std::size_t i = 0; i < ring_size_; ++i) kept.push_back(ring_[(ring_start_ + i) % ring_.size()]);
+  for (std::size_t i = 0; i < ring_size_; ++i) kept.push_back(&ring_[(ring_start_ + i) % ring_.size()]);
   const auto buckets_begin = static_cast<std::ptrdiff_t>(kept.size());
   for (const Bucket& b : buckets_) {
     if (!b.used) continue;
     const auto bucket_begin = kept.end() - kept.begin();
     for (std::size_t k = 0; k < kQuantities; ++k) {
-      kept.push_back(b.lo_row[k]);
-      kept.push_back(b.hi_row[k]);
+      kept.push_back(&b.lo_row[k]);
+      kept.push_back(&b.hi_row[k]);
     }
     std::stable_sort(kept.begin() + bucket_begin, kept.end(), earlier);
   }
   const auto last_begin = static_cast<std::ptrdiff_t>(kept.size());
-  if (last_row_) kept.push_back(*last_row_);
+  if (last_row_) kept.push_back(&*last_row_);
   const auto at = [&kept](std::ptrdiff_t i) { return kept.begin() + i; };
   if (std::is_sorted(at(0), at(ring_begin), earlier) && std::is_sorted(at(ring_begin), at(buckets_begin), earlier) &&
       std::is_sorted(at(buckets_begin), at(last_begin), earlier)) {
@@ -205,8 +206,12 @@ FigureSeries FigureSeriesCollector::finish() {
     std::stable_sort(kept.begin(), kept.end(), earlier);
   }
   FigureSeries out;
+  for (std::vector<double>* column : {&out.series.t_s, &out.series.w1_m, &out.series.w2_m, &out.series.v1_mps,
+                                      &out.series.v2_mps, &out.series.m2_kg, &out.series.contact_force_n,
+                                      &out.series.support_force_n, &out.series.dissipated_energy_j})
+    column->reserve(kept.size());
   for (std::size_t i = 0; i < kept.size(); ++i)
-    if (i == 0 || kept[i].t_s != kept[i - 1].t_s) append(out.series, kept[i]);
+    if (i == 0 || kept[i]->t_s != kept[i - 1]->t_s) append(out.series, *kept[i]);
 
   if (!phase_.empty()) {
     out.phase = phase_.finish();

@@ -93,8 +93,8 @@ TEST(GnuplotScript, DataIsConvertedToDisplayUnits) {
 // The data rows hold each number as C's printf("%.9g") writes it (the reference here is
 // snprintf itself; the script is written with std::to_chars), and a gap as NaN.
 TEST(GnuplotScript, DataNumbersArePrintfNineSignificantDigits) {
-  const std::vector<double> y{1.0 / 3.0, -2.5e-7,  123456789.5, 1e20,   6.02214076e23, 5e-324,
-                              0.1 + 0.2, 1e-5,     99999.99995, -0.0,   1.5e15,        std::nan("")};
+  const std::vector<double> y{1.0 / 3.0, -2.5e-7, 123456789.5, 1e20, 6.02214076e23, 5e-324,
+                              0.1 + 0.2, 1e-5,    99999.99995, -0.0, 1.5e15,        std::nan("")};
   std::vector<double> x(y.size());
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.1 * static_cast<double>(i);
   Figure f = simple_figure();

@@ -3,8 +3,8 @@
 // guarantee), headers as documented, atomic writes leave no temporary files.
 #include "vibroimpact/output/result_writers.hpp"
 
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -87,8 +87,22 @@ TEST(ResultWriters, TimeseriesRoundTripsEveryDoubleExactly) {
 // the reference is fmt's own "{}" formatting, on random bit patterns of every exponent and on
 // the values where its fixed / exponent choice or rounding turns.
 TEST(ResultWriters, TimeseriesRowsAreFmtShortestRoundTripText) {
-  std::vector<double> values{0.0,     -0.0,   1.0,    0.0005, 1e-4,   1e-5,    5000.0, 1e15, 1e16, 9999999999999998.0,
-                             1.5e300, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 123456.789, -0.1};
+  std::vector<double> values{0.0,
+                             -0.0,
+                             1.0,
+                             0.0005,
+                             1e-4,
+                             1e-5,
+                             5000.0,
+                             1e15,
+                             1e16,
+                             9999999999999998.0,
+                             1.5e300,
+                             5e-324,
+                             2.2250738585072014e-308,
+                             1.7976931348623157e308,
+                             123456.789,
+                             -0.1};
   std::mt19937_64 bits(20261215);
   while (values.size() < 90000) {
     const std::uint64_t b = bits();
@@ -104,9 +118,9 @@ TEST(ResultWriters, TimeseriesRowsAreFmtShortestRoundTripText) {
                             values[i + 5], values[i + 6], values[i + 7], values[i + 8]};
     char text[512];
     const std::string written(text, format_timeseries_row(text, row));
-    const std::string expected = fmt::format("{},{},{},{},{},{},{},{},{}\n", values[i], values[i + 1], values[i + 2],
-                                             values[i + 3], values[i + 4], values[i + 5], values[i + 6],
-                                             values[i + 7], values[i + 8]);
+    const std::string expected =
+        fmt::format("{},{},{},{},{},{},{},{},{}\n", values[i], values[i + 1], values[i + 2], values[i + 3],
+                    values[i + 4], values[i + 5], values[i + 6], values[i + 7], values[i + 8]);
     ASSERT_EQ(written, expected) << "row " << i / 9;
   }
 }

@@ -206,9 +206,9 @@ FigureSeries FigureSeriesCollector::finish() {
     std::stable_sort(kept.begin(), kept.end(), earlier);
   }
   FigureSeries out;
-  for (std::vector<double>* column : {&out.series.t_s, &out.series.w1_m, &out.series.w2_m, &out.series.v1_mps,
-                                      &out.series.v2_mps, &out.series.m2_kg, &out.series.contact_force_n,
-                                      &out.series.support_force_n, &out.series.dissipated_energy_j})
+  for (std::vector<double>* column :
+       {&out.series.t_s, &out.series.w1_m, &out.series.w2_m, &out.series.v1_mps, &out.series.v2_mps, &out.series.m2_kg,
+        &out.series.contact_force_n, &out.series.support_force_n, &out.series.dissipated_energy_j})
     column->reserve(kept.size());
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (i == 0 || kept[i]->t_s != kept[i - 1]->t_s) append(out.series, *kept[i]);

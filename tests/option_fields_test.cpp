@@ -64,6 +64,7 @@ std::string identity_before_field_lists(const SweepDefinition& def) {
   // (neighbouring-design sigma) does not resume as one of now.
   line("harmonic orbit reference", def.search.harmonic_orbit_reference);
   line("neighbour sigma reference", def.search.neighbour_sigma_reference);
+  line("neighbour seeds", def.search.neighbour_seeds);
   line("bifurcation", def.bifurcation.enabled);
   line("bifurcation sample periods", def.bifurcation.sample_periods);
   return s;

@@ -111,7 +111,9 @@ CliRun kill_after(pid_t pid, const fs::path& store, std::size_t records, const f
   return wait_cli(pid, err_file);
 }
 
-TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
+/// Runs the 36-point study once uninterrupted, once killed with SIGKILL after `kill_at`
+/// records and resumed, and compares (the body of the tests below).
+void kill_resume_and_compare(std::size_t kill_at) {
   TempDir dir;
   const auto err = dir.path() / "stderr.txt";
   const std::vector<std::string> study =
@@ -127,10 +129,10 @@ TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
   // Kill -9 part-way.
   const fs::path run = dir.path() / "run";
   const fs::path store = run / "sweep.store";
-  const CliRun killed = kill_after(spawn_cli(with(study, {"-o", run.string()}), err), store, 6, err);
+  const CliRun killed = kill_after(spawn_cli(with(study, {"-o", run.string()}), err), store, kill_at, err);
   ASSERT_TRUE(killed.killed) << "the study finished before it could be killed; make it longer";
   const std::vector<std::string> before = record_lines(store);
-  ASSERT_GE(before.size(), 6u);
+  ASSERT_GE(before.size(), kill_at);
   ASSERT_LT(before.size(), points);
   EXPECT_FALSE(fs::exists(run / "sweep.csv"));
 
@@ -160,6 +162,13 @@ TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
   // The final CSV equals that of the uninterrupted run.
   EXPECT_EQ(read_text_file(run / "sweep.csv"), read_text_file(dir.path() / "ref" / "sweep.csv"));
 }
+
+// Killed in the first seed pass (sweep.hpp: 12 of the 36 points are pass 0).
+TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) { kill_resume_and_compare(6); }
+
+// Killed in the second pass: its seeds are then read back from the store (each attractor's end
+// state and the harmonic orbit's, exact), and the resumed files are still byte-identical.
+TEST(SweepResume, KilledInTheSeededPassResumesByteIdentical) { kill_resume_and_compare(20); }
 
 TEST(SweepResume, KilledBifurcationContinuesFromTheStoredEndState) {
   TempDir dir;

@@ -212,6 +212,50 @@ TEST(SweepDeterminism, SameResultsForOneAndTwoThreads) {
   EXPECT_EQ(sweep_csv(def, a), sweep_csv(def, b));
 }
 
+// Reference: the passes of sweep.hpp. A map of 5 x 3 points has pass 0 at even (i0, i1);
+// every other point is seeded by its pass-0 neighbours within one step, and its results, like
+// every point's, are the same for 1, 2 and 3 threads (the seeds are fixed before its pass).
+TEST(SweepDeterminism, NeighbourSeededMapSameForOneTwoAndThreeThreads) {
+  const CaseFile c = paper_dual_spring();
+  SweepDefinition def;
+  def.axes.push_back(parse_sweep_axis("support.offset=24mm:36mm:5", c));
+  def.axes.push_back(parse_sweep_axis("support.extra_stiffness=15840kN/m,31680kN/m,52800kN/m", c));
+  def.search = quick_search();
+  ASSERT_TRUE(def.search.neighbour_seeds);  // the default
+  ASSERT_EQ(seed_passes(def), 2);
+  EXPECT_EQ(seed_pass(def, 0), 0);
+  EXPECT_EQ(seed_pass(def, 2), 0);
+  EXPECT_EQ(seed_pass(def, 1), 1);
+  EXPECT_EQ(seed_sources(def, 1), (std::vector<std::size_t>{0, 2}));
+  EXPECT_EQ(seed_sources(def, 6), (std::vector<std::size_t>{0, 2, 10, 12}));  // (1, 1): the four diagonals
+  EXPECT_EQ(seed_sources(def, 5), (std::vector<std::size_t>{0, 10}));         // (0, 1): above and below
+  std::vector<std::string> csv;
+  SweepResults first;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    SweepRunOptions run;
+    run.threads = threads;
+    const SweepResults r = run_sweep(c, def, SweepResults::empty_for(def), run);
+    ASSERT_TRUE(r.complete(def));
+    csv.push_back(sweep_csv(def, r));
+    if (threads == 1) first = r;
+  }
+  EXPECT_EQ(csv[0], csv[1]);
+  EXPECT_EQ(csv[0], csv[2]);
+  // Seeding took place: a pass-1 point has seeds (at most one per attractor of its sources),
+  // and its record keeps its own end states and harmonic orbit for later resumes.
+  const SearchSeeds seeds = neighbour_seeds(def, first, 6);
+  std::size_t source_attractors = 0;
+  for (std::size_t q : seed_sources(def, 6)) source_attractors += first.points[q]->attractors.size();
+  EXPECT_GE(seeds.starts.size(), 1u);
+  EXPECT_LE(seeds.starts.size(), source_attractors);
+  EXPECT_FALSE(seeds.harmonic_guesses.empty());
+  for (const auto& a : first.points[6]->attractors) EXPECT_TRUE(a.end_state.has_value());
+  // Without seeds there is one pass and no seed source.
+  def.search.neighbour_seeds = false;
+  EXPECT_EQ(seed_passes(def), 1);
+  EXPECT_TRUE(seed_sources(def, 6).empty());
+}
+
 TEST(SweepDeterminism, CliCsvFilesByteIdenticalForOneAndTwoThreads) {
   TempDir dir;
   const std::string example = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
@@ -248,8 +292,16 @@ TEST(SweepStoreRecords, RoundTripIsExactAndTornLinesAreRejected) {
   a.sigma = std::numeric_limits<double>::quiet_NaN();
   a.sigma_reference = "none: \"quoted\", with commas";
   a.stroboscope_w1_m = {1e-300, -2.5e-3, 0.030000000000000002};
+  MachineState end;
+  end.t_s = 12.345678901234567;
+  for (std::size_t i = 0; i < end.x.size(); ++i) end.x[i] = 1.0 / (3.0 + static_cast<double>(i));
+  end.mode = ContactMode::Pressing;
+  a.end_state = end;
   p.attractors = {a};
   p.harmonic_force_n = std::nullopt;
+  end.mode = ContactMode::Separated;
+  end.t_s = 0.1;
+  p.harmonic_state = end;
   rec.point = p;
   const std::string line = sweep_record_line(rec);
   ASSERT_EQ(line.back(), '\n');
@@ -261,6 +313,13 @@ TEST(SweepStoreRecords, RoundTripIsExactAndTornLinesAreRejected) {
   EXPECT_TRUE(std::isnan(back.point->attractors[0].sigma));
   EXPECT_EQ(back.point->attractors[0].stroboscope_w1_m, a.stroboscope_w1_m);
   EXPECT_EQ(back.point->attractors[0].sigma_reference, a.sigma_reference);
+  // The seeds' states, exactly (a resumed study seeds its next pass from them).
+  ASSERT_TRUE(back.point->attractors[0].end_state && back.point->harmonic_state);
+  EXPECT_EQ(back.point->attractors[0].end_state->x, a.end_state->x);
+  EXPECT_EQ(back.point->attractors[0].end_state->t_s, a.end_state->t_s);
+  EXPECT_EQ(back.point->attractors[0].end_state->mode, ContactMode::Pressing);
+  EXPECT_EQ(back.point->harmonic_state->x, p.harmonic_state->x);
+  EXPECT_EQ(back.point->harmonic_state->t_s, 0.1);
   // A torn line (no newline, or cut anywhere) and a flipped byte are rejected.
   EXPECT_FALSE(parse_sweep_record_line(line.substr(0, line.size() - 1), back));
   EXPECT_FALSE(parse_sweep_record_line(line.substr(0, line.size() / 2) + "\n", back));

@@ -10,7 +10,7 @@ namespace vibroimpact {
 static_assert(sizeof(RegimeReport) == 464, "RegimeReport changed: encode its new fields in attractor_search_bytes.cpp");
 static_assert(sizeof(Attractor) == 544, "Attractor changed: encode its new fields in attractor_search_bytes.cpp");
 static_assert(sizeof(SearchCoverage) == 56, "SearchCoverage changed: encode its new fields in attractor_search_bytes.cpp");
-static_assert(sizeof(AttractorSearch) == 176, "AttractorSearch changed: encode its new fields here");
+static_assert(sizeof(AttractorSearch) == 248, "AttractorSearch changed: encode its new fields here");
 #endif
 
 void encode(ByteWriter& w, const MachineState& s) {
@@ -82,12 +82,18 @@ void encode(ByteWriter& w, const AttractorSearch& s) {
   encode(w, s.coverage);
   w.put(s.harmonic_force_n), w.put(s.note);
   w.put(s.planned_starts), w.put(s.stopped);
+  w.put(s.harmonic_state.has_value());
+  if (s.harmonic_state) encode(w, *s.harmonic_state);
 }
 void decode(ByteReader& r, AttractorSearch& s) {
   r.get(s.attractors), r.get(s.starts);
   decode(r, s.coverage);
   r.get(s.harmonic_force_n), r.get(s.note);
   r.get(s.planned_starts), r.get(s.stopped);
+  bool has_harmonic_state = false;
+  r.get(has_harmonic_state);
+  s.harmonic_state.reset();
+  if (has_harmonic_state) decode(r, s.harmonic_state.emplace());
 }
 
 }  // namespace vibroimpact

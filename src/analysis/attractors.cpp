@@ -101,6 +101,18 @@ std::vector<MachineState> initial_states(const Case& c, const InitialConditionSe
   return states;
 }
 
+namespace {
+/// A state from other parameters carried over to c as a continuation step would: the same
+/// excitation phase, c's (frozen) load mass, a consistent contact mode.
+MachineState carried_over(const Case& c, MachineState s, const RegimeOptions& o) {
+  s.t_s = next_stroboscopic_instant(c, s.t_s, o.stroboscope_phase_rad);
+  s.x[kMass] = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));
+  s.mass_at_floor = false;
+  s.mode = consistent_contact_mode(c, s.x);
+  return s;
+}
+}  // namespace
+
 std::vector<MachineState> continuation_states(const Case& c, const InitialConditionSet& set,
                                               const RegimeOptions& regime, unsigned threads) {
   if (!(set.continuation_step > 0.0)) return {};
@@ -114,13 +126,7 @@ std::vector<MachineState> continuation_states(const Case& c, const InitialCondit
     neighbour.initial.kind = InitialConditionKind::StaticEquilibrium;
     const RegimeReport r = analyse_regime(neighbour, initial_state(neighbour), o);
     if (r.regime == RegimeClass::Diverged || r.regime == RegimeClass::Failed) return;
-    // Carried over as a continuation step would: the same excitation phase, c's mass.
-    MachineState s = r.end_state;
-    s.t_s = next_stroboscopic_instant(c, s.t_s, o.stroboscope_phase_rad);
-    s.x[kMass] = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));
-    s.mass_at_floor = false;
-    s.mode = consistent_contact_mode(c, s.x);
-    ends[i] = s;
+    ends[i] = carried_over(c, r.end_state, o);
   });
   std::vector<MachineState> states;
   for (const auto& e : ends)
@@ -207,8 +213,9 @@ std::vector<std::optional<RegimeReport>> analyse_starts(const Case& c, const std
 }
 
 /// Equal reports merged into attractors (same_attractor), in order of first appearance, with
-/// their starts counted; the starts not run are skipped.
-std::vector<Attractor> merge_attractors(std::vector<std::optional<RegimeReport>> runs, double identity_tolerance) {
+/// their starts counted (not the first `seeds`: SearchSeeds); the starts not run are skipped.
+std::vector<Attractor> merge_attractors(std::vector<std::optional<RegimeReport>> runs, double identity_tolerance,
+                                        std::size_t seeds) {
   std::vector<Attractor> attractors;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!runs[i]) continue;
@@ -229,7 +236,7 @@ std::vector<Attractor> merge_attractors(std::vector<std::optional<RegimeReport>>
       r.frame_amplitude_m = std::max(r.frame_amplitude_m, report.frame_amplitude_m);
       r.load_amplitude_m = std::max(r.load_amplitude_m, report.load_amplitude_m);
     }
-    ++it->starts_reached;
+    if (i >= seeds) ++it->starts_reached;
     it->start_indices.push_back(static_cast<int>(i));
   }
   return attractors;
@@ -246,16 +253,19 @@ Case orbit_case(const Case& c, const RegimeOptions& o) {
 
 /// sigma (sigma_reference.hpp): the coexisting harmonic regime, else the point's own harmonic
 /// orbit (stable or not), else the caller's force, else none.
-void set_sigma(const Case& c, AttractorSearch& search, const AttractorSearchOptions& options) {
+void set_sigma(const Case& c, AttractorSearch& search, const AttractorSearchOptions& options,
+               const std::vector<MachineState>& harmonic_guesses) {
   SigmaReference reference;
   HarmonicOrbitResult orbit;
   if (const Attractor* harmonic = coexisting_harmonic(search.attractors)) {
     reference = {harmonic->report.max_impact_force_n, "coexisting harmonic regime (k = 1)"};
     search.harmonic_force_n = reference.force_n;
+    search.harmonic_state = harmonic->report.end_state;
   } else if (options.harmonic_orbit_reference &&
              (orbit = find_harmonic_orbit(orbit_case(c, options.regime), search.attractors,
-                                          harmonic_orbit_options(options.regime.solver)))
+                                          harmonic_orbit_options(options.regime.solver), harmonic_guesses))
                  .found) {
+    search.harmonic_state = orbit.orbit.state;
     const std::string stability = orbit.orbit.stable ? "stable" : "unstable";
     reference = {orbit.max_impact_force_n,
                  fmt::format("harmonic orbit (k = 1) of this point, {}, max |multiplier| {:.4f}", stability,
@@ -274,9 +284,10 @@ void set_sigma(const Case& c, AttractorSearch& search, const AttractorSearchOpti
   apply_sigma_reference(search.attractors, reference);
 }
 
-/// The coverage of the random starts, which are starts [first_random, first_random + n).
-SearchCoverage coverage_of(const std::vector<Attractor>& attractors, int first_random, int n, int first_continuation,
-                           double share) {
+/// The coverage of the random starts, which are starts [first_random, first_random + n); the
+/// starts before `own` are seeds, from `first_continuation` on continuation probes.
+SearchCoverage coverage_of(const std::vector<Attractor>& attractors, int own, int first_random, int n,
+                           int first_continuation, double share) {
   SearchCoverage cov;
   cov.random_starts = n;
   cov.stated_share = share;
@@ -286,7 +297,8 @@ SearchCoverage coverage_of(const std::vector<Attractor>& attractors, int first_r
     const auto random = std::count_if(a.start_indices.begin(), a.start_indices.end(),
                                       [&](int i) { return i >= first_random && i < first_random + n; });
     if (random == 1) ++cov.singletons;
-    if (std::all_of(a.start_indices.begin(), a.start_indices.end(), [&](int i) { return i >= first_continuation; }))
+    if (std::all_of(a.start_indices.begin(), a.start_indices.end(),
+                    [&](int i) { return i < own || i >= first_continuation; }))
       ++cov.found_by_continuation_only;
   }
   cov.unseen_share_estimate = n > 0 ? static_cast<double>(cov.singletons) / n : 1.0;
@@ -295,9 +307,13 @@ SearchCoverage coverage_of(const std::vector<Attractor>& attractors, int first_r
 
 }  // namespace
 
-AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
+AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options, const SearchSeeds& seeds) {
   options.validate();
-  std::vector<MachineState> starts = initial_states(c, options.starts);
+  // The seeds first (their attractors can then capture the own starts), then the own starts.
+  std::vector<MachineState> starts;
+  for (const MachineState& s : seeds.starts) starts.push_back(carried_over(c, s, options.regime));
+  const int own = static_cast<int>(starts.size());
+  for (MachineState& s : initial_states(c, options.starts)) starts.push_back(std::move(s));
   const int first_continuation = static_cast<int>(starts.size());
   const int first_random = first_continuation - options.starts.random_starts;
   EarlyStop stop(options.cancel);
@@ -310,13 +326,14 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
     }
   }
   AttractorSearch search;
-  search.planned_starts = static_cast<int>(starts.size());
+  search.planned_starts = static_cast<int>(starts.size()) - own;
   auto reports = analyse_starts(c, starts, options, stop);
-  search.starts = static_cast<int>(std::count_if(reports.begin(), reports.end(), [](const auto& r) { return r.has_value(); }));
+  search.starts = static_cast<int>(
+      std::count_if(reports.begin() + own, reports.end(), [](const auto& r) { return r.has_value(); }));
   search.stopped = stop.why();
-  search.attractors = merge_attractors(std::move(reports), options.identity_tolerance);
-  search.coverage = coverage_of(search.attractors, first_random, options.starts.random_starts, first_continuation,
-                                options.coverage_share);
+  search.attractors = merge_attractors(std::move(reports), options.identity_tolerance, static_cast<std::size_t>(own));
+  search.coverage = coverage_of(search.attractors, own, first_random, options.starts.random_starts,
+                                first_continuation, options.coverage_share);
   for (auto& a : search.attractors) a.basin_share = static_cast<double>(a.starts_reached) / search.starts;
   std::stable_sort(search.attractors.begin(), search.attractors.end(), [](const Attractor& x, const Attractor& y) {
     if (class_rank(x.report.regime) != class_rank(y.report.regime))
@@ -328,7 +345,9 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
   // harmonic-orbit search.
   AttractorSearchOptions sigma_options = options;
   if (!search.stopped.empty()) sigma_options.harmonic_orbit_reference = false;
-  set_sigma(c, search, sigma_options);
+  std::vector<MachineState> guesses;
+  for (const MachineState& s : seeds.harmonic_guesses) guesses.push_back(carried_over(c, s, options.regime));
+  set_sigma(c, search, sigma_options, guesses);
   return search;
 }
 

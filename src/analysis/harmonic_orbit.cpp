@@ -65,7 +65,8 @@ std::optional<PeriodicOrbit> amplitude_continuation(const Case& c, Solver& solve
 }  // namespace
 
 HarmonicOrbitResult find_harmonic_orbit(const Case& c, const std::vector<Attractor>& attractors,
-                                        const HarmonicOrbitOptions& options) {
+                                        const HarmonicOrbitOptions& options,
+                                        const std::vector<MachineState>& guesses) {
   HarmonicOrbitResult out;
   if (std::holds_alternative<NewtonRestitutionContact>(c.contact)) {
     out.how = "not sought: the rigid contact law has no peak force";
@@ -83,9 +84,14 @@ HarmonicOrbitResult find_harmonic_orbit(const Case& c, const std::vector<Attract
     out.orbit = std::move(orbit);
     out.how = std::move(how);
   };
+  for (std::size_t i = 0; i < guesses.size() && !out.found && !solver.exhausted(); ++i) {
+    PeriodicOrbit orbit = solver.solve(c, guesses[i]);
+    if (is_impacting(orbit)) accept(std::move(orbit), "Newton from a neighbouring point's harmonic orbit");
+  }
   int steps = 0;
-  if (std::optional<PeriodicOrbit> orbit = amplitude_continuation(c, solver, steps); orbit && is_impacting(*orbit))
-    accept(std::move(*orbit), fmt::format("Newton along the excitation amplitude in {} steps", steps));
+  if (!out.found)
+    if (std::optional<PeriodicOrbit> orbit = amplitude_continuation(c, solver, steps); orbit && is_impacting(*orbit))
+      accept(std::move(*orbit), fmt::format("Newton along the excitation amplitude in {} steps", steps));
   for (std::size_t i = 0; i < attractors.size() && !out.found && !solver.exhausted(); ++i) {
     const RegimeReport& r = attractors[i].report;
     if (r.regime == RegimeClass::Diverged || r.regime == RegimeClass::Failed) continue;

@@ -148,6 +148,12 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
                     "studies: where a point has no harmonic orbit, use the nearest harmonic point along the first "
                     "axis (another design; warned)",
                     {}, line<A>("neighbour sigma reference")));
+  // Added with the neighbour seeds (issue 13): a store from before holds no end states to
+  // seed from; its study text lacks this line, so it is refused as another study.
+  f.push_back(field("search.neighbour_seeds", &A::neighbour_seeds, kDimensionless,
+                    "studies: also start each point from its neighbouring points' attractors, and Newton for its "
+                    "harmonic orbit from theirs (computed in passes: deterministic)",
+                    {}, line<A>("neighbour seeds")));
   f.push_back(field("search.threads", &A::threads, kDimensionless, "worker threads (0: all cores), 1", {},
                     excluded<A>("results do not depend on the thread count")));
   f.push_back(field("search.sequential_starts", &A::sequential_starts, kDimensionless,

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // One point of a study: the attractor search at the point, reduced to what the study keeps.
+#include <cstdlib>
 #include <limits>
 #include <new>
 
@@ -31,19 +32,24 @@ SweepAttractor reduce(const Attractor& a) {
   r.settled = rep.settled;
   for (const auto& p : rep.stroboscope) r.stroboscope_w1_m.push_back(p.w1);
   r.largest_lyapunov_per_s = rep.largest_lyapunov_per_s;
+  r.end_state = rep.end_state;
   return r;
 }
 
 }  // namespace
 
-SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p) {
+SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p,
+                                     const SearchSeeds& seeds) {
   const CaseFile point = point_case(base, def, p);
   AttractorSearchOptions o = def.search;
   o.regime.solver = point.solver;
   o.threads = 1;  // points run in parallel; the starts of one point one after another
   o.sequential_starts = true;
   o.regime.record_portrait = false;
-  const AttractorSearch search = find_attractors(point.machine, o);
+  // A seeded point has states from nearby parameters already: the two continuation probes
+  // (states from f (1 +- step)) play the same part and are not run (docs/regimes-and-sweeps.md).
+  if (!seeds.starts.empty() && !std::getenv("VIBROIMPACT_SEEDED_PROBES")) o.starts.continuation_step = 0.0;
+  const AttractorSearch search = find_attractors(point.machine, o, seeds);
   // A point is stored whole or not at all: a search that ran out of memory fails the point
   // as before (the durable store keeps the finished points; --resume reruns this one).
   if (!search.stopped.empty()) throw std::bad_alloc();
@@ -54,6 +60,7 @@ SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition
   r.harmonic_force_n = search.harmonic_force_n;
   r.note = search.note;
   r.coverage = search.coverage;
+  r.harmonic_state = search.harmonic_state;
   return r;
 }
 

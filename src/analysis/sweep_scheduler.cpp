@@ -29,20 +29,21 @@ class SweepScheduler {
         run_(run),
         branch_length_(def.bifurcation.enabled ? def.axes.at(0).values.size() : 0) {}
 
-  /// Cuts the results to the study's shape and lists the work: the two branches first (long
-  /// sequential chains), then the missing points.
-  std::vector<SweepTask> plan() {
+  /// Cuts the results to the study's shape and lists the work of each seed pass (sweep.hpp):
+  /// the two branches first (long sequential chains, in pass 0), then the missing points.
+  std::vector<std::vector<SweepTask>> plan() {
     if (done_.points.size() != def_.point_count()) done_.points.resize(def_.point_count());
     if (done_.up.size() > branch_length_) done_.up.resize(branch_length_);
     if (done_.down.size() > branch_length_) done_.down.resize(branch_length_);
-    std::vector<SweepTask> tasks;
+    std::vector<std::vector<SweepTask>> tasks(static_cast<std::size_t>(seed_passes(def_)));
     if (def_.bifurcation.enabled) {
-      if (done_.up.size() < branch_length_) tasks.push_back({SweepTask::Kind::Branch, BranchDirection::Up, 0});
-      if (done_.down.size() < branch_length_) tasks.push_back({SweepTask::Kind::Branch, BranchDirection::Down, 0});
+      if (done_.up.size() < branch_length_) tasks[0].push_back({SweepTask::Kind::Branch, BranchDirection::Up, 0});
+      if (done_.down.size() < branch_length_) tasks[0].push_back({SweepTask::Kind::Branch, BranchDirection::Down, 0});
       total_units_ += 2 * branch_length_ - done_.up.size() - done_.down.size();
     }
     for (std::size_t p = 0; p < done_.points.size(); ++p)
-      if (!done_.points[p]) tasks.push_back({SweepTask::Kind::Point, BranchDirection::Up, p});
+      if (!done_.points[p])
+        tasks[static_cast<std::size_t>(seed_pass(def_, p))].push_back({SweepTask::Kind::Point, BranchDirection::Up, p});
     total_units_ += done_.points.size() - done_.points_done();
     return tasks;
   }
@@ -63,8 +64,14 @@ class SweepScheduler {
 
   void run_point(std::size_t p) {
     if (cancelled()) return;
+    SearchSeeds seeds;
+    {
+      // The sources are of an earlier pass: fixed by now (the lock only orders the reads).
+      std::lock_guard lock(mutex_);
+      seeds = neighbour_seeds(def_, done_, p);
+    }
     SweepRecord record;
-    record.point = compute_sweep_point(base_, def_, p);
+    record.point = compute_sweep_point(base_, def_, p, seeds);
     finish(std::move(record));
   }
 
@@ -134,8 +141,11 @@ SweepResults run_sweep(const CaseFile& base, const SweepDefinition& def, SweepRe
                        const SweepRunOptions& run) {
   def.validate();
   SweepScheduler scheduler(base, def, done, run);
-  const std::vector<SweepTask> tasks = scheduler.plan();
-  parallel_for(tasks.size(), run.threads, [&](std::size_t t) { scheduler.run(tasks[t]); });
+  // One pass after the other: a pass's seeds are the results of the passes before it.
+  for (const std::vector<SweepTask>& tasks : scheduler.plan()) {
+    if (run.cancel && run.cancel->load()) break;
+    parallel_for(tasks.size(), run.threads, [&](std::size_t t) { scheduler.run(tasks[t]); });
+  }
   return done;
 }
 

@@ -63,7 +63,8 @@ void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const 
   if (unit < points) {
     if (stop()) return;
     SweepRecord record;
-    record.point = compute_sweep_point(base, def, static_cast<std::size_t>(unit));
+    const auto p = static_cast<std::size_t>(unit);
+    record.point = compute_sweep_point(base, def, p, neighbour_seeds(def, done, p));
     emit(std::move(record));
     return;
   }

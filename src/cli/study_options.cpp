@@ -52,6 +52,9 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
       "Studies: where a point has no harmonic orbit, take sigma's reference from the nearest harmonic point along "
       "the first axis (another design; warned)");
   command.add_flag_function(
+      "--no-neighbour-seeds", [&o](std::int64_t) { o.field_texts["search.neighbour_seeds"] = "false"; },
+      "Studies: search every point on its own, not also from its neighbouring points' attractors");
+  command.add_flag_function(
       "--no-harmonic-orbit-reference", [&o](std::int64_t) { o.field_texts["search.harmonic_orbit_reference"] = "false"; },
       "Do not seek the point's own harmonic orbit (Newton) as sigma's reference");
   command.add_flag("-q,--quiet", o.quiet, "No progress line on stderr");

@@ -9,7 +9,7 @@ namespace vibroimpact {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 static_assert(sizeof(Finding) == 104, "Finding changed: encode its new fields in envelope_point_bytes.cpp");
 static_assert(sizeof(EnvelopePoint) == 72, "EnvelopePoint changed: encode its new fields in envelope_point_bytes.cpp");
-static_assert(sizeof(EnvelopePointCheck) == 352, "EnvelopePointCheck changed: encode its new fields here");
+static_assert(sizeof(EnvelopePointCheck) == 424, "EnvelopePointCheck changed: encode its new fields here");
 #endif
 
 void encode(ByteWriter& w, const Finding& f) {

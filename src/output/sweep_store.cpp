@@ -73,8 +73,11 @@ ContactMode mode_of(const std::string& s) {
   throw std::runtime_error("unknown contact mode " + s);
 }
 
+json state_json(const MachineState& s);
+MachineState state_of(const json& j);
+
 json attractor_json(const SweepAttractor& a) {
-  return json{{"regime", to_string(a.regime)},
+  json j{{"regime", to_string(a.regime)},
               {"k", a.multiplicity},
               {"basin_share", number(a.basin_share)},
               {"starts_reached", a.starts_reached},
@@ -91,6 +94,8 @@ json attractor_json(const SweepAttractor& a) {
               {"settled", a.settled},
               {"strobe_w1_m", numbers(a.stroboscope_w1_m)},
               {"lyapunov_per_s", number(a.largest_lyapunov_per_s)}};
+  if (a.end_state) j["end"] = state_json(*a.end_state);  // a neighbour's seed
+  return j;
 }
 
 SweepAttractor attractor_of(const json& j) {
@@ -112,6 +117,7 @@ SweepAttractor attractor_of(const json& j) {
   a.settled = j.at("settled").get<bool>();
   a.stroboscope_w1_m = numbers_of(j.at("strobe_w1_m"));
   if (j.contains("lyapunov_per_s")) a.largest_lyapunov_per_s = number_of(j.at("lyapunov_per_s"));  // not in old stores
+  if (j.contains("end")) a.end_state = state_of(j.at("end"));
   return a;
 }
 
@@ -159,13 +165,15 @@ json record_json(const SweepRecord& r) {
     const SweepPointResult& p = *r.point;
     json a = json::array();
     for (const auto& at : p.attractors) a.push_back(attractor_json(at));
-    return json{{"type", "point"},
-                {"index", p.index},
-                {"values", numbers(p.values)},
-                {"harmonic_force_n", p.harmonic_force_n ? number(*p.harmonic_force_n) : json(nullptr)},
-                {"note", p.note},
-                {"coverage", coverage_json(p.coverage)},
-                {"attractors", a}};
+    json j{{"type", "point"},
+           {"index", p.index},
+           {"values", numbers(p.values)},
+           {"harmonic_force_n", p.harmonic_force_n ? number(*p.harmonic_force_n) : json(nullptr)},
+           {"note", p.note},
+           {"coverage", coverage_json(p.coverage)},
+           {"attractors", a}};
+    if (p.harmonic_state) j["harmonic_state"] = state_json(*p.harmonic_state);
+    return j;
   }
   const BifurcationStep& s = r.step.value();
   return json{{"type", "step"},
@@ -195,6 +203,7 @@ SweepRecord record_of(const json& j) {
     p.note = j.at("note").get<std::string>();
     p.coverage = coverage_of(j);
     for (const auto& a : j.at("attractors")) p.attractors.push_back(attractor_of(a));
+    if (j.contains("harmonic_state")) p.harmonic_state = state_of(j.at("harmonic_state"));
     r.point = std::move(p);
   } else if (type == "step") {
     BifurcationStep s;

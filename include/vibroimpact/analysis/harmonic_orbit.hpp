@@ -51,7 +51,10 @@ struct HarmonicOrbitResult {
 
 /// The harmonic orbit of `c` (constant mass; header comment). `attractors`: those found at
 /// the same point, tried first as guesses. Rigid contact: not found (Fmax is not defined).
+/// `guesses` (e.g. a neighbouring design's harmonic orbit) are tried first, one Newton solve
+/// each; the first that converges to an impacting orbit is taken.
 HarmonicOrbitResult find_harmonic_orbit(const Case& c, const std::vector<Attractor>& attractors,
-                                        const HarmonicOrbitOptions& options = {});
+                                        const HarmonicOrbitOptions& options = {},
+                                        const std::vector<MachineState>& guesses = {});
 
 }  // namespace vibroimpact

@@ -202,6 +202,23 @@ struct AttractorSearch {
   /// Empty: every start ran. Else why the search stopped early (AttractorSearchOptions::cancel,
   /// out of memory): the attractors are those of the starts that finished.
   std::string stopped;
+  /// A state on the point's harmonic (k = 1) orbit, at a stroboscopic instant: the coexisting
+  /// harmonic regime's end state, else the Newton orbit sigma used; none if neither exists.
+  /// A study hands it to the neighbouring points as Newton's first guess (SearchSeeds).
+  std::optional<MachineState> harmonic_state;
+};
+
+/// States from nearby parameters (a study's neighbouring points, sweep.hpp) that a search
+/// tries besides its own starts. They are no sample of the start box: they find attractors
+/// but are not counted in the basin shares (Attractor::starts_reached) nor in the coverage.
+struct SearchSeeds {
+  /// Extra starts, run first so that the own starts can be captured by what they reach
+  /// (analyse_regime's `known`). Each is moved to this case's next stroboscopic instant,
+  /// given its load mass and a consistent contact mode.
+  std::vector<MachineState> starts;
+  /// Newton's first guesses for the harmonic orbit, tried in order before the amplitude
+  /// continuation of harmonic_orbit.hpp (continuation along the study's grid).
+  std::vector<MachineState> harmonic_guesses;
 };
 
 struct AttractorSearchOptions {
@@ -217,6 +234,9 @@ struct AttractorSearchOptions {
   /// Studies only: where a point has no harmonic orbit either, the harmonic regime of the
   /// nearest point along the first axis (another design: named in a warning).
   bool neighbour_sigma_reference = false;
+  /// Studies only: each point's search also starts from its neighbouring points' attractors and
+  /// takes their harmonic orbit as Newton's first guess (SearchSeeds; the passes of sweep.hpp).
+  bool neighbour_seeds = true;
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).
@@ -236,7 +256,8 @@ struct AttractorSearchOptions {
 /// attractors of earlier ones (capture, see sequential_starts); which ones they know is fixed
 /// by the options, so the result does not depend on the thread count. Throws InvalidOption
 /// (options.validate()) before anything runs, e.g. for a set with no start.
-AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options = {});
+AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options = {},
+                                const SearchSeeds& seeds = {});
 
 /// True when two samples of stroboscopic points (at least 8 each) look like samples of one
 /// set: a point of either is, in the median, no farther from the other sample than three

@@ -96,6 +96,9 @@ struct SweepAttractor {
   /// Largest Lyapunov exponent of an irregular regime, 1/s (NaN: not computed; computed only
   /// with regime.lyapunov_periods > 0).
   double largest_lyapunov_per_s = std::numeric_limits<double>::quiet_NaN();
+  /// Where the representative start's analysis ended: a seed for the neighbouring points
+  /// (none in stores written before seeds existed).
+  std::optional<MachineState> end_state;
 };
 
 struct SweepPointResult {
@@ -105,10 +108,14 @@ struct SweepPointResult {
   std::optional<double> harmonic_force_n;  // Fmax of the coexisting harmonic regime
   std::string note;
   SearchCoverage coverage;  // of the point's attractor search (find_attractors)
+  std::optional<MachineState> harmonic_state;  // on the harmonic orbit (AttractorSearch), a seed
 };
 
-/// Runs find_attractors at point p (single-threaded) and reduces the result.
-SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p);
+/// Runs find_attractors at point p (single-threaded) with `seeds` and reduces the result.
+SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p,
+                                     const SearchSeeds& seeds = {});
+
+
 
 enum class BranchDirection { Up, Down };
 const char* to_string(BranchDirection d);
@@ -163,6 +170,25 @@ struct SweepResults {
   std::size_t points_done() const;
   bool complete(const SweepDefinition& def) const;
 };
+
+// ----- Neighbour seeds (AttractorSearchOptions::neighbour_seeds) -----
+// The points are computed in passes; a point's seeds come only from points of earlier passes,
+// whose results are fixed before its pass begins, so a result never depends on which thread
+// or rank computed what first. With L passes, point (i0, i1) belongs to the first pass l
+// whose spacing s_l = 2^(L-1-l) divides both i0 and i1 (pass 0: the coarsest grid); its seeds
+// are the attractors (and the harmonic orbits) of the earlier-pass points q with
+// |q0 - i0| <= s_l and |q1 - i1| <= s_l, in index order, one per family: a periodic
+// attractor of the same k and Fmax within 2 % as one taken already, or an irregular or
+// impact-free one of a class taken already, adds no seed. Without seeds there is one pass.
+
+/// The number of passes of the study (1 without neighbour seeds).
+int seed_passes(const SweepDefinition& def);
+/// The pass of point p, 0 .. seed_passes(def) - 1.
+int seed_pass(const SweepDefinition& def, std::size_t p);
+/// The points whose results seed point p (all of an earlier pass), in index order.
+std::vector<std::size_t> seed_sources(const SweepDefinition& def, std::size_t p);
+/// The seeds of point p from `done` (every seed source must be done: std::logic_error otherwise).
+SearchSeeds neighbour_seeds(const SweepDefinition& def, const SweepResults& done, std::size_t p);
 
 /// A finished unit of work, handed to the caller (e.g. the result store) as soon as it exists.
 struct SweepRecord {

@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -254,6 +256,49 @@ TEST(SweepDeterminism, NeighbourSeededMapSameForOneTwoAndThreeThreads) {
   def.search.neighbour_seeds = false;
   EXPECT_EQ(seed_passes(def), 1);
   EXPECT_TRUE(seed_sources(def, 6).empty());
+}
+
+/// The k = 3 rows of point `p` of a 1-D sweep.csv: (Fmax, basin_share) each.
+std::vector<std::pair<double, double>> third_subharmonics(const std::string& csv, int p) {
+  std::vector<std::pair<double, double>> out;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header: point,<key>,attractor,regime,k,basin_share,impacts,Fmax,...
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() > 7 && std::stoi(cells[0]) == p && cells[3] == "periodic" && cells[4] == "3")
+      out.emplace_back(std::stod(cells[7]), std::stod(cells[5]));
+  }
+  return out;
+}
+
+// Reference: issue 13's observation (tests/attractor_starts_test.cpp): at offset 30 mm,
+// C2 = 6 C1, 16 Hz a second k = 3 attractor (Fmax 125.2 kN) coexists with the 140.8 kN one that
+// the starts near the static equilibrium reach; a downward frequency sweep lands on it. In a
+// sweep over 15.84, 16, 16.16 Hz the 16 Hz point is of the seeded pass: its own starts (no
+// continuation probes) reach only the 140.8 kN attractor, and the 15.84 Hz neighbour's k = 3
+// attractor (154.6 kN there), continued down to 16 Hz as a seed, lands on the 125.2 kN one.
+// It is listed with basin share 0: no start of the box reached it.
+TEST(SweepSeeds, CoexistingThirdSubharmonicReachedOnlyFromTheNeighboursAttractor) {
+  TempDir dir;
+  const std::string example = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
+  const std::string common =
+      "sweep " + quoted(example) + " --vary excitation.frequency=15.84Hz:16.16Hz:3 --quiet --no-plots";
+  const CliRun seeded = run_cli(dir, common + " -o seeded");
+  ASSERT_EQ(seeded.exit_code, 0) << seeded.err;
+  const CliRun alone = run_cli(dir, common + " --no-neighbour-seeds --continuation-step 0 -o alone");
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  const auto with_seeds = third_subharmonics(read_text_file(dir.path() / "seeded" / "sweep.csv"), 1);
+  const auto own_only = third_subharmonics(read_text_file(dir.path() / "alone" / "sweep.csv"), 1);
+  ASSERT_EQ(own_only.size(), 1u);
+  EXPECT_NEAR(own_only[0].first, 140.8e3, 0.001 * 140.8e3);
+  ASSERT_EQ(with_seeds.size(), 2u);
+  EXPECT_NEAR(with_seeds[0].first, 125.2e3, 0.01 * 125.2e3);  // settled within the default budget: 1 %
+  EXPECT_EQ(with_seeds[0].second, 0.0);
+  EXPECT_NEAR(with_seeds[1].first, 140.8e3, 0.001 * 140.8e3);
+  EXPECT_EQ(with_seeds[1].second, 1.0);
 }
 
 TEST(SweepDeterminism, CliCsvFilesByteIdenticalForOneAndTwoThreads) {

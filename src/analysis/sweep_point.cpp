@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // One point of a study: the attractor search at the point, reduced to what the study keeps.
-#include <cstdlib>
 #include <limits>
 #include <new>
 
@@ -48,7 +47,7 @@ SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition
   o.regime.record_portrait = false;
   // A seeded point has states from nearby parameters already: the two continuation probes
   // (states from f (1 +- step)) play the same part and are not run (docs/regimes-and-sweeps.md).
-  if (!seeds.starts.empty() && !std::getenv("VIBROIMPACT_SEEDED_PROBES")) o.starts.continuation_step = 0.0;
+  if (!seeds.starts.empty()) o.starts.continuation_step = 0.0;
   const AttractorSearch search = find_attractors(point.machine, o, seeds);
   // A point is stored whole or not at all: a search that ran out of memory fails the point
   // as before (the durable store keeps the finished points; --resume reruns this one).

@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -212,6 +214,93 @@ TEST(SweepDeterminism, SameResultsForOneAndTwoThreads) {
   EXPECT_EQ(sweep_csv(def, a), sweep_csv(def, b));
 }
 
+// Reference: the passes of sweep.hpp. A map of 5 x 3 points has pass 0 at even (i0, i1);
+// every other point is seeded by its pass-0 neighbours within one step, and its results, like
+// every point's, are the same for 1, 2 and 3 threads (the seeds are fixed before its pass).
+TEST(SweepDeterminism, NeighbourSeededMapSameForOneTwoAndThreeThreads) {
+  const CaseFile c = paper_dual_spring();
+  SweepDefinition def;
+  def.axes.push_back(parse_sweep_axis("support.offset=24mm:36mm:5", c));
+  def.axes.push_back(parse_sweep_axis("support.extra_stiffness=15840kN/m,31680kN/m,52800kN/m", c));
+  def.search = quick_search();
+  ASSERT_TRUE(def.search.neighbour_seeds);  // the default
+  ASSERT_EQ(seed_passes(def), 2);
+  EXPECT_EQ(seed_pass(def, 0), 0);
+  EXPECT_EQ(seed_pass(def, 2), 0);
+  EXPECT_EQ(seed_pass(def, 1), 1);
+  EXPECT_EQ(seed_sources(def, 1), (std::vector<std::size_t>{0, 2}));
+  EXPECT_EQ(seed_sources(def, 6), (std::vector<std::size_t>{0, 2, 10, 12}));  // (1, 1): the four diagonals
+  EXPECT_EQ(seed_sources(def, 5), (std::vector<std::size_t>{0, 10}));         // (0, 1): above and below
+  std::vector<std::string> csv;
+  SweepResults first;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    SweepRunOptions run;
+    run.threads = threads;
+    const SweepResults r = run_sweep(c, def, SweepResults::empty_for(def), run);
+    ASSERT_TRUE(r.complete(def));
+    csv.push_back(sweep_csv(def, r));
+    if (threads == 1) first = r;
+  }
+  EXPECT_EQ(csv[0], csv[1]);
+  EXPECT_EQ(csv[0], csv[2]);
+  // Seeding took place: a pass-1 point has seeds (at most one per attractor of its sources),
+  // and its record keeps its own end states and harmonic orbit for later resumes.
+  const SearchSeeds seeds = neighbour_seeds(def, first, 6);
+  std::size_t source_attractors = 0;
+  for (std::size_t q : seed_sources(def, 6)) source_attractors += first.points[q]->attractors.size();
+  EXPECT_GE(seeds.starts.size(), 1u);
+  EXPECT_LE(seeds.starts.size(), source_attractors);
+  EXPECT_FALSE(seeds.harmonic_guesses.empty());
+  for (const auto& a : first.points[6]->attractors) EXPECT_TRUE(a.end_state.has_value());
+  // Without seeds there is one pass and no seed source.
+  def.search.neighbour_seeds = false;
+  EXPECT_EQ(seed_passes(def), 1);
+  EXPECT_TRUE(seed_sources(def, 6).empty());
+}
+
+/// The k = 3 rows of point `p` of a 1-D sweep.csv: (Fmax, basin_share) each.
+std::vector<std::pair<double, double>> third_subharmonics(const std::string& csv, int p) {
+  std::vector<std::pair<double, double>> out;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header: point,<key>,attractor,regime,k,basin_share,impacts,Fmax,...
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() > 7 && std::stoi(cells[0]) == p && cells[3] == "periodic" && cells[4] == "3")
+      out.emplace_back(std::stod(cells[7]), std::stod(cells[5]));
+  }
+  return out;
+}
+
+// Reference: issue 13's observation (tests/attractor_starts_test.cpp): at offset 30 mm,
+// C2 = 6 C1, 16 Hz a second k = 3 attractor (Fmax 125.2 kN) coexists with the 140.8 kN one that
+// the starts near the static equilibrium reach; a downward frequency sweep lands on it. In a
+// sweep over 15.84, 16, 16.16 Hz the 16 Hz point is of the seeded pass: its own starts (no
+// continuation probes) reach only the 140.8 kN attractor, and the 15.84 Hz neighbour's k = 3
+// attractor (154.6 kN there), continued down to 16 Hz as a seed, lands on the 125.2 kN one.
+// It is listed with basin share 0: no start of the box reached it.
+TEST(SweepSeeds, CoexistingThirdSubharmonicReachedOnlyFromTheNeighboursAttractor) {
+  TempDir dir;
+  const std::string example = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
+  const std::string common =
+      "sweep " + quoted(example) + " --vary excitation.frequency=15.84Hz:16.16Hz:3 --quiet --no-plots";
+  const CliRun seeded = run_cli(dir, common + " -o seeded");
+  ASSERT_EQ(seeded.exit_code, 0) << seeded.err;
+  const CliRun alone = run_cli(dir, common + " --no-neighbour-seeds --continuation-step 0 -o alone");
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  const auto with_seeds = third_subharmonics(read_text_file(dir.path() / "seeded" / "sweep.csv"), 1);
+  const auto own_only = third_subharmonics(read_text_file(dir.path() / "alone" / "sweep.csv"), 1);
+  ASSERT_EQ(own_only.size(), 1u);
+  EXPECT_NEAR(own_only[0].first, 140.8e3, 0.001 * 140.8e3);
+  ASSERT_EQ(with_seeds.size(), 2u);
+  EXPECT_NEAR(with_seeds[0].first, 125.2e3, 0.01 * 125.2e3);  // settled within the default budget: 1 %
+  EXPECT_EQ(with_seeds[0].second, 0.0);
+  EXPECT_NEAR(with_seeds[1].first, 140.8e3, 0.001 * 140.8e3);
+  EXPECT_EQ(with_seeds[1].second, 1.0);
+}
+
 TEST(SweepDeterminism, CliCsvFilesByteIdenticalForOneAndTwoThreads) {
   TempDir dir;
   const std::string example = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
@@ -248,8 +337,16 @@ TEST(SweepStoreRecords, RoundTripIsExactAndTornLinesAreRejected) {
   a.sigma = std::numeric_limits<double>::quiet_NaN();
   a.sigma_reference = "none: \"quoted\", with commas";
   a.stroboscope_w1_m = {1e-300, -2.5e-3, 0.030000000000000002};
+  MachineState end;
+  end.t_s = 12.345678901234567;
+  for (std::size_t i = 0; i < end.x.size(); ++i) end.x[i] = 1.0 / (3.0 + static_cast<double>(i));
+  end.mode = ContactMode::Pressing;
+  a.end_state = end;
   p.attractors = {a};
   p.harmonic_force_n = std::nullopt;
+  end.mode = ContactMode::Separated;
+  end.t_s = 0.1;
+  p.harmonic_state = end;
   rec.point = p;
   const std::string line = sweep_record_line(rec);
   ASSERT_EQ(line.back(), '\n');
@@ -261,6 +358,13 @@ TEST(SweepStoreRecords, RoundTripIsExactAndTornLinesAreRejected) {
   EXPECT_TRUE(std::isnan(back.point->attractors[0].sigma));
   EXPECT_EQ(back.point->attractors[0].stroboscope_w1_m, a.stroboscope_w1_m);
   EXPECT_EQ(back.point->attractors[0].sigma_reference, a.sigma_reference);
+  // The seeds' states, exactly (a resumed study seeds its next pass from them).
+  ASSERT_TRUE(back.point->attractors[0].end_state && back.point->harmonic_state);
+  EXPECT_EQ(back.point->attractors[0].end_state->x, a.end_state->x);
+  EXPECT_EQ(back.point->attractors[0].end_state->t_s, a.end_state->t_s);
+  EXPECT_EQ(back.point->attractors[0].end_state->mode, ContactMode::Pressing);
+  EXPECT_EQ(back.point->harmonic_state->x, p.harmonic_state->x);
+  EXPECT_EQ(back.point->harmonic_state->t_s, 0.1);
   // A torn line (no newline, or cut anywhere) and a flipped byte are rejected.
   EXPECT_FALSE(parse_sweep_record_line(line.substr(0, line.size() - 1), back));
   EXPECT_FALSE(parse_sweep_record_line(line.substr(0, line.size() / 2) + "\n", back));

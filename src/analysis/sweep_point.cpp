@@ -45,9 +45,11 @@ SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition
   o.threads = 1;  // points run in parallel; the starts of one point one after another
   o.sequential_starts = true;
   o.regime.record_portrait = false;
-  // A seeded point has states from nearby parameters already: the two continuation probes
-  // (states from f (1 +- step)) play the same part and are not run (docs/regimes-and-sweeps.md).
-  if (!seeds.starts.empty()) o.starts.continuation_step = 0.0;
+  // A point seeded from both sides has states from nearby parameters already: the two
+  // continuation probes (states from f (1 +- step)) play the same part and are not run. At the
+  // end of an axis (one source point) they are: there the seeds alone lost the nominal
+  // machine's second k = 3 attractor in a mass study (docs/regimes-and-sweeps.md).
+  if (!seeds.starts.empty() && seeds.source_points >= 2) o.starts.continuation_step = 0.0;
   const AttractorSearch search = find_attractors(point.machine, o, seeds);
   // A point is stored whole or not at all: a search that ran out of memory fails the point
   // as before (the durable store keeps the finished points; --resume reruns this one).

@@ -73,6 +73,7 @@ SearchSeeds neighbour_seeds(const SweepDefinition& def, const SweepResults& done
     if (q >= done.points.size() || !done.points[q])
       throw std::logic_error(fmt::format("neighbour_seeds: point {} seeds point {} but is not done", q, p));
     const SweepPointResult& source = *done.points[q];
+    ++seeds.source_points;
     for (const SweepAttractor& a : source.attractors) {
       const bool usable = a.regime != RegimeClass::Diverged && a.regime != RegimeClass::Failed;
       if (!usable || !a.end_state) continue;

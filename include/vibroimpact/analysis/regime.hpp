@@ -219,6 +219,9 @@ struct SearchSeeds {
   /// Newton's first guesses for the harmonic orbit, tried in order before the amplitude
   /// continuation of harmonic_orbit.hpp (continuation along the study's grid).
   std::vector<MachineState> harmonic_guesses;
+  /// How many neighbouring points the seeds came from: a point with fewer than two (the end of
+  /// an axis) keeps its continuation probes (sweep_point.cpp).
+  std::size_t source_points = 0;
 };
 
 struct AttractorSearchOptions {

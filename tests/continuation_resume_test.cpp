@@ -8,22 +8,23 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <unistd.h>
-#include <sys/wait.h>
 
-#include <chrono>
 #include <random>
-#include <sstream>
-#include <thread>
 
-#include "support/test_helpers.hpp"
+#include "support/cli_process.hpp"
 
 namespace vibroimpact {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliExit;
+using testing::count_store_records;
 using testing::read_text_file;
+using testing::run_cli;
+using testing::signal_after;
+using testing::spawn_cli;
 using testing::TempDir;
+using testing::with;
 
 const std::string kExample = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
 // The harmonic orbit over offset 60 -> 30 mm (C2 = 12 C1): about 60 points in 1 s, a stage
@@ -31,84 +32,13 @@ const std::string kExample = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/pa
 const std::vector<std::string> kBranch = {"continue",  kExample,    "--set", "support.extra_stiffness=63360kN/m",
                                           "--param",   "support.offset=60mm:30mm", "--no-plots", "--quiet"};
 
-struct CliRun {
-  int exit_code = -1;
-  bool killed = false;
-  std::string err;
-};
-
-pid_t spawn_cli(const std::vector<std::string>& args, const fs::path& err_file) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::FILE* err = std::freopen(err_file.c_str(), "w", stderr);
-    (void)err;
-    std::FILE* out = std::freopen("/dev/null", "w", stdout);
-    (void)out;
-    std::vector<char*> argv;
-    std::string cli = VIBROIMPACT_CLI;
-    argv.push_back(cli.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(cli.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-CliRun wait_cli(pid_t pid, const fs::path& err_file) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  CliRun r;
-  r.killed = WIFSIGNALED(status);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_text_file(err_file);
-  return r;
-}
-
-CliRun run_cli(const std::vector<std::string>& args, const fs::path& err_file) {
-  return wait_cli(spawn_cli(args, err_file), err_file);
-}
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-std::size_t count_records(const fs::path& store) {
-  if (!fs::exists(store)) return 0;
-  std::size_t n = 0;
-  std::istringstream in(read_text_file(store));
-  for (std::string line; std::getline(in, line);) n += !line.empty() && line[0] != '#';
-  return n;
-}
-
-/// Sends `signal` to the running command once its store holds `records` records.
-CliRun signal_after(pid_t pid, const fs::path& store, std::size_t records, int signal, const fs::path& err_file) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (count_records(store) >= records) {
-      kill(pid, signal);
-      break;
-    }
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) {  // finished before it could be stopped
-      CliRun r;
-      r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      return r;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return wait_cli(pid, err_file);
-}
-
 TEST(ContinuationResume, KilledTwiceAtRandomMomentsTheResumedBranchIsByteIdentical) {
   TempDir dir;
   const auto err = dir.path() / "stderr.txt";
   const fs::path ref = dir.path() / "ref";
-  const CliRun uninterrupted = run_cli(with(kBranch, {"-o", ref.string()}), err);
+  const CliExit uninterrupted = run_cli(with(kBranch, {"-o", ref.string()}), err);
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.err;
-  const std::size_t records = count_records(ref / "continue.store");  // the points and the end record
+  const std::size_t records = count_store_records(ref / "continue.store");  // the points and the end record
   ASSERT_GE(records, 40u);
 
   // Random moments (a different pair each run; the seed is printed for a failure's rerun).
@@ -120,20 +50,20 @@ TEST(ContinuationResume, KilledTwiceAtRandomMomentsTheResumedBranchIsByteIdentic
                std::to_string(second) + " of " + std::to_string(records) + " records");
   const fs::path run = dir.path() / "run";
   const fs::path store = run / "continue.store";
-  const CliRun a = signal_after(spawn_cli(with(kBranch, {"-o", run.string()}), err), store, first, SIGKILL, err);
+  const CliExit a = signal_after(spawn_cli(with(kBranch, {"-o", run.string()}), err), store, first, SIGKILL, err);
   ASSERT_TRUE(a.killed) << "finished before it could be killed";
   EXPECT_FALSE(fs::exists(run / "branch.csv"));
-  const CliRun b = signal_after(spawn_cli(with(kBranch, {"-o", run.string(), "--resume"}), err), store, second,
-                                SIGKILL, err);
+  const CliExit b =
+      signal_after(spawn_cli(with(kBranch, {"-o", run.string(), "--resume"}), err), store, second, SIGKILL, err);
   ASSERT_TRUE(b.killed) << "finished before it could be killed";
-  const CliRun c = run_cli(with(kBranch, {"-o", run.string(), "--resume"}), err);
+  const CliExit c = run_cli(with(kBranch, {"-o", run.string(), "--resume"}), err);
   ASSERT_EQ(c.exit_code, 0) << c.err;
   EXPECT_EQ(read_text_file(run / "branch.csv"), read_text_file(ref / "branch.csv"));
   EXPECT_EQ(read_text_file(run / "bifurcations.csv"), read_text_file(ref / "bifurcations.csv"));
-  EXPECT_EQ(count_records(store), records);  // nothing computed twice into the store
+  EXPECT_EQ(count_store_records(store), records);  // nothing computed twice into the store
 
   // Without --resume the store is not overwritten.
-  const CliRun again = run_cli(with(kBranch, {"-o", run.string()}), err);
+  const CliExit again = run_cli(with(kBranch, {"-o", run.string()}), err);
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("use --resume to continue it, or --overwrite"), std::string::npos) << again.err;
 }
@@ -144,7 +74,7 @@ TEST(ContinuationResume, CtrlCWritesTheBranchSoFarAndResumeFinishesIt) {
   const fs::path ref = dir.path() / "ref";
   ASSERT_EQ(run_cli(with(kBranch, {"-o", ref.string()}), err).exit_code, 0);
   const fs::path run = dir.path() / "run";
-  const CliRun stopped =
+  const CliExit stopped =
       signal_after(spawn_cli(with(kBranch, {"-o", run.string()}), err), run / "continue.store", 20, SIGINT, err);
   ASSERT_EQ(stopped.exit_code, 130) << stopped.err;
   EXPECT_NE(stopped.err.find("with --resume to finish"), std::string::npos) << stopped.err;
@@ -168,25 +98,25 @@ TEST(ContinuationFromRegime, StartsFromAnAttractorAndRefusesWhatDoesNotFit) {
     return run_cli(with(cont, {"--param", range, "--from-regime", reference, "-o", (dir.path() / out).string()}), err);
   };
   // The example's attractors at 30 mm are both k = 3 orbits: the branch is of k = 3.
-  const CliRun ok = from("support.offset=30mm:31mm", regime.string() + "#2", "ok");
+  const CliExit ok = from("support.offset=30mm:31mm", regime.string() + "#2", "ok");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   const std::string branch = read_text_file(dir.path() / "ok" / "branch.csv");
   EXPECT_NE(branch.find("\n0,0.03,"), std::string::npos) << branch.substr(0, 400);
-  const CliRun missing = from("support.offset=30mm:31mm", (dir.path() / "nothere").string(), "m");
+  const CliExit missing = from("support.offset=30mm:31mm", (dir.path() / "nothere").string(), "m");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
-  const CliRun index = from("support.offset=30mm:31mm", regime.string() + "#9", "i");
+  const CliExit index = from("support.offset=30mm:31mm", regime.string() + "#9", "i");
   EXPECT_EQ(index.exit_code, 2);
   EXPECT_NE(index.err.find("there is no attractor #9"), std::string::npos) << index.err;
-  const CliRun bad = from("support.offset=30mm:31mm", regime.string() + "#two", "b");
+  const CliExit bad = from("support.offset=30mm:31mm", regime.string() + "#two", "b");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--from-regime"), std::string::npos) << bad.err;
-  const CliRun elsewhere = from("support.offset=32mm:33mm", regime.string(), "e");
+  const CliExit elsewhere = from("support.offset=32mm:33mm", regime.string(), "e");
   EXPECT_EQ(elsewhere.exit_code, 2);
   EXPECT_NE(elsewhere.err.find("was run at support.offset = 0.03"), std::string::npos) << elsewhere.err;
-  const CliRun other = run_cli(with(cont, {"--set", "frame.mass=16000", "--param", "support.offset=30mm:31mm",
-                                           "--from-regime", regime.string(), "-o", (dir.path() / "o").string()}),
-                               err);
+  const CliExit other = run_cli(with(cont, {"--set", "frame.mass=16000", "--param", "support.offset=30mm:31mm",
+                                            "--from-regime", regime.string(), "-o", (dir.path() / "o").string()}),
+                                err);
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.err.find("is of another case"), std::string::npos) << other.err;
   EXPECT_NE(other.err.find("mass = 16000"), std::string::npos) << other.err;
@@ -196,10 +126,10 @@ TEST(ContinuationFromRegime, StartsFromAnAttractorAndRefusesWhatDoesNotFit) {
   for (auto at = text.find(periodic); at != std::string::npos; at = text.find(periodic, at))
     text.replace(at, periodic.size(), "\"regime\": \"chaotic\"");
   dir.write("chaotic/regime.json", text);
-  const CliRun chaotic = from("support.offset=30mm:31mm", (dir.path() / "chaotic").string() + "#1", "c1");
+  const CliExit chaotic = from("support.offset=30mm:31mm", (dir.path() / "chaotic").string() + "#1", "c1");
   EXPECT_EQ(chaotic.exit_code, 2);
   EXPECT_NE(chaotic.err.find("is chaotic, not periodic"), std::string::npos) << chaotic.err;
-  const CliRun none = from("support.offset=30mm:31mm", (dir.path() / "chaotic").string(), "c2");
+  const CliExit none = from("support.offset=30mm:31mm", (dir.path() / "chaotic").string(), "c2");
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("has no periodic attractor"), std::string::npos) << none.err;
 }

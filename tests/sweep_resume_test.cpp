@@ -5,17 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <unistd.h>
-#include <sys/wait.h>
 
-#include <chrono>
-#include <cstdlib>
 #include <fstream>
 #include <set>
-#include <sstream>
-#include <thread>
 
-#include "support/test_helpers.hpp"
+#include "support/cli_process.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/output/sweep_store.hpp"
 
@@ -23,8 +17,14 @@ namespace vibroimpact {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliExit;
 using testing::read_text_file;
+using testing::run_cli;
+using testing::signal_after;
+using testing::spawn_cli;
+using testing::store_record_lines;
 using testing::TempDir;
+using testing::with;
 
 const std::string kExample = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/paper_dual_spring.toml";
 
@@ -32,84 +32,6 @@ const std::string kExample = std::string(VIBROIMPACT_SOURCE_DIR) + "/examples/pa
 const std::vector<std::string> kQuick = {"--max-transient",    "60", "--min-transient", "10",
                                          "--analysis-periods", "8",  "--chaos-periods", "64",
                                          "--starts",           "3",  "--quiet",         "--no-plots"};
-
-struct CliRun {
-  int exit_code = -1;
-  bool killed = false;
-  std::string err;
-};
-
-/// Starts the CLI (no shell) with stderr to a file; returns its pid.
-pid_t spawn_cli(const std::vector<std::string>& args, const fs::path& err_file) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::FILE* err = std::freopen(err_file.c_str(), "w", stderr);
-    (void)err;
-    std::FILE* out = std::freopen("/dev/null", "w", stdout);
-    (void)out;
-    std::vector<char*> argv;
-    std::string cli = VIBROIMPACT_CLI;
-    argv.push_back(cli.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(cli.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-CliRun wait_cli(pid_t pid, const fs::path& err_file) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  CliRun r;
-  r.killed = WIFSIGNALED(status);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read_text_file(err_file);
-  return r;
-}
-
-CliRun run_cli(const std::vector<std::string>& args, const fs::path& err_file) {
-  return wait_cli(spawn_cli(args, err_file), err_file);
-}
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-/// Record lines of a store (everything after the header), as written.
-std::vector<std::string> record_lines(const fs::path& store) {
-  std::vector<std::string> lines;
-  std::istringstream in(read_text_file(store));
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#') lines.push_back(line + "\n");
-  return lines;
-}
-
-std::size_t count_records(const fs::path& store) {
-  if (!fs::exists(store)) return 0;
-  return record_lines(store).size();
-}
-
-/// Kills the running study with SIGKILL once the store holds `records` records.
-CliRun kill_after(pid_t pid, const fs::path& store, std::size_t records, const fs::path& err_file) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (count_records(store) >= records) {
-      kill(pid, SIGKILL);
-      break;
-    }
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) {  // finished before we could kill it
-      CliRun r;
-      r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      return r;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return wait_cli(pid, err_file);
-}
 
 TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
   TempDir dir;
@@ -121,15 +43,15 @@ TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
   const std::size_t points = 36;
 
   // The reference: one uninterrupted run.
-  const CliRun ref = run_cli(with(study, {"-o", (dir.path() / "ref").string()}), err);
+  const CliExit ref = run_cli(with(study, {"-o", (dir.path() / "ref").string()}), err);
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
 
   // Kill -9 part-way.
   const fs::path run = dir.path() / "run";
   const fs::path store = run / "sweep.store";
-  const CliRun killed = kill_after(spawn_cli(with(study, {"-o", run.string()}), err), store, 6, err);
+  const CliExit killed = signal_after(spawn_cli(with(study, {"-o", run.string()}), err), store, 6, SIGKILL, err);
   ASSERT_TRUE(killed.killed) << "the study finished before it could be killed; make it longer";
-  const std::vector<std::string> before = record_lines(store);
+  const std::vector<std::string> before = store_record_lines(store);
   ASSERT_GE(before.size(), 6u);
   ASSERT_LT(before.size(), points);
   EXPECT_FALSE(fs::exists(run / "sweep.csv"));
@@ -140,11 +62,11 @@ TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) {
     out << before.back().substr(0, before.back().size() / 2);
   }
 
-  const CliRun resumed = run_cli(with(study, {"-o", run.string(), "--resume"}), err);
+  const CliExit resumed = run_cli(with(study, {"-o", run.string(), "--resume"}), err);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
 
   // Nothing lost: the records from before the kill are still first, byte for byte.
-  const std::vector<std::string> after = record_lines(store);
+  const std::vector<std::string> after = store_record_lines(store);
   ASSERT_GE(after.size(), before.size());
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(after[i], before[i]) << "record " << i;
   // Nothing repeated: exactly one valid record per point.
@@ -167,14 +89,15 @@ TEST(SweepResume, KilledBifurcationContinuesFromTheStoredEndState) {
   const std::vector<std::string> study = with({"sweep", kExample, "--vary", "support.offset=24mm:36mm:16",
                                                "--bifurcation", "--bifurcation-periods", "6", "--threads", "2"},
                                               kQuick);
-  const CliRun ref = run_cli(with(study, {"-o", (dir.path() / "ref").string()}), err);
+  const CliExit ref = run_cli(with(study, {"-o", (dir.path() / "ref").string()}), err);
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
   const fs::path run = dir.path() / "run";
-  const CliRun killed = kill_after(spawn_cli(with(study, {"-o", run.string()}), err), run / "sweep.store", 8, err);
+  const CliExit killed =
+      signal_after(spawn_cli(with(study, {"-o", run.string()}), err), run / "sweep.store", 8, SIGKILL, err);
   ASSERT_TRUE(killed.killed) << "the study finished before it could be killed";
-  const CliRun resumed = run_cli(with(study, {"-o", run.string(), "--resume"}), err);
+  const CliExit resumed = run_cli(with(study, {"-o", run.string(), "--resume"}), err);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_EQ(record_lines(run / "sweep.store").size(), 16u + 2u * 16u);  // points + up + down steps
+  EXPECT_EQ(store_record_lines(run / "sweep.store").size(), 16u + 2u * 16u);  // points + up + down steps
   for (const char* file : {"sweep.csv", "bifurcation.csv", "bifurcation_impacts.csv", "bifurcation_steps.csv"})
     EXPECT_EQ(read_text_file(run / file), read_text_file(dir.path() / "ref" / file)) << file;
 }
@@ -190,7 +113,7 @@ TEST(SweepResume, RefusedAgainstChangedCaseOrStudy) {
   const std::string csv = read_text_file(dir.path() / "run" / "sweep.csv");
 
   // Without --resume an existing study is never overwritten.
-  CliRun r = run_cli(study, err);
+  CliExit r = run_cli(study, err);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("already holds a study: use --resume to continue it, or --overwrite"), std::string::npos)
       << r.err;

@@ -143,14 +143,7 @@ std::string basin_record_line(const BasinRecord& record) {
 }
 
 bool parse_basin_record_line(std::string_view line, BasinRecord& record) {
-  const std::optional<std::string_view> body = store_file::checked_line_body(line);
-  if (!body) return false;
-  try {
-    record = record_of(json::parse(*body));
-  } catch (const std::exception&) {
-    return false;
-  }
-  return true;
+  return store_file::parse_json_record_line(line, record, record_of);
 }
 
 const StoreKind kBasinStoreKind{

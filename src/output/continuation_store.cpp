@@ -1,12 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "vibroimpact/output/continuation_store.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <map>
 
@@ -302,109 +297,52 @@ std::string continuation_record_line(const ContinuationRecord& record) {
 }
 
 bool parse_continuation_record_line(std::string_view line, ContinuationRecord& record) {
-  const std::optional<std::string_view> body = store_file::checked_line_body(line);
-  if (!body) return false;
-  try {
-    record = record_of(json::parse(*body));
-  } catch (const std::exception&) {
-    return false;
-  }
-  return true;
+  return store_file::parse_json_record_line(line, record, record_of);
 }
 
-ContinuationStore::ContinuationStore(fs::path file, int fd, int lock_fd, Durability durability)
-    : file_(std::move(file)), fd_(fd), lock_fd_(lock_fd), durability_(durability) {}
+const StoreKind kContinuationStoreKind{
+    .format_line = kFormatLine,
+    .noun = "continuation store",
+    .overwrite_key = "continuation_store.overwrite",
+    .resume_key = "continuation_store.resume",
+    .exists_message = "{} already holds a continuation: resume it to continue it, or overwrite it to start again",
+    .missing_message = "there is no continuation store {} to resume",
+    .no_header_message = "{} has no valid continuation-store header; start again, overwriting it",
+    .other_case_message = "refused: {} was started with a different case: {}",
+    .other_study_message = "refused: {} was started with a different continuation (parameter range, k, options or "
+                           "start): {}",
+    .not_a_store_message = "{} is not a continuation store (no valid header)",
+    .other_definition_message = "{} holds a different continuation",
+};
 
-ContinuationStore::ContinuationStore(ContinuationStore&& other) noexcept
-    : file_(std::move(other.file_)),
-      fd_(other.fd_),
-      lock_fd_(other.lock_fd_),
-      durability_(other.durability_),
-      loaded_(std::move(other.loaded_)),
-      report_(other.report_) {
-  other.fd_ = -1;
-  other.lock_fd_ = -1;
-}
-
-ContinuationStore::~ContinuationStore() {
-  if (fd_ >= 0) ::close(fd_);
-  if (lock_fd_ >= 0) ::close(lock_fd_);
-}
+ContinuationStore::ContinuationStore(RecordFile records) : records_(std::move(records)) {}
 
 ContinuationStore ContinuationStore::create(const fs::path& file, const CaseFile& base,
                                             const std::string& definition_text, std::size_t max_points, bool overwrite,
                                             Durability durability) {
-  std::error_code ec;
-  if (file.has_parent_path()) {
-    fs::create_directories(file.parent_path(), ec);
-    if (ec) throw OutputError(fmt::format("cannot create folder {}: {}", file.parent_path().string(), ec.message()));
-  }
-  LockGuard lock{lock_study(file)};  // lock first: the checks below are then not racing anyone
-  if (fs::exists(file, ec) && !overwrite)
-    throw InputError("continuation_store.overwrite",
-                     fmt::format("{} already holds a continuation: resume it to continue it, or overwrite it to "
-                                 "start again",
-                                 file.string()));
-  replace_file(file, header_text(header_for(base, definition_text, max_points)),
-               durability == Durability::SyncEveryRecord);
-  const int fd = open_for_append(file);
-  return ContinuationStore(file, fd, lock.release(), durability);
+  return ContinuationStore(create_store_file(file, header_for(base, definition_text, max_points), overwrite,
+                                             durability, kContinuationStoreKind));
 }
 
 ContinuationStore ContinuationStore::resume(const fs::path& file, const CaseFile& base,
                                             const std::string& definition_text, std::size_t max_points,
                                             Durability durability) {
-  std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw InputError("continuation_store.resume",
-                     fmt::format("there is no continuation store {} to resume", file.string()));
-  LockGuard lock{lock_study(file)};  // lock first: a branch still being written is not read or cut
-  const int fd = open_for_append(file);
-  ContinuationStore store(file, fd, lock.release(), durability);
-  const FileContent fc = read_file_content(file, kFormatLine);
-  if (!fc.header)
-    throw InputError("continuation_store.resume",
-                     fmt::format("{} has no valid continuation-store header; start again, overwriting it",
-                                 file.string()));
-  const Header now = header_for(base, definition_text, max_points);
-  if (!same_case(*fc.header, now))
-    throw InputError("continuation_store.resume",
-                     fmt::format("refused: {} was started with a different case: {}", file.string(),
-                                 describe_differences(fc.header->case_lines, now.case_lines)));
-  if (fc.header->study_hash != now.study_hash)
-    throw InputError("continuation_store.resume",
-                     fmt::format("refused: {} was started with a different continuation (parameter range, k, "
-                                 "options or start): {}",
-                                 file.string(), describe_differences(fc.header->study_lines, now.study_lines)));
-  SweepStoreReadReport report;
-  ContinuationStoreContent loaded = parse_records(fc, report);
-  if (fc.torn_tail && ::ftruncate(store.fd_, static_cast<off_t>(fc.valid_bytes)) != 0)
-    throw OutputError(fmt::format("cannot cut the torn last line of {}: {}", file.string(), std::strerror(errno)));
-  store.loaded_ = std::move(loaded);
-  store.report_ = report;
+  ResumedStoreFile opened = resume_store_file(file, header_for(base, definition_text, max_points), durability,
+                                              kContinuationStoreKind);
+  ContinuationStore store(std::move(opened.file));
+  store.loaded_ = parse_records(opened.content, store.report_);
   return store;
 }
 
 ContinuationStoreContent ContinuationStore::read(const fs::path& file, const std::string& definition_text,
                                                  SweepStoreReadReport* report) {
-  const FileContent fc = read_file_content(file, kFormatLine);
-  if (!fc.header) throw InputError(fmt::format("{} is not a continuation store (no valid header)", file.string()));
-  if (fc.header->study_hash != fnv1a64(definition_text))
-    throw InputError(fmt::format("{} holds a different continuation", file.string()));
+  const FileContent fc = read_store_file(file, fnv1a64(definition_text), kContinuationStoreKind);
   SweepStoreReadReport r;
   ContinuationStoreContent content = parse_records(fc, r);
   if (report) *report = r;
   return content;
 }
 
-void ContinuationStore::append(const ContinuationRecord& record) {
-  const std::string line = continuation_record_line(record);
-  {
-    std::lock_guard lock(mutex_);
-    write_all(fd_, line, file_);
-  }
-  if (durability_ == Durability::SyncEveryRecord && ::fdatasync(fd_) != 0)
-    throw OutputError(fmt::format("cannot sync the continuation store {}: {}", file_.string(), std::strerror(errno)));
-}
+void ContinuationStore::append(const ContinuationRecord& record) { records_.append(continuation_record_line(record)); }
 
 }  // namespace vibroimpact

@@ -14,12 +14,27 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 namespace vibroimpact::store_file {
 
 /// One record line of a store: "<body> #<16 hex digits of fnv1a64(body)>\n".
 std::string checksummed_line(std::string_view body);
 /// The body of a record line whose checksum matches; nullopt for a torn or altered line.
 std::optional<std::string_view> checked_line_body(std::string_view line);
+/// Parses a record line: its checked body as JSON, then `record_of(json)` into `record`; false
+/// for a torn, altered or unparsable line (`record` is then unchanged).
+template <class Record, class RecordOf>
+bool parse_json_record_line(std::string_view line, Record& record, RecordOf record_of) {
+  const std::optional<std::string_view> body = checked_line_body(line);
+  if (!body) return false;
+  try {
+    record = record_of(nlohmann::json::parse(*body));
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
 
 struct Header {
   std::string format_line;  // e.g. "# vibroimpact sweep store, format 1"

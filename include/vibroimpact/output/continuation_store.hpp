@@ -13,7 +13,6 @@
 // Doubles are exact (shortest round trip; NaN and infinities as the strings "nan", "inf",
 // "-inf"), so a resumed run goes on from bit-identical state and writes identical files.
 #include <filesystem>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,10 +68,9 @@ class ContinuationStore {
   static ContinuationStoreContent read(const std::filesystem::path& file, const std::string& definition_text,
                                        SweepStoreReadReport* report = nullptr);
 
-  ContinuationStore(ContinuationStore&& other) noexcept;
+  ContinuationStore(ContinuationStore&& other) noexcept = default;
   ContinuationStore& operator=(ContinuationStore&&) = delete;
   ContinuationStore(const ContinuationStore&) = delete;
-  ~ContinuationStore();
 
   /// Appends one record durably. Throws OutputError when the write fails.
   void append(const ContinuationRecord& record);
@@ -81,12 +79,8 @@ class ContinuationStore {
   const SweepStoreReadReport& read_report() const { return report_; }
 
  private:
-  ContinuationStore(std::filesystem::path file, int fd, int lock_fd, Durability durability);
-  std::filesystem::path file_;
-  int fd_ = -1;
-  int lock_fd_ = -1;  // the study's lock (store_file::lock_study), held while the store is open
-  Durability durability_;
-  std::mutex mutex_;
+  explicit ContinuationStore(RecordFile records);
+  RecordFile records_;  // the open, locked file (output/record_file.hpp)
   ContinuationStoreContent loaded_;
   SweepStoreReadReport report_;
 };

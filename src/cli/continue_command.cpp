@@ -20,6 +20,7 @@
 #include "continue_branches.hpp"
 #include "continue_durable.hpp"
 #include "progress_line.hpp"
+#include "vibroimpact/analysis/brute_force_diagram.hpp"
 #include "vibroimpact/analysis/continuation.hpp"
 #include "vibroimpact/analysis/harmonic_orbit.hpp"
 #include "vibroimpact/analysis/period_detection.hpp"
@@ -140,38 +141,21 @@ std::string bifurcations_csv(const std::vector<OutputBranch>& branches, const st
   return s.str();
 }
 
-/// Brute force: stroboscopic points after a transient at evenly spaced parameter values,
-/// each run continuing from the previous end state. (parameter, coordinate) pairs.
-std::pair<std::vector<double>, std::vector<double>> brute_force(const Case& base, const ParameterRange& range,
-                                                                const ContinueCommandOptions& o,
-                                                                const SolverOptions& solver, std::size_t coordinate) {
-  std::vector<double> px, py;
-  MachineState state = initial_state(base);
-  for (int i = 0; i < o.brute_force_values; ++i) {
-    const double p = range.from + (range.to - range.from) * i / std::max(1, o.brute_force_values - 1);
-    Case c = base;
-    set_case_value(c, range.key, p);
-    SimulateOptions so;
-    so.solver = solver;
-    so.output.timeseries = false;
-    so.record_impacts = false;
-    so.stroboscope_period_s = c.excitation.period_s();
-    so.stroboscope_offset_s = state.t_s;
-    state.mode = consistent_contact_mode(c, state.x);
-    const double t_end = state.t_s + (100 + 24 * o.k) * c.excitation.period_s();
-    const SimulationResult r = simulate_from(c, state, t_end, so);
-    if (r.status != RunStatus::Finished) {
-      state = initial_state(c);
-      continue;
-    }
-    for (std::size_t s = r.stroboscope.size() > 24u * o.k ? r.stroboscope.size() - 24u * o.k : 0;
-         s < r.stroboscope.size(); ++s) {
-      px.push_back(p);
-      py.push_back(r.stroboscope[s].x[coordinate]);
-    }
-    state = r.final_state;
-  }
-  return {px, py};
+/// The brute-force diagram beside the branch: stroboscopic points after a transient at evenly
+/// spaced parameter values, sampled at the phase of the branch's orbit states (`phase_time_s`).
+BruteForceDiagram brute_force(const Case& base, const ParameterRange& range, const ContinueCommandOptions& o,
+                              const SolverOptions& solver, std::size_t coordinate, double phase_time_s) {
+  BruteForceOptions bo;
+  bo.key = range.key;
+  bo.from = range.from;
+  bo.to = range.to;
+  bo.values = o.brute_force_values;
+  bo.transient_periods = 100;
+  bo.sample_periods = 24 * o.k;
+  bo.phase_time_s = phase_time_s;
+  bo.coordinate = coordinate;
+  bo.solver = solver;
+  return brute_force_diagram(base, initial_state(base), bo);
 }
 
 /// The 2k branches: both points x and P^k(x) of each orbit, stable solid, unstable dashed.
@@ -204,13 +188,13 @@ void add_switched_series(plot::Panel& panel, const std::vector<SwitchedBranch>& 
 
 std::vector<plot::Figure> figures(const Case& c, const ParameterRange& range, const ContinuationResult& r,
                                   const std::vector<SwitchedBranch>& switched, int k,
-                                  const std::pair<std::vector<double>, std::vector<double>>& brute) {
+                                  const BruteForceDiagram& brute) {
   const bool kinematic = c.excitation.kind == ExcitationKind::PrescribedMotion;
   const std::size_t coordinate = kinematic ? kW2 : kW1;
   plot::Panel branch;
   branch.x = plot::axis(range.key + " (SI)", plot::DisplayUnit::None);
   branch.y = plot::axis(kinematic ? "stroboscopic w₂" : "stroboscopic w₁", plot::DisplayUnit::Millimetre);
-  branch.series.push_back(plot::points("brute force (simulation)", brute.first, brute.second, plot::colours::grey));
+  branch.series.push_back(plot::points("brute force (simulation)", brute.parameter, brute.value, plot::colours::grey));
   // Stable solid, unstable dashed: one series per stability, NaN breaks the other's stretches.
   std::vector<double> x, stable_y, unstable_y;
   for (const BranchPoint& b : r.branch) {
@@ -365,7 +349,8 @@ void run_continue(const ContinueCommandOptions& given) {
   write_file_atomically(dir / "bifurcations.csv", bifurcations_csv(branches, range.key));
   if (!o.no_plots) {
     const std::size_t coordinate = file.machine.excitation.kind == ExcitationKind::PrescribedMotion ? kW2 : kW1;
-    const auto brute = brute_force(file.machine, range, o, file.solver, coordinate);
+    const double phase_time_s = r.branch.empty() ? start.t_s : r.branch.front().orbit.state.t_s;
+    const BruteForceDiagram brute = brute_force(file.machine, range, o, file.solver, coordinate, phase_time_s);
     const plot::PlotResult written = plot::write_figures(figures(file.machine, range, r, switched, o.k, brute), dir);
     for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   }

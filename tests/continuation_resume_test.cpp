@@ -134,5 +134,35 @@ TEST(ContinuationFromRegime, StartsFromAnAttractorAndRefusesWhatDoesNotFit) {
   EXPECT_NE(none.err.find("has no periodic attractor"), std::string::npos) << none.err;
 }
 
+TEST(ContinuationFromRegime, StartsAtTheStroboscopePhaseTheRegimeRunRecorded) {
+  // A regime run sampled at omega t = 2 pi n + 1.2 rad records that phase in regime.json, and
+  // the continuation starts there: its first branch point is that run's attractor (the same
+  // orbit at the same phase: its stroboscopic w1 to the regime analysis' tolerance). Read at
+  // phase 0 instead, the point is on no orbit and Newton fails at the start (exit 1).
+  TempDir dir;
+  const auto err = dir.path() / "stderr.txt";
+  const fs::path regime = dir.path() / "regime";
+  ASSERT_EQ(run_cli({"regime", kExample, "--quiet", "--no-plots", "--stroboscope-phase", "1.2", "-o", regime.string()},
+                    err)
+                .exit_code,
+            0)
+      << read_text_file(err);
+  const std::string json = read_text_file(regime / "regime.json");
+  EXPECT_NE(json.find("\"stroboscope_phase_rad\": 1.2,"), std::string::npos);
+  const CliExit ok = run_cli({"continue", kExample, "--quiet", "--no-plots", "--max-points", "4", "--param",
+                              "support.offset=30mm:31mm", "--from-regime", regime.string() + "#1", "-o",
+                              (dir.path() / "ok").string()},
+                             err);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const std::string branch = read_text_file(dir.path() / "ok" / "branch.csv");
+  const auto row = branch.find("\n0,0.03,");
+  ASSERT_NE(row, std::string::npos) << branch.substr(0, 400);
+  const double w1 = std::stod(branch.substr(row + 9));
+  const auto strobe = json.find("\"stroboscope_w1_v1_w2_v2\": [");
+  ASSERT_NE(strobe, std::string::npos);
+  const double regime_w1 = std::stod(json.substr(json.find_first_of("-0123456789", strobe + 28)));
+  EXPECT_NEAR(w1, regime_w1, 1e-5) << branch.substr(0, 400);
+}
+
 }  // namespace
 }  // namespace vibroimpact

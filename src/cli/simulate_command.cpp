@@ -15,6 +15,7 @@
 #include "vibroimpact/analysis/plausibility.hpp"
 #include "vibroimpact/analysis/run_measures.hpp"
 #include "vibroimpact/analysis/steady_window_collector.hpp"
+#include "vibroimpact/formats/case_enum_names.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/result_writers.hpp"
@@ -22,6 +23,7 @@
 #include "vibroimpact/output/timeseries_csv_writer.hpp"
 #include "vibroimpact/plot/run_measure_figures.hpp"
 #include "vibroimpact/plot/simulation_figures.hpp"
+#include "vibroimpact/simulation/run_cost.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact::cli {
@@ -98,6 +100,14 @@ std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, con
   rows.insert(rows.end(), {{"final load mass", fmt::format("{:.6g} kg", r.final_mass_kg)},
                            {"dissipated energy", engineering(r.dissipated_energy_j, "J")}});
   return rows;
+}
+
+// The report's row of the method the run used: solver.method, or what auto chose and why.
+std::string solver_method_text(const CaseFile& file) {
+  const RunCostEstimate cost = estimate_run_cost(file.machine, file.solver, file.machine.duration_s);
+  if (file.solver.method != IntegrationMethod::Auto)
+    return fmt::format("{} (solver.method)", integration_method_name(cost.method));
+  return "solver.method = auto chose " + auto_method_reason(cost, file.machine.duration_s);
 }
 
 void print_summary(const Case& c, const std::vector<std::pair<std::string, std::string>>& rows,
@@ -202,6 +212,7 @@ void run_simulate(const SimulateCommandOptions& o) {
       report.summary.emplace_back(
           "solver", fmt::format("{} steps, {} rejected, {} events, {} right-hand sides", result.stats.steps,
                                 result.stats.rejected_steps, result.stats.events, result.stats.rhs_evaluations));
+      report.summary.emplace_back("solver method", solver_method_text(file));
       report.summary.emplace_back("wall time", format_duration(result.wall_time_s));
       report.figures = report_figures(plots);
       report.warnings = warnings;

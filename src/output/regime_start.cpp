@@ -119,7 +119,11 @@ RegimeStart read_regime_start(const fs::path& path, std::size_t index, const Cas
     s.index = index;
     s.multiplicity = a.at("multiplicity").get<int>();
     s.state = initial_state(now.machine);
-    s.state.t_s = next_stroboscopic_instant(now.machine, 0.0, 0.0);
+    // The points' phase as the run recorded it (a regime.json from before it did: 0, the default).
+    s.stroboscope_phase_rad = j.value("stroboscope_phase_rad", 0.0);
+    if (!std::isfinite(s.stroboscope_phase_rad))
+      throw InputError(fmt::format("{} has no finite stroboscope_phase_rad", file.string()));
+    s.state.t_s = next_stroboscopic_instant(now.machine, 0.0, s.stroboscope_phase_rad);
     for (std::size_t i = 0; i < 4; ++i) s.state.x[i] = strobe[0][i].get<double>();
     s.state.mode = consistent_contact_mode(now.machine, s.state.x);
     return s;

@@ -11,7 +11,9 @@
 #include <toml++/toml.h>
 
 #include "vibroimpact/formats/atomic_file.hpp"
+#include "vibroimpact/formats/case_enum_names.hpp"
 #include "vibroimpact/formats/case_file.hpp"
+#include "vibroimpact/simulation/run_cost.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -151,6 +153,21 @@ nlohmann::ordered_json steady_json(const SteadyStateMeasures& m) {
   return j;
 }
 
+/// The method the run used and, for solver.method = "auto", why (simulation/run_cost.hpp).
+void add_method_choice(nlohmann::ordered_json& solver, const CaseFile& c) {
+  const double duration_s = c.machine.duration_s;
+  const RunCostEstimate cost = estimate_run_cost(c.machine, c.solver, duration_s);
+  solver["method"] = integration_method_name(cost.method);
+  solver["method_requested"] = integration_method_name(c.solver.method);
+  if (c.solver.method != IntegrationMethod::Auto) return;
+  solver["method_choice"] = {{"reason", auto_method_reason(cost, duration_s)},
+                             {"fastest_mode", cost.fastest.configuration},
+                             {"fastest_mode_key", cost.fastest.key},
+                             {"fastest_mode_rate_per_s", number(cost.fastest.rate_per_s)},
+                             {"explicit_stability_steps", number(cost.explicit_stability_steps)},
+                             {"largest_step_s", number(cost.largest_step_s)}};
+}
+
 }  // namespace
 
 std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r, const RunExtras& extras) {
@@ -170,6 +187,7 @@ std::string simulation_summary_json(const CaseFile& c, const SimulationResult& r
                  {"rejected_steps", r.stats.rejected_steps},
                  {"rhs_evaluations", r.stats.rhs_evaluations},
                  {"events", r.stats.events}};
+  add_method_choice(j["solver"], c);
   j["wall_time_s"] = number(r.wall_time_s);
   if (extras.steady) j["steady_state"] = steady_json(*extras.steady);
   j["warnings"] = extras.warnings;

@@ -124,6 +124,9 @@ std::string regime_json(const CaseFile& file, const AttractorSearch& search, con
   j["planned_starts"] = search.planned_starts;
   j["harmonic_force_n"] = search.harmonic_force_n ? number(*search.harmonic_force_n) : ojson(nullptr);
   j["note"] = search.note;
+  // The phase of every stroboscopic point below (omega t = 2 pi n + phase): where a start
+  // from them (continue --from-regime) must be put in time.
+  j["stroboscope_phase_rad"] = number(options.regime.stroboscope_phase_rad);
   const SearchCoverage& cov = search.coverage;
   j["coverage"] = {{"random_starts", cov.random_starts},
                    {"continuation_step", number(options.starts.continuation_step)},

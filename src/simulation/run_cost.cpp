@@ -130,6 +130,22 @@ IntegrationMethod resolved_method(const Case& c, const SolverOptions& s, double 
   return estimate_run_cost(c, s, duration_s).method;
 }
 
+std::string auto_method_reason(const RunCostEstimate& cost, double duration_s) {
+  const bool stiff = cost.method == IntegrationMethod::Rosenbrock;
+  const double by_step = cost.largest_step_s > 0.0 ? duration_s / cost.largest_step_s : 0.0;
+  const ModeEstimate& m = cost.fastest;
+  const std::string mode =
+      m.rate_per_s > 0.0 ? fmt::format("the fastest mode ({}, {}: {:.3g} 1/s)", m.configuration, m.key, m.rate_per_s)
+                         : std::string("no mode (a rigid contact and a prescribed frame)");
+  const auto compared = [](bool above) { return above ? "more than" : "not more than"; };
+  return fmt::format("{}: {} needs about {:.3g} explicit steps for stability over {:.4g} s, {} {:.0e} and {} {:g} "
+                     "times the {:.3g} steps the largest step ({:.3g} s) allows; rosenbrock when above both",
+                     stiff ? "rosenbrock" : "dopri5", mode, cost.explicit_stability_steps, duration_s,
+                     compared(cost.explicit_stability_steps > kAutoStiffSteps), kAutoStiffSteps,
+                     compared(cost.explicit_stability_steps > kAutoStabilityRatio * by_step), kAutoStabilityRatio,
+                     by_step, cost.largest_step_s);
+}
+
 void check_run_cost(const Case& c, const SolverOptions& s, double duration_s) {
   const RunCostEstimate cost = estimate_run_cost(c, s, duration_s);
   const bool rk4 = cost.method == IntegrationMethod::RungeKutta4;

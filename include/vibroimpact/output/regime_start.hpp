@@ -4,8 +4,9 @@
 // `regime` run: its regime.json (output/study_output.hpp writes it) holds the case it ran
 // (case_toml) and each attractor's regime, multiplicity k and stroboscopic points. The
 // attractor's first stroboscopic point, at the first stroboscopic instant after the
-// excitation's ramp (omega t = 2 pi n, the regime analysis' default phase), with the case's
-// initial mass, is the guess Newton's method converges at the start of the branch.
+// excitation's ramp at the phase the run sampled at (omega t = 2 pi n + phase, regime.json's
+// stroboscope_phase_rad; 0, the default, when a file has none), with the case's initial mass,
+// is the guess Newton's method converges at the start of the branch.
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -21,6 +22,7 @@ struct RegimeStart {
   std::size_t index = 0;       // the attractor's index in regime.json, from 1
   int multiplicity = 0;        // its k
   MachineState state;          // the guess, at a stroboscopic instant
+  double stroboscope_phase_rad = 0.0;  // rad, the regime run's stroboscope phase (state.t_s is at it)
 };
 
 /// Splits "PATH[#N]" into the path and N (0 when absent). Throws InputError for an N that is

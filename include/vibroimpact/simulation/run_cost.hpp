@@ -46,6 +46,13 @@ RunCostEstimate estimate_run_cost(const Case& c, const SolverOptions& s, double 
 /// The method a run of the case uses: solver.method, with auto resolved (kAutoStiffSteps).
 IntegrationMethod resolved_method(const Case& c, const SolverOptions& s, double duration_s);
 
+/// Why solver.method = "auto" chose cost.method (the estimate of an auto run over
+/// `duration_s`): the fastest mode and its rate, the steps an explicit method needs for its
+/// stability alone against those the largest step allows and the thresholds, e.g.
+/// "dopri5: the fastest mode (the load pressed on the grid, contact.stiffness: 2.1e3 1/s)
+/// needs about 6.4e3 explicit steps for stability over 10 s, not more than 1e6 ...".
+std::string auto_method_reason(const RunCostEstimate& cost, double duration_s);
+
 /// Throws InvalidCase naming the key when the run cannot be done within its bounds: the
 /// largest step below solver.min_step (key excitation.frequency or solver.max_step), RK4's
 /// fixed step beyond the stability limit of the fastest mode (solver.rk4_step), or more

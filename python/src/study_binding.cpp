@@ -147,6 +147,17 @@ py::dict attractor_dict(const SweepAttractor& a, const ResolvedSigma& sigma) {
   return d;
 }
 
+// The point's search coverage: sweep.csv's point_* coverage columns, by the same names.
+py::dict coverage_dict(const SearchCoverage& c) {
+  py::dict d;
+  d["random_starts"] = c.random_starts;
+  d["coverage_share"] = c.stated_share;
+  d["miss_probability"] = c.miss_probability;
+  d["share_found_at_95"] = c.share_found_at_95;
+  d["unseen_share_good_turing"] = c.unseen_share_estimate;
+  return d;
+}
+
 py::list point_dicts(const SweepRun& run) {
   const auto sigma = resolve_sigma(run.definition, run.results);
   py::list out;
@@ -165,6 +176,7 @@ py::list point_dicts(const SweepRun& run) {
     d["dominant"] = point->attractors.empty() ? py::none() : py::object(py::int_(dominant_attractor(*point)));
     d["harmonic_force_n"] = point->harmonic_force_n ? py::object(py::float_(*point->harmonic_force_n)) : py::none();
     d["note"] = point->note;
+    d["coverage"] = coverage_dict(point->coverage);
     out.append(d);
   }
   return out;

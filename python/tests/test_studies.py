@@ -166,3 +166,26 @@ def test_the_gil_is_released_while_cpp_runs(dual, examples):
         thread.join()
         assert elapsed > 10 * sys_interval  # long enough to tell
         assert during > 1000, f"only {during} increments in {elapsed:.3f} s"
+
+
+def test_sweep_points_carry_the_coverage_of_sweep_csv(dual):
+    # Each point's search coverage, by sweep.csv's point_* names and with its values; checked
+    # against the closed forms of the coverage (docs/regimes-and-sweeps.md): with n random
+    # starts and a basin of share p, P(miss) = (1 - p)^n and the share found at 95 % is
+    # 1 - 0.05^(1/n).
+    result = vi.sweep(dual, ["support.offset=26mm:34mm:2"], starts=3, threads=2)
+    table = result.table()
+    assert len(result.points) == 2
+    for p, point in enumerate(result.points):
+        cov = point["coverage"]
+        assert set(cov) == {"random_starts", "coverage_share", "miss_probability", "share_found_at_95",
+                            "unseen_share_good_turing"}
+        n, share = cov["random_starts"], cov["coverage_share"]
+        assert isinstance(n, int) and n >= 1  # the random ones of the 3 starts
+        assert cov["miss_probability"] == pytest.approx((1 - share) ** n, rel=1e-12)
+        assert cov["share_found_at_95"] == pytest.approx(1 - 0.05 ** (1 / n), rel=1e-12)
+        assert 0 <= cov["unseen_share_good_turing"] <= 1
+        rows = table["point"] == p  # one row per attractor, the point's coverage on each
+        for name, value in cov.items():
+            column = table["point_" + name][rows]
+            assert len(column) >= 1 and np.all(column == value), name

@@ -3,7 +3,7 @@
 # helpers). SI units throughout; an OptionValue is an SI number, a boolean, None (unset) or a
 # text with units ("5 mm"). The keyword options are generated from the library's field lists:
 # python/tests/test_studies.py checks that every one is listed here.
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence, TypedDict
 
 import numpy as np
 import numpy.typing as npt
@@ -91,9 +91,26 @@ class RegimeReport:
     portrait: dict[str, FloatArray]
     stroboscope: FloatArray
 
+class SweepPointCoverage(TypedDict):
+    """The point's attractor-search coverage: sweep.csv's point_* coverage columns."""
+    random_starts: int  # n, random starts of the search
+    coverage_share: float  # p, the basin share the coverage speaks of
+    miss_probability: float  # (1 - p)^n: a basin of share p missed by every start
+    share_found_at_95: float  # 1 - 0.05^(1/n): the smallest basin found with 95 % confidence
+    unseen_share_good_turing: float  # N1 / n: basins reached by one start only (Good-Turing)
+
+class SweepPoint(TypedDict):
+    index: int
+    values: list[float]
+    attractors: list[dict[str, Any]]
+    dominant: int | None
+    harmonic_force_n: float | None
+    note: str
+    coverage: SweepPointCoverage
+
 class SweepResult:
     axes: list[tuple[str, FloatArray]]
-    points: list[dict[str, Any] | None]
+    points: list[SweepPoint | None]
     up: list[dict[str, Any]]
     down: list[dict[str, Any]]
     cancelled: bool

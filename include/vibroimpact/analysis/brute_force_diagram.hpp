@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "vibroimpact/model/run_settings.hpp"
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/model/run_settings.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {

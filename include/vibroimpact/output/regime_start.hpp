@@ -18,10 +18,10 @@
 namespace vibroimpact {
 
 struct RegimeStart {
-  std::filesystem::path file;  // the regime.json read
-  std::size_t index = 0;       // the attractor's index in regime.json, from 1
-  int multiplicity = 0;        // its k
-  MachineState state;          // the guess, at a stroboscopic instant
+  std::filesystem::path file;          // the regime.json read
+  std::size_t index = 0;               // the attractor's index in regime.json, from 1
+  int multiplicity = 0;                // its k
+  MachineState state;                  // the guess, at a stroboscopic instant
   double stroboscope_phase_rad = 0.0;  // rad, the regime run's stroboscope phase (state.t_s is at it)
 };
 

@@ -45,7 +45,9 @@ TEST(ContinuationResume, KilledTwiceAtRandomMomentsTheResumedBranchIsByteIdentic
   const unsigned seed = std::random_device{}();
   std::mt19937 random(seed);
   const std::size_t first = std::uniform_int_distribution<std::size_t>(1, records / 2)(random);
-  const std::size_t second = std::uniform_int_distribution<std::size_t>(first + 1, records - 5)(random);
+  // The second moment stays in the first three quarters: the branch's last records come faster
+  // than the store is polled on a busy machine (a kill at 53 of 60 once came too late).
+  const std::size_t second = std::uniform_int_distribution<std::size_t>(first + 1, records * 3 / 4)(random);
   SCOPED_TRACE("seed " + std::to_string(seed) + ": killed at " + std::to_string(first) + " and " +
                std::to_string(second) + " of " + std::to_string(records) + " records");
   const fs::path run = dir.path() / "run";

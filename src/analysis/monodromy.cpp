@@ -8,6 +8,8 @@
 
 #include "variational_system.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
+#include "vibroimpact/integration/rosenbrock.hpp"
+#include "vibroimpact/simulation/run_cost.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -133,6 +135,8 @@ void run_variational(const Case& c, const Law& law, const MachineState& start, i
   const auto n = static_cast<Eigen::Index>(coords.size());
   out.jacobian = Eigen::MatrixXd::Identity(n, n);
   const double period = c.excitation.period_s();
+  // The method a simulation of these periods uses (auto resolved as simulate() resolves it).
+  const IntegrationMethod method = resolved_method(c, solver, periods * period);
   double t = start.t_s;
   ContinuousState x = start.x;
   for (int p = 1; p <= periods; ++p) {
@@ -143,8 +147,13 @@ void run_variational(const Case& c, const Law& law, const MachineState& start, i
     }
     const double t_end = start.t_s + p * period;
     HybridIntegrationResult run;
-    if (solver.method == IntegrationMethod::RungeKutta4) {
+    if (method == IntegrationMethod::RungeKutta4) {
       RungeKutta4<System::kDimension> stepper;
+      run = integrate_hybrid(system, stepper, t, s, t_end, options, watch);
+    } else if (method == IntegrationMethod::Rosenbrock) {
+      // The system's own Jacobian (VariationalMachineSystem::jacobian): the stiff modes of
+      // the machine are those of Phi too.
+      Rodas4<System::kDimension> stepper;
       run = integrate_hybrid(system, stepper, t, s, t_end, options, watch);
     } else {
       DormandPrince54<System::kDimension> stepper;

@@ -25,7 +25,10 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
+
+#include <Eigen/Dense>
 
 #include "vibroimpact/integration/dormand_prince.hpp"
 #include "vibroimpact/simulation/machine_system.hpp"
@@ -75,25 +78,50 @@ class VariationalMachineSystem {
 
   void derivative(double t, const State& s, State& dsdt) const {
     const ContinuousState x = machine_part(s);
-    ContinuousState f, fp, fm;
+    ContinuousState f;
     base_.derivative(t, x, f);
     for (std::size_t i = 0; i < kBase; ++i) dsdt[i] = f[i];
-    std::array<double, kSensitivitySize> a;  // D_x f, row-major
-    for (std::size_t j = 0; j < kBase; ++j) {
-      const double h = step(j, x[j]);
-      ContinuousState xp = x, xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      base_.derivative(t, xp, fp);
-      base_.derivative(t, xm, fm);
-      for (std::size_t i = 0; i < kBase; ++i) a[i * kBase + j] = (fp[i] - fm[i]) / (2.0 * h);
-    }
-    for (std::size_t i = 0; i < kBase; ++i)
-      for (std::size_t j = 0; j < kBase; ++j) {
-        double sum = 0.0;
-        for (std::size_t l = 0; l < kBase; ++l) sum += a[i * kBase + l] * s[kBase + l * kBase + j];
-        dsdt[kBase + i * kBase + j] = sum;
+    const Sensitivity a_phi = product(field_jacobian(t, x), s);
+    for (std::size_t k = 0; k < kSensitivitySize; ++k) dsdt[kBase + k] = a_phi[k];
+  }
+
+  using Matrix = Eigen::Matrix<double, static_cast<int>(kDimension), static_cast<int>(kDimension)>;
+
+  /// J = D_s (f, A Phi) and f_t = D_t (f, A Phi), A = D_x f, for Rodas4 (the AnalyticJacobian
+  /// of rosenbrock.hpp), so the variational equations are integrated by the same linearly
+  /// implicit scheme as the machine (stiff cases: the sensitivity has the machine's modes).
+  ///   D_x f = A; D_Phi f = 0; D_Phi (A Phi) = A in each column of Phi (exact: linear in Phi);
+  ///   D_x (A Phi) and D_t (A Phi): forward differences of A Phi with a step of
+  ///   kOuterStep times the coordinate's scale (A is itself a central difference, good to
+  ///   ~1e-10: a smaller step would difference its rounding), zero within a linear mode;
+  ///   D_t f: forward difference with sqrt(eps) of the period, as for the machine alone.
+  void jacobian(double t, const State& s, Matrix& j, State& ft) const {
+    const ContinuousState x = machine_part(s);
+    const Sensitivity a = field_jacobian(t, x);
+    j.setZero();
+    for (std::size_t r = 0; r < kBase; ++r)
+      for (std::size_t c = 0; c < kBase; ++c) {
+        const double arc = a[r * kBase + c];
+        j(idx(r), idx(c)) = arc;
+        for (std::size_t col = 0; col < kBase; ++col) j(idx(kBase + r * kBase + col), idx(kBase + c * kBase + col)) = arc;
       }
+    const Sensitivity a_phi = product(a, s);
+    for (std::size_t c = 0; c < kBase; ++c) {
+      ContinuousState xc = x;
+      const double d = kOuterStep * std::max(std::abs(x[c]), scale(c));
+      xc[c] += d;
+      const Sensitivity shifted = product(field_jacobian(t, xc), s);
+      for (std::size_t k = 0; k < kSensitivitySize; ++k) j(idx(kBase + k), idx(c)) = (shifted[k] - a_phi[k]) / (xc[c] - x[c]);
+    }
+    const double period = 2.0 * std::numbers::pi / omega_rad_s_;
+    const double dt_outer = kOuterStep * std::max(std::abs(t), period);
+    const Sensitivity later = product(field_jacobian(t + dt_outer, x), s);
+    for (std::size_t k = 0; k < kSensitivitySize; ++k) ft[kBase + k] = (later[k] - a_phi[k]) / dt_outer;
+    ContinuousState f, f_later;
+    base_.derivative(t, x, f);
+    const double dt = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(t), period);
+    base_.derivative(t + dt, x, f_later);
+    for (std::size_t i = 0; i < kBase; ++i) ft[i] = (f_later[i] - f[i]) / dt;
   }
 
   std::size_t guard_count() const { return base_.guard_count(); }
@@ -123,17 +151,48 @@ class VariationalMachineSystem {
   }
 
  private:
-  /// Difference step of coordinate j at value v: kRelativeStep times its scale.
-  double step(std::size_t j, double v) const {
-    double scale = 1.0;
+  static constexpr double kOuterStep = 1e-4;  // relative step of the Jacobian's differences of A
+  static Eigen::Index idx(std::size_t i) { return static_cast<Eigen::Index>(i); }
+
+  /// The typical magnitude of coordinate j: 1 mm, 1 mm times omega, 1 kg, 1 J.
+  double scale(std::size_t j) const {
     switch (j) {
       case kW1:
-      case kW2: scale = length_scale_m_; break;
+      case kW2: return length_scale_m_;
       case kV1:
-      case kV2: scale = length_scale_m_ * omega_rad_s_; break;
-      default: scale = 1.0; break;  // kg, J
+      case kV2: return length_scale_m_ * omega_rad_s_;
+      default: return 1.0;  // kg, J
     }
-    return kRelativeStep * std::max(std::abs(v), scale);
+  }
+  /// Difference step of coordinate j at value v: kRelativeStep times its scale.
+  double step(std::size_t j, double v) const { return kRelativeStep * std::max(std::abs(v), scale(j)); }
+
+  /// A = D_x f(t, x), row-major, by central differences of the machine's derivative.
+  Sensitivity field_jacobian(double t, const ContinuousState& x) const {
+    Sensitivity a;
+    ContinuousState fp, fm;
+    for (std::size_t j = 0; j < kBase; ++j) {
+      const double h = step(j, x[j]);
+      ContinuousState xp = x, xm = x;
+      xp[j] += h;
+      xm[j] -= h;
+      base_.derivative(t, xp, fp);
+      base_.derivative(t, xm, fm);
+      for (std::size_t i = 0; i < kBase; ++i) a[i * kBase + j] = (fp[i] - fm[i]) / (2.0 * h);
+    }
+    return a;
+  }
+
+  /// A Phi, row-major, Phi the sensitivity part of s.
+  static Sensitivity product(const Sensitivity& a, const State& s) {
+    Sensitivity out;
+    for (std::size_t i = 0; i < kBase; ++i)
+      for (std::size_t j = 0; j < kBase; ++j) {
+        double sum = 0.0;
+        for (std::size_t l = 0; l < kBase; ++l) sum += a[i * kBase + l] * s[kBase + l * kBase + j];
+        out[i * kBase + j] = sum;
+      }
+    return out;
   }
   double time_step() const { return kRelativeStep / omega_rad_s_; }
 

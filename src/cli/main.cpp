@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <iterator>
+#include <new>
 #include <string_view>
 #include <utility>
 
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
     // Bad input or unwritable output; a field the library names is reported by its flag.
     std::fprintf(stderr, "vibroimpact: error: %s\n", vibroimpact::cli::user_message(e).c_str());
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Outside the runs that keep their finished part (simulate, regime, design stop there).
+    std::fprintf(stderr, "vibroimpact: out of memory (std::bad_alloc) before the results could be kept\n");
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vibroimpact: internal error: %s\n", e.what());
     return 3;

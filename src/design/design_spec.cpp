@@ -382,6 +382,14 @@ DesignSpec parse_design_spec_toml(std::string_view text, std::string source_name
   try {
     spec.check.validate(c);
     if (spec.search) spec.search->validate(c);
+    try {  // the envelope's starts, by their keys in the spec (an empty set is refused here)
+      spec.check.envelope_check.search.starts.validate();
+    } catch (const InvalidOption& e) {
+      std::string why = e.why();
+      for (std::size_t at = why.find("starts."); at != std::string::npos; at = why.find("starts.", at + 16))
+        why.insert(at, "envelope.");
+      throw InvalidOption("envelope." + e.key(), why);
+    }
   } catch (const CaseFileError&) {
     throw;
   } catch (const UserError& e) {

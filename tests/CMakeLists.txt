@@ -134,6 +134,12 @@ add_test(NAME cli.partial_results_on_interrupt
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/partial_results.sh $<TARGET_FILE:vibroimpact>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/partial_results ${fail_alloc_lib})
 set_tests_properties(cli.partial_results_on_interrupt PROPERTIES TIMEOUT 300)
+# SIGINT inside one long start of regime and design (polled: ends within 2 s), and design out
+# of memory in an envelope point and in the load run (tests/scripts/early_end_in_start.sh).
+add_test(NAME cli.early_end_in_start
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/early_end_in_start.sh $<TARGET_FILE:vibroimpact>
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/early_end_in_start ${fail_alloc_lib})
+set_tests_properties(cli.early_end_in_start PROPERTIES TIMEOUT 120)
 # A full disk (a 1 MB tmpfs) during simulate and sweep: clear errors, the store intact, resume
 # byte-identical (tests/scripts/disk_full.sh). Skipped, saying so, where mounting is not permitted.
 add_test(NAME cli.disk_full

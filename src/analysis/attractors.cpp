@@ -174,6 +174,9 @@ std::optional<RegimeReport> analyse_start(const Case& c, const MachineState& sta
   if (stop.requested()) return std::nullopt;
   try {
     RegimeReport r = analyse_regime(c, start, regime, known);
+    if (r.method == "cancelled")  // cut short inside this start: the reason says where
+      stop.note(fmt::format("interrupted in start {} ({}, by the caller, e.g. Ctrl-C; that start is left out)",
+                            index + 1, r.detail));
     if (stop.requested()) return std::nullopt;
     return r;
   } catch (const std::bad_alloc&) {
@@ -295,8 +298,11 @@ SearchCoverage coverage_of(const std::vector<Attractor>& attractors, int first_r
 
 }  // namespace
 
-AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options) {
-  options.validate();
+AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& options_in) {
+  options_in.validate();
+  // The cancel flag reaches into each start's runs too (they end within 256 steps).
+  AttractorSearchOptions options = options_in;
+  if (!options.regime.cancel) options.regime.cancel = options.cancel;
   std::vector<MachineState> starts = initial_states(c, options.starts);
   const int first_continuation = static_cast<int>(starts.size());
   const int first_random = first_continuation - options.starts.random_starts;
@@ -308,6 +314,9 @@ AttractorSearch find_attractors(const Case& c, const AttractorSearchOptions& opt
     } catch (const std::bad_alloc&) {
       stop.note("out of memory (std::bad_alloc) in the continuation starts");
     }
+    if (options.cancel && options.cancel->load())
+      stop.note("interrupted in the continuation starts (their analyses at f (1 +- step) cancelled by the caller, "
+                "e.g. Ctrl-C)");
   }
   AttractorSearch search;
   search.planned_starts = static_cast<int>(starts.size());

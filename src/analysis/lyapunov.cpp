@@ -32,6 +32,11 @@ LyapunovSpectrum lyapunov_exponents(const Case& c, const MachineState& start, co
   Eigen::VectorXd log_sum = Eigen::VectorXd::Zero(n);
   double log_volume = 0.0;
   for (int p = 0; p < o.periods; ++p) {
+    if (o.cancel && o.cancel->load()) {
+      out.status = RunStatus::Cancelled;
+      out.message = fmt::format("cancelled in period {}", p + 1);
+      return out;
+    }
     const FlowSensitivity run = flow_sensitivity(c, x, 1, o.solver);
     if (run.status != RunStatus::Finished) {
       out.status = run.status;

@@ -78,10 +78,24 @@ void add_lyapunov_exponent(const RegimeSetup& setup, RegimeReport& report) {
   o.solver = setup.options.solver;
   o.transient_periods = 0;
   o.periods = setup.options.lyapunov_periods;
+  o.cancel = setup.options.cancel;
   const LyapunovSpectrum s = lyapunov_exponents(setup.c, report.end_state, o);
   if (s.status != RunStatus::Finished || s.exponents_per_s.empty()) return;
   report.largest_lyapunov_per_s = s.largest_per_s;
   report.detail += fmt::format("; largest Lyapunov exponent {:.4g} 1/s ({} periods)", s.largest_per_s, s.periods);
+}
+
+/// True once the caller's cancel flag (RegimeOptions::cancel) is set: a run of the analysis
+/// may have been cut short.
+bool cancelled(const RegimeOptions& o) { return o.cancel && o.cancel->load(); }
+
+/// The report of an analysis cut short by the caller's cancel flag: Failed, not a regime.
+RegimeReport cancelled_report(const char* phase, RegimeReport report) {
+  report.regime = RegimeClass::Failed;
+  report.multiplicity = 0;
+  report.method = "cancelled";
+  report.detail = std::string("cancelled during the ") + phase;
+  return report;
 }
 
 }  // namespace
@@ -98,6 +112,7 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   SettledTransient transient = settle_transient(setup, known);
   report.extrapolations = transient.extrapolations;
   report.transient_periods = static_cast<int>(transient.points.size());
+  if (cancelled(o)) return cancelled_report("transient", report);
   if (!ended_as_asked(transient.run.status)) return unfinished_transient(setup, transient, report);
   if (transient.captured_by) return captured_report(setup, transient, known, *transient.captured_by);
 
@@ -112,11 +127,13 @@ RegimeReport analyse_regime(const Case& case_in, const MachineState& start_in, c
   report.zero_one_k = found.zero_one_k;
   report.zero_one_samples = found.zero_one_samples;
   report.transient_periods += found.late_periods;
+  if (cancelled(o)) return cancelled_report("classification", report);
   if (found.ended) return report;
 
   // 3. Steady window: record impacts, forces, amplitudes and the portrait over k periods.
   record_steady_window(setup, found.steady_start, report);
   add_lyapunov_exponent(setup, report);
+  if (cancelled(o)) return cancelled_report("steady window", report);
   return report;
 }
 

@@ -28,9 +28,15 @@ StroboscopicPoint RegimeSetup::sample(const MachineState& s) const {
   return p;
 }
 
-SimulateOptions RegimeSetup::stroboscope_only(double first_sample_s) const {
+SimulateOptions RegimeSetup::run_options() const {
   SimulateOptions so;
   so.solver = options.solver;
+  if (const std::atomic<bool>* cancel = options.cancel) so.progress = [cancel](double) { return !cancel->load(); };
+  return so;
+}
+
+SimulateOptions RegimeSetup::stroboscope_only(double first_sample_s) const {
+  SimulateOptions so = run_options();
   so.output.timeseries = false;
   so.record_impacts = false;
   so.stroboscope_period_s = period_s;

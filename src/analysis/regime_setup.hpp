@@ -39,6 +39,10 @@ struct RegimeSetup {
   /// gives one point, whichever side of the impact the sample falls.
   StroboscopicPoint sample(const MachineState& s) const;
 
+  /// Run options with the analysis's solver that end the run (RunStatus::Cancelled) once
+  /// options.cancel is set; nothing recorded yet.
+  SimulateOptions run_options() const;
+
   /// Run options that record nothing but the stroboscope, once per period from
   /// `first_sample_s` (on_stroboscope still to be set).
   SimulateOptions stroboscope_only(double first_sample_s) const;

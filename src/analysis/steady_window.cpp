@@ -11,8 +11,7 @@ namespace {
 /// The window's run from a stroboscopic instant; it records the portrait if asked.
 SimulationResult run_window(const RegimeSetup& setup, const MachineState& state, double t_window0, int window_periods) {
   const RegimeOptions& o = setup.options;
-  SimulateOptions wo;
-  wo.solver = o.solver;
+  SimulateOptions wo = setup.run_options();
   wo.output.timeseries = o.record_portrait;
   wo.output.sample_rate_hz = o.portrait_samples_per_period / setup.period_s;
   wo.record_impacts = true;
@@ -22,8 +21,7 @@ SimulationResult run_window(const RegimeSetup& setup, const MachineState& state,
   // Start the window on a stroboscopic instant so its samples and portrait align with the map.
   MachineState from = state;
   if (t_window0 > state.t_s) {
-    SimulateOptions align;
-    align.solver = o.solver;
+    SimulateOptions align = setup.run_options();
     align.output.timeseries = false;
     align.record_impacts = false;
     from = simulate_from(setup.c, state, t_window0, align).final_state;

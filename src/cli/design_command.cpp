@@ -5,6 +5,7 @@
 // writes design.json, recommended_case.toml, figures and report.html; prints a summary.
 #include <cstdio>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -67,7 +68,7 @@ void run_design(DesignCommandOptions o) {
   const EnvelopeGrid grid = envelope_grid(current, spec.check.envelope);
   say(fmt::format("checking {} over {} envelope points{}{}", current.name, grid.points.size(),
                   spec.check.check_startup ? ", start-up" : "", spec.check.check_loads ? ", shake-out loads" : ""));
-  // Ctrl-C / SIGTERM (and running out of memory) stop the check between envelope points:
+  // Ctrl-C / SIGTERM (and running out of memory) stop the check, inside a run too:
   // the finished points are written with the status, and the exit status is 1. An interrupted
   // design search is dropped; the finished check is still written.
   StudyInterruptScope interrupt;
@@ -80,16 +81,21 @@ void run_design(DesignCommandOptions o) {
     for (const auto& v : spec.search->variables) n *= static_cast<std::size_t>(v.points);
     say(fmt::format("searching {} designs over {} envelope points each", n,
                     envelope_grid(current, spec.search->envelope).points.size()));
-    rec = recommend_design(current, *spec.search, spec.check);
-    if (rec->recommended_case) {
+    try {
+      rec = recommend_design(current, *spec.search, spec.check);
+    } catch (const std::bad_alloc&) {  // the finished check is still written
+      check.stopped = "out of memory (std::bad_alloc) during the design search (the check above is complete; no "
+                      "recommendation)";
+    }
+    if (rec && rec->recommended_case) {
       // The case name carries the --set values; the recommended case names its own design.
       std::vector<std::string> keys;
       for (const auto& v : spec.search->variables) keys.push_back(v.key);
       rec->recommended_case->name =
           derived_case_name(o.input, CaseFile{*rec->recommended_case, file.solver, file.output}, keys, "recommended");
     }
-    say(fmt::format("{} ({:.2f} s)", rec->message, rec->wall_time_s));
-    if (g_study_interrupted.load()) {
+    if (rec) say(fmt::format("{} ({:.2f} s)", rec->message, rec->wall_time_s));
+    if (rec && g_study_interrupted.load()) {
       rec.reset();
       check.stopped = "interrupted during the design search (the check above is complete; no recommendation)";
     }
@@ -129,7 +135,7 @@ void add_design_command(CLI::App& app) {
       "reachable from the initial-condition set, the start-up / run-down transient, the loads of one\n"
       "shake-out cycle (rainflow, Miner), and gives the verdict; then searches the design grid and\n"
       "verifies the recommended design. Writes design.json, recommended_case.toml, figures, report.html.\n"
-      "Ctrl-C stops the check between envelope points and writes the finished ones.\n"
+      "Ctrl-C stops the check at once (a run under way within 256 steps) and writes the finished points.\n"
       "Exit status: 0 check done (with --strict: and the design is safe); 1 not safe or a\n"
       "plausibility warning (--strict), or stopped early (Ctrl-C, SIGTERM, out of memory); 2 bad input.");
   cmd->add_option("spec", o->spec_file, "Design spec (TOML)")->required();

@@ -65,8 +65,9 @@ void run_regime(const RegimeCommandOptions& o) {
   std::filesystem::path dir = o.output_dir;
   if (dir.empty()) dir = default_output_dir(o.input.case_file, "regime");
   std::size_t warnings = print_plausibility(machine_plausibility(c));  // before the run
-  // Ctrl-C / SIGTERM (and running out of memory) stop the search between starts; what the
-  // finished starts found is written, with the status, and the exit status is 1.
+  // Ctrl-C / SIGTERM (and running out of memory) stop the search, inside a start too (its runs
+  // end within 256 steps); what the finished starts found is written, with the status, and the
+  // exit status is 1.
   AttractorSearch search;
   {
     StudyInterruptScope interrupt;
@@ -100,9 +101,9 @@ void add_regime_command(CLI::App& app) {
       "a steady window is analysed. Equal end regimes are merged into attractors; sigma =\n"
       "Fmax(k) / Fmax(1) uses the coexisting harmonic regime (see docs/regimes-and-sweeps.md).\n"
       "Writes regime.json, attractor_<i>_cycle.csv, attractor_<i>_stroboscope.csv, case.toml,\n"
-      "figures and report.html to the output folder. Ctrl-C stops the search between starts and writes\n"
-      "what the finished starts found. Exit status: 0 done; 1 stopped early (Ctrl-C, SIGTERM, out of\n"
-      "memory) or a plausibility warning with --strict; 2 bad input.");
+      "figures and report.html to the output folder. Ctrl-C stops the search at once (a start under way\n"
+      "within 256 steps; it is left out) and writes what the finished starts found. Exit status: 0 done;\n"
+      "1 stopped early (Ctrl-C, SIGTERM, out of memory) or a plausibility warning with --strict; 2 bad input.");
   add_case_input_options(*command, options->input);
   command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/regime)");
   add_study_options(*command, options->study);

@@ -68,6 +68,7 @@ EnvelopePointCheck check_point(const Case& design, const EnvelopePoint& p, const
   const Case c = case_at(design, p);
   AttractorSearchOptions so = options.search;
   so.threads = 1;
+  so.regime.cancel = so.cancel;  // also the single-spring reference's run
   out.search = find_attractors(c, so);
   runs = out.search.starts;
   // sigma reference (see the header): coexisting harmonic, else the single-spring machine.
@@ -272,7 +273,8 @@ std::vector<EnvelopeCheck> check_envelopes(std::span<const Case> designs, const 
     try {
       EnvelopePointCheck point =
           check_point(designs[it.design], checks[it.design].grid.points[it.point], limits, options, runs[i]);
-      if (!point.search.stopped.empty()) return stop.note(point.search.stopped);
+      if (!point.search.stopped.empty())
+        return stop.note(fmt::format("{} at envelope point {}", point.search.stopped, it.point + 1));
       checks[it.design].points[it.point] = std::move(point);
       done[i] = 1;
     } catch (const std::bad_alloc&) {

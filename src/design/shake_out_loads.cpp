@@ -95,6 +95,7 @@ ShakeOutLoads shake_out_loads(const Case& design, const ShakeOutLoadOptions& o) 
   validate(c);
   SimulateOptions so;
   so.solver = o.solver;
+  if (const std::atomic<bool>* cancel = o.cancel) so.progress = [cancel](double) { return !cancel->load(); };
   so.output.timeseries = true;
   so.output.sample_rate_hz = o.samples_per_period * c.excitation.frequency_hz;
   so.record_impacts = true;

@@ -44,6 +44,7 @@ SimulateOptions transient_run_options(const Case& design, const StartupOptions& 
   const double f_max = design.excitation.frequency_hz;
   SimulateOptions so;
   so.solver = o.solver;
+  if (const std::atomic<bool>* cancel = o.cancel) so.progress = [cancel](double) { return !cancel->load(); };
   so.solver.max_step_s = o.solver.max_step_s > 0.0 ? std::min(o.solver.max_step_s, 0.2 / f_max) : 0.2 / f_max;
   so.output.timeseries = true;
   so.output.sample_rate_hz = o.samples_per_period * f_max;

@@ -7,6 +7,7 @@
 //   lambda_i = (1 / (N T)) sum_n log |R_n(i, i)|,   i = 1..d (d = 4, or 2 for a prescribed frame)
 // in 1/s, largest first. Their sum is the mean phase-volume contraction rate
 // (1 / (N T)) sum_n log |det J_n|, each rigid impact contributing 2 log e.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct LyapunovOptions {
   SolverOptions solver{};      // the integrator's settings
   int transient_periods = 50;  // simulated (no variational equations) before averaging, 1
   int periods = 400;           // N, periods averaged over, 1
+  /// Set to true (Ctrl-C, another thread): the averaging ends before its next period with
+  /// RunStatus::Cancelled and no exponents.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct LyapunovSpectrum {

@@ -71,6 +71,10 @@ struct RegimeOptions {
   double extrapolation_trigger = 0.1;
   double max_extrapolation_jump = 0.3;
   double max_extrapolated_multiplier = 0.95;  // fitted |multiplier| at or above: no jump
+  /// Set to true (a Ctrl-C handler, another thread): the run of the analysis under way ends
+  /// at its next progress check (every 256 steps) with RunStatus::Cancelled, and the report
+  /// is Failed, "cancelled" (cut short: not a regime). Not an option of the field lists.
+  const std::atomic<bool>* cancel = nullptr;
 
   /// Throws InvalidOption naming the field ("regime.<field>"): the bounds of
   /// regime_option_fields() (analysis/study_option_fields.hpp), and min <= max transient.
@@ -224,7 +228,8 @@ struct AttractorSearchOptions {
   /// Set to true (by a Ctrl-C handler, another thread): no further start begins, and a start
   /// that ends after it is left out; the search returns what the finished starts found, with
   /// AttractorSearch::stopped saying so. Likewise when a start runs out of memory
-  /// (std::bad_alloc). Read only between starts: one start is bounded by its transient budget.
+  /// (std::bad_alloc). Also read inside a start (RegimeOptions::cancel, set from this one): the
+  /// start under way ends within 256 steps and is left out.
   const std::atomic<bool>* cancel = nullptr;
 
   /// Throws InvalidOption naming the field ("regime.*", "starts.*", "search.<field>").

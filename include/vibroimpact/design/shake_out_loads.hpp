@@ -9,6 +9,7 @@
 //  - with an S-N curve per component (fatigue_damage.hpp, Basquin), Miner's damage of one
 //    cycle and per operating hour = damage per cycle * 3600 s / cycle duration.
 // Pure: no I/O.
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct ShakeOutLoadOptions {
   double hysteresis_fraction = 1e-3;    // rainflow gate: reversals below this x the largest range are ignored
   std::optional<BasquinCurve> springs;  // S-N curve of the springs (load: support force)
   std::optional<BasquinCurve> grid;     // S-N curve of the grid (load: contact force)
+  /// Set to true (Ctrl-C, another thread): the cycle's run ends within 256 steps
+  /// (RunStatus::Cancelled). Not an option of the field lists.
+  const std::atomic<bool>* cancel = nullptr;
 
   /// Throws InvalidCase naming the field ("loads.<field>"); checks the curves.
   void validate() const;

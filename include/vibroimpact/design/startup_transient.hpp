@@ -22,6 +22,7 @@
 // the machine starts loaded), starting at rest in static equilibrium; the run-down at
 // `run_down_mass_kg` (default: the final mass, the cast alone), after `settle_s` at the
 // working frequency. Pure: no I/O.
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct StartupOptions {
   std::optional<double> run_down_mass_kg;   // default: final mass of the mass law
   double samples_per_period = 100.0;        // recorded samples per working period (> 0)
   double resonance_window_factor = 2.0;     // resonance peak: searched where f <= this x the upper natural frequency
+  /// Set to true (Ctrl-C, another thread): the run under way ends within 256 steps
+  /// (RunStatus::Cancelled). Not an option of the field lists.
+  const std::atomic<bool>* cancel = nullptr;
 
   /// Throws InvalidCase naming the field ("startup.<field>").
   void validate(const Case& c) const;

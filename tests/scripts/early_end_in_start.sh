@@ -79,7 +79,8 @@ if [ -s "$work/design/design.json" ]; then
 fi
 
 if [ -n "$fail_alloc" ]; then
-  # Three envelope points, two starts and two continuation starts each.
+  # Three envelope points, two starts and two continuation starts each, steady windows of 2000
+  # periods.
   cat >"$work/oom.toml" <<EOF
 case = "$examples/paper_design_machine.toml"
 [envelope]
@@ -89,6 +90,8 @@ frequency_points = 1
 zero = true
 static_equilibrium = true
 random = 0
+[regime]
+analysis_periods = 2000
 EOF
   # $1 name, $2 size, $3 the failing allocation of that size (FAIL_ALLOC_NTH), $4 the expected
   # reason's start, then options.

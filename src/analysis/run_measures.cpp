@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -173,7 +174,20 @@ SteadyStateMeasures steady_state_measures(const Case& c, const SimulationResult&
   m.note = fmt::format("last {} excitation periods ({:.4g} s to {:.4g} s)", m.window_periods, m.window_start_s,
                        m.window_end_s);
   measure_impacts(r, m);
-  if (series.size() > 0) measure_samples(c, series, m, o);
+  // A run that ended early (Ctrl-C, a budget) before the planned run's steady window has no
+  // samples of the window of what it ran (the CLI keeps only the planned window's rows): its
+  // amplitudes are unknown, not 0.
+  const bool samples_cover = series.size() > 0 && series.t_s.front() <= m.window_start_s + period;
+  if (!samples_cover && !ended_as_asked(r.status)) {
+    constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+    m.frame_amplitude_m = m.load_amplitude_m = m.max_support_force_n = kUnknown;
+    m.frame_acceleration_amplitude_mps2 = m.frame_acceleration_peak_mps2 = m.load_acceleration_peak_mps2 = kUnknown;
+    m.foundation_force_amplitude_n = kUnknown;
+    m.note += "; the run ended early, before the planned steady window: no samples of this window (amplitudes, "
+              "accelerations and sampled forces unknown)";
+  } else if (series.size() > 0) {
+    measure_samples(c, series, m, o);
+  }
   detect_run_multiplicity(c, r, m, o);
   return m;
 }

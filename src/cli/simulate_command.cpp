@@ -53,6 +53,7 @@ class InterruptScope {
 
 // 1234567 N -> "1.235 MN"
 std::string engineering(double v, const char* unit) {
+  if (std::isnan(v)) return "unknown";
   if (!std::isfinite(v)) return fmt::format("{} {}", v, unit);
   const double a = std::abs(v);
   if (a >= 1e9) return fmt::format("{:.4g} G{}", v / 1e9, unit);
@@ -62,6 +63,8 @@ std::string engineering(double v, const char* unit) {
   if (a >= 1e-3) return fmt::format("{:.4g} m{}", v * 1e3, unit);
   return fmt::format("{:.4g} u{}", v * 1e6, unit);
 }
+
+std::string millimetres(double v) { return std::isnan(v) ? "unknown" : fmt::format("{:.4g} mm", v * 1e3); }
 
 // The report's and the terminal's rows: whole-run maxima, then the steady state at the end.
 std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, const SimulationResult& r,
@@ -80,8 +83,8 @@ std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, con
                  {"impacts per period", fmt::format("{:.4g}", m.impacts_per_period)},
                  {"steady max contact force", engineering(m.max_contact_force_n, "N")},
                  {"steady max support force", engineering(m.max_support_force_n, "N")},
-                 {"steady frame amplitude", fmt::format("{:.4g} mm", m.frame_amplitude_m * 1e3)},
-                 {"steady load amplitude", fmt::format("{:.4g} mm", m.load_amplitude_m * 1e3)},
+                 {"steady frame amplitude", millimetres(m.frame_amplitude_m)},
+                 {"steady load amplitude", millimetres(m.load_amplitude_m)},
                  {"grid acceleration", fmt::format("{:.4g} m/s^2 = {:.3g} g (amplitude; peak {:.3g} g)",
                                                    m.frame_acceleration_amplitude_mps2,
                                                    m.frame_acceleration_amplitude_mps2 / g,

@@ -78,6 +78,22 @@ if [ -s "$work/design/design.json" ]; then
   grep -q '"INCOMPLETE' "$work/design/design.json" || { echo "design: verdict not INCOMPLETE"; fail=1; }
 fi
 
+# simulate interrupted long before its planned steady window (the last 20 % of 2000 s): the
+# amplitudes of the window of what ran are unknown (null), not 0 mm (the behaviour before).
+env --default-signal=INT "$cli" simulate "$examples/paper_constant_mass.toml" --set duration=2000 --no-plots -q \
+  -o "$work/simulate" >"$work/simulate.out" 2>"$work/simulate.err" &
+pid=$!
+sleep 1
+kill -INT "$pid" 2>/dev/null
+wait "$pid"
+rc=$?
+summary=$work/simulate/summary.json
+if [ "$rc" -ne 1 ]; then echo "simulate: exit $rc, expected 1"; fail=1
+elif grep -q '"frame_amplitude_m": 0\.0' "$summary" || ! grep -q 'before the planned steady window' "$summary"; then
+  echo "simulate: an early end reports a steady amplitude, not unknown"; fail=1
+else echo "simulate: interrupted early, steady amplitudes unknown (null)"
+fi
+
 if [ -n "$fail_alloc" ]; then
   # Three envelope points, two starts and two continuation starts each, steady windows of 2000
   # periods.

@@ -53,8 +53,8 @@ SweepDefinition definition(const CaseFile& file, int lyapunov_periods) {
 TEST(SweepLyapunov, IrregularAttractorsCarryTheLargestExponentWhenAskedFor) {
   const CaseFile file = bouncing_ball();
   const SweepDefinition def = definition(file, 200);
-  const SweepPointResult regular = compute_sweep_point(file, def, 0);
-  const SweepPointResult chaotic = compute_sweep_point(file, def, 1);
+  const SweepPointResult regular = compute_sweep_point(file, def, 0).value();
+  const SweepPointResult chaotic = compute_sweep_point(file, def, 1).value();
   ASSERT_FALSE(regular.attractors.empty());
   ASSERT_FALSE(chaotic.attractors.empty());
   for (const SweepAttractor& a : regular.attractors) {
@@ -89,7 +89,7 @@ TEST(SweepLyapunov, OffByDefaultAndOldStoreLinesStillRead) {
   const CaseFile file = bouncing_ball();
   const SweepDefinition def = definition(file, SweepDefinition{}.search.regime.lyapunov_periods);
   EXPECT_EQ(def.search.regime.lyapunov_periods, 0);
-  const SweepPointResult chaotic = compute_sweep_point(file, def, 1);
+  const SweepPointResult chaotic = compute_sweep_point(file, def, 1).value();
   ASSERT_FALSE(chaotic.attractors.empty());
   for (const SweepAttractor& a : chaotic.attractors) EXPECT_TRUE(std::isnan(a.largest_lyapunov_per_s));
   // A line as written before the field existed (its checksum recomputed over the same JSON).

@@ -92,6 +92,36 @@ TEST(SweepResume, KilledStudyResumesWithoutLossOrRepeat) { kill_resume_and_compa
 // state and the harmonic orbit's, exact), and the resumed files are still byte-identical.
 TEST(SweepResume, KilledInTheSeededPassResumesByteIdentical) { kill_resume_and_compare(20); }
 
+// Ctrl-C reaches into a running point (issue 11: it was honoured only between points). Each
+// point here needs a million periods of transient (minutes); after SIGINT the study must end
+// within seconds with exit 130, store no half-finished point, and name --resume.
+TEST(SweepResume, InterruptReachesIntoARunningPoint) {
+  TempDir dir;
+  const auto err = dir.path() / "stderr.txt";
+  const fs::path run = dir.path() / "run";
+  const pid_t pid = spawn_cli({"sweep", kExample, "--vary", "support.offset=22mm:38mm:4", "--threads", "2",
+                               "--max-transient", "1000000", "--min-transient", "1000000", "--starts", "2",
+                               "--quiet", "--no-plots", "-o", run.string()},
+                              err);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // inside the first points by now
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  bool ended = false;
+  for (int poll = 0; poll < 100 && !ended; ++poll) {  // 10 s
+    ended = waitpid(pid, &status, WNOHANG) == pid;
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (!ended) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(ended) << "the sweep went on for 10 s after SIGINT";
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal, not by its handler";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(testing::count_store_records(run / "sweep.store"), 0u);
+  EXPECT_NE(read_text_file(err).find("--resume"), std::string::npos) << read_text_file(err);
+}
+
 TEST(SweepResume, KilledBifurcationContinuesFromTheStoredEndState) {
   TempDir dir;
   const auto err = dir.path() / "stderr.txt";

@@ -37,8 +37,8 @@ SweepAttractor reduce(const Attractor& a) {
 
 }  // namespace
 
-SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p,
-                                     const SearchSeeds& seeds) {
+std::optional<SweepPointResult> compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p,
+                                                    const SearchSeeds& seeds, const std::atomic<bool>* cancel) {
   const CaseFile point = point_case(base, def, p);
   AttractorSearchOptions o = def.search;
   o.regime.solver = point.solver;
@@ -50,10 +50,15 @@ SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition
   // end of an axis (one source point) they are: there the seeds alone lost the nominal
   // machine's second k = 3 attractor in a mass study (docs/regimes-and-sweeps.md).
   if (!seeds.starts.empty() && seeds.source_points >= 2) o.starts.continuation_step = 0.0;
+  o.cancel = cancel;
   const AttractorSearch search = find_attractors(point.machine, o, seeds);
-  // A point is stored whole or not at all: a search that ran out of memory fails the point
-  // as before (the durable store keeps the finished points; --resume reruns this one).
-  if (!search.stopped.empty()) throw std::bad_alloc();
+  // A point is stored whole or not at all: an interrupted search gives no point, and one that
+  // ran out of memory fails the point as before (the durable store keeps the finished points;
+  // --resume reruns this one).
+  if (!search.stopped.empty()) {
+    if (cancel && cancel->load()) return std::nullopt;
+    throw std::bad_alloc();
+  }
   SweepPointResult r;
   r.index = p;
   r.values = def.point_values(p);

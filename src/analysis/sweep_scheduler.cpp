@@ -71,8 +71,8 @@ class SweepScheduler {
       seeds = neighbour_seeds(def_, done_, p);
     }
     SweepRecord record;
-    record.point = compute_sweep_point(base_, def_, p, seeds);
-    finish(std::move(record));
+    record.point = compute_sweep_point(base_, def_, p, seeds, run_.cancel);
+    if (record.point) finish(std::move(record));  // empty: interrupted inside the point
   }
 
   /// Continues a branch from its last finished step. Only this task touches this branch.

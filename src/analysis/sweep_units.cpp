@@ -64,8 +64,8 @@ void compute_sweep_unit(const CaseFile& base, const SweepDefinition& def, const 
     if (stop()) return;
     SweepRecord record;
     const auto p = static_cast<std::size_t>(unit);
-    record.point = compute_sweep_point(base, def, p, neighbour_seeds(def, done, p));
-    emit(std::move(record));
+    record.point = compute_sweep_point(base, def, p, neighbour_seeds(def, done, p), cancel);
+    if (record.point) emit(std::move(record));
     return;
   }
   if (!def.bifurcation.enabled || unit > points + 1) throw std::out_of_range("compute_sweep_unit: no such unit");

@@ -112,8 +112,11 @@ struct SweepPointResult {
 };
 
 /// Runs find_attractors at point p (single-threaded) with `seeds` and reduces the result.
-SweepPointResult compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p,
-                                     const SearchSeeds& seeds = {});
+/// Empty when *cancel became true during the search (Ctrl-C reaches into a running point): a
+/// point is stored whole or not at all, and --resume runs it again.
+std::optional<SweepPointResult> compute_sweep_point(const CaseFile& base, const SweepDefinition& def, std::size_t p,
+                                                    const SearchSeeds& seeds = {},
+                                                    const std::atomic<bool>* cancel = nullptr);
 
 
 

@@ -21,8 +21,9 @@ Case paper_energy_case() {
   return c;
 }
 
-SimulateOptions run_options(double rtol) {
+SimulateOptions run_options(double rtol, IntegrationMethod method = IntegrationMethod::DormandPrince54) {
   SimulateOptions o;
+  o.solver.method = method;
   o.solver.relative_tolerance = rtol;
   o.solver.absolute_tolerance_m = rtol * 1e-2;
   o.output.timeseries = false;
@@ -38,10 +39,13 @@ double max_peak_error(const SimulationResult& run, const SimulationResult& refer
   return worst;
 }
 
-void BM_PaperEnergyLaw120s(benchmark::State& state) {
+/// The 120 s case with `method` at rtol = Arg * 1e-9 and largest step max_step_s (0: the
+/// default, period / 5); the reference is dopri5 at 1e-3 rtol.
+void run_paper_energy_law(benchmark::State& state, IntegrationMethod method, double max_step_s = 0.0) {
   const double rtol = static_cast<double>(state.range(0)) * 1e-9;  // Arg: rtol in units of 1e-9
   const Case c = paper_energy_case();
-  const SimulateOptions options = run_options(rtol);
+  SimulateOptions options = run_options(rtol, method);
+  options.solver.max_step_s = max_step_s;
   const SimulationResult reference = simulate(c, run_options(rtol * 1e-3));
   SimulationResult run;
   for (auto _ : state) {
@@ -58,7 +62,19 @@ void BM_PaperEnergyLaw120s(benchmark::State& state) {
       std::abs(static_cast<double>(run.impacts.size()) - static_cast<double>(reference.impacts.size()));
   state.counters["final_mass_kg"] = run.final_mass_kg;
 }
+void BM_PaperEnergyLaw120s(benchmark::State& state) { run_paper_energy_law(state, IntegrationMethod::DormandPrince54); }
 BENCHMARK(BM_PaperEnergyLaw120s)->Arg(1000)->Arg(100)->Arg(30)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_PaperEnergyLaw120sDop853(benchmark::State& state) {
+  run_paper_energy_law(state, IntegrationMethod::DormandPrince853);
+}
+BENCHMARK(BM_PaperEnergyLaw120sDop853)->Arg(1000)->Arg(300)->Arg(100)->Arg(30)->Unit(benchmark::kMillisecond);
+
+/// dop853 with a largest step of period / 2.5 (solver.max_step = 25 ms at 16 Hz).
+void BM_PaperEnergyLaw120sDop853MaxStepT2_5(benchmark::State& state) {
+  run_paper_energy_law(state, IntegrationMethod::DormandPrince853, paper_energy_case().excitation.period_s() / 2.5);
+}
+BENCHMARK(BM_PaperEnergyLaw120sDop853MaxStepT2_5)->Arg(1000)->Arg(300)->Unit(benchmark::kMillisecond);
 
 void BM_PaperRK4_10s(benchmark::State& state) {
   Case c = paper_energy_case();

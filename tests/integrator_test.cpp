@@ -10,6 +10,7 @@
 
 #include "support/physics_helpers.hpp"
 #include "vibroimpact/integration/dormand_prince.hpp"
+#include "vibroimpact/integration/dormand_prince_853.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
 #include "vibroimpact/integration/runge_kutta4.hpp"
 
@@ -142,6 +143,50 @@ TEST(DormandPrince54, ObservedOrderIsFiveAtUniformSteps) {
   EXPECT_LT(p23, 5.3);
 }
 
+// Reference: measured convergence order. Dormand-Prince 8(5,3)'s propagated solution has
+// global error O(h^8): halving a uniform step divides it by 256. (Steps omega h = 1.2 down
+// to 0.3 on the forcing, 0.8 to 0.2 on the oscillator, so the error stays far above rounding.)
+TEST(DormandPrince853, ObservedOrderIsEightAtUniformSteps) {
+  const double t_end = 10.0;
+  const double e1 = final_error_with_uniform_steps<DormandPrince853<2>>(0.4, t_end);
+  const double e2 = final_error_with_uniform_steps<DormandPrince853<2>>(0.2, t_end);
+  const double e3 = final_error_with_uniform_steps<DormandPrince853<2>>(0.1, t_end);
+  const double p12 = observed_order(e1, e2), p23 = observed_order(e2, e3);
+  std::printf("[ measured ] DOP853 errors %.3e %.3e %.3e, orders %.3f %.3f\n", e1, e2, e3, p12, p23);
+  EXPECT_GT(p12, 7.5);
+  EXPECT_LT(p12, 8.5);
+  EXPECT_GT(p23, 7.5);
+  EXPECT_LT(p23, 8.5);
+}
+
+// Reference: exact solution of the forced damped oscillator, at the adaptive method's
+// tolerances: the final state and the 7th-order dense output (mid-step and step ends) within
+// a small multiple of the tolerance, in far fewer steps than dopri5 needs for the same.
+TEST(DormandPrince853, ForcedDampedOscillatorMatchesExactSolution) {
+  ForcedDampedOscillator system = forced_oscillator();
+  const ForcedOscillatorSolution exact = forced_oscillator_exact(system, 1.0, 0.0);
+  auto run = [&](auto stepper, double& dense_error) {
+    HybridIntegratorOptions<2> options;
+    options.relative_tolerance = 1e-11;
+    options.absolute_tolerance = {1e-13, 1e-13};
+    Vector<2> x{1.0, 0.0};
+    ExactComparison observer{exact};
+    const auto result = integrate_hybrid(system, stepper, 0.0, x, 30.0, options, observer);
+    EXPECT_EQ(result.status, RunStatus::Finished);
+    EXPECT_NEAR(x[0], exact.position(30.0), 1e-9);
+    EXPECT_NEAR(x[1], exact.velocity(30.0), 1e-9);
+    dense_error = observer.max_error;
+    return result.counters.steps;
+  };
+  double dense853 = 0.0, dense54 = 0.0;
+  const long steps853 = run(DormandPrince853<2>{}, dense853);
+  const long steps54 = run(DormandPrince54<2>{}, dense54);
+  std::printf("[ measured ] rtol 1e-11: DOP853 %ld steps (dense error %.2e), DP54 %ld steps\n", steps853, dense853,
+              steps54);
+  EXPECT_LT(dense853, 1e-9);
+  EXPECT_LT(3 * steps853, steps54);
+}
+
 // Reference: with error-per-step control the global error of an adaptive method is
 // proportional to the tolerance (Hairer-Norsett-Wanner I, II.4 "tolerance proportionality"):
 // the log-log slope of error against tolerance is close to 1, and the error stays within a
@@ -193,6 +238,24 @@ TEST(DenseOutput, InterpolantErrorsConvergeAtTheirOrders) {
               observed_order(rk1, rk2));
   EXPECT_GT(observed_order(dp1, dp2), 4.5);
   EXPECT_GT(observed_order(rk1, rk2), 3.7);
+}
+
+// Reference: measured convergence order of dop853's continuous extension: 7th order, local
+// error O(h^8) at mid-step, so the mid-step error against the exact solution falls by about
+// 256 when h halves (order >= 7.3 measured).
+TEST(DenseOutput, Dop853InterpolantConvergesAtOrderEight) {
+  auto mid_step_error = [](double h) {
+    ForcedDampedOscillator system = forced_oscillator();
+    const ForcedOscillatorSolution exact = forced_oscillator_exact(system, 1.0, 0.0);
+    Vector<2> x{1.0, 0.0};
+    MidStepComparison observer{exact};
+    DormandPrince853<2> stepper;
+    integrate_hybrid(system, stepper, 0.0, x, 10.0, uniform_step_options<2>(h), observer);
+    return observer.max_error;
+  };
+  const double e1 = mid_step_error(0.4), e2 = mid_step_error(0.2);
+  std::printf("[ measured ] dense output order: DOP853 %.3f (%.3e, %.3e)\n", observed_order(e1, e2), e1, e2);
+  EXPECT_GT(observed_order(e1, e2), 7.3);
 }
 
 // Reference: the bouncing ball's closed form. Dropped from height h at rest, the ball hits

@@ -198,6 +198,18 @@ TEST(NoAllocation, SteppingWithRungeKutta4DoesNotAllocate) {
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
 }
 
+// Dormand-Prince 8(5,3): its 16 stages are fixed-size members.
+TEST(NoAllocation, SteppingWithDop853DoesNotAllocate) {
+  Case c;
+  c.duration_s = 3.0;
+  SolverOptions dop853;
+  dop853.method = IntegrationMethod::DormandPrince853;
+  const RunCounts n = count_allocations_in_loop<DormandPrince853<kStateSize>, KelvinVoigtContact>(c, dop853);
+  EXPECT_EQ(n.status, RunStatus::Finished);
+  EXPECT_GT(n.events, 90);
+  EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
+}
+
 // Rodas4 (Rosenbrock): its Jacobian, LU and stages are Eigen fixed-size members.
 TEST(NoAllocation, SteppingWithRosenbrockDoesNotAllocate) {
   Case c;

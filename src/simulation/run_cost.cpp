@@ -120,7 +120,10 @@ RunCostEstimate estimate_run_cost(const Case& c, const SolverOptions& s, double 
   if (rk4) out.largest_step_s = s.rk4_step_s > 0.0 ? s.rk4_step_s : period / 2000.0;
   else out.largest_step_s = explicit_largest_step;
   const double by_step = duration_s / out.largest_step_s;
-  const bool explicit_adaptive = out.method == IntegrationMethod::DormandPrince54;
+  // dop853 gets dopri5's stability bound per step too: its interval is larger, so the
+  // estimate errs high (a refusal for it is conservative).
+  const bool explicit_adaptive =
+      out.method == IntegrationMethod::DormandPrince54 || out.method == IntegrationMethod::DormandPrince853;
   out.estimated_steps = std::max(by_step, explicit_adaptive ? out.explicit_stability_steps : 0.0);
   return out;
 }

@@ -96,6 +96,7 @@ static_assert(HybridObserver<detail::RunRecorder<KelvinVoigtContact>, MachineSys
                              DormandPrince54<kStateSize>::Dense>);
 static_assert(HybridStepper<DormandPrince54<kStateSize>, kStateSize>);
 static_assert(HybridStepper<RungeKutta4<kStateSize>, kStateSize>);
+static_assert(HybridStepper<DormandPrince853<kStateSize>, kStateSize>);
 static_assert(HybridStepper<Rodas4<kStateSize>, kStateSize>);
 
 template <class Law>
@@ -112,6 +113,9 @@ void run_machine(const Case& c, const Law& law, const MachineState& start, doubl
   const IntegrationMethod method = resolved_method(c, options.solver, t_end - start.t_s);
   if (method == IntegrationMethod::RungeKutta4) {
     RungeKutta4<kStateSize> stepper;
+    run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
+  } else if (method == IntegrationMethod::DormandPrince853) {
+    DormandPrince853<kStateSize> stepper;
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   } else if (method == IntegrationMethod::Rosenbrock) {
     Rodas4<kStateSize> stepper(jacobian_differences(c));

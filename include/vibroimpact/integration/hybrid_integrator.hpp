@@ -18,6 +18,7 @@
 #include <string>
 
 #include "vibroimpact/integration/dormand_prince.hpp"
+#include "vibroimpact/integration/dormand_prince_853.hpp"
 #include "vibroimpact/integration/earliest_crossing.hpp"
 #include "vibroimpact/integration/event_location.hpp"
 #include "vibroimpact/integration/finite_difference_jacobian.hpp"
@@ -120,6 +121,34 @@ double error_norm(const Vector<N>& error, const Vector<N>& x0, const Vector<N>& 
   return std::sqrt(sum / static_cast<double>(N));
 }
 
+/// The step's scaled error: the stepper's own norm when it has one (dop853 combines two
+/// estimates), else the RMS norm of the error vector.
+template <class Stepper, std::size_t N>
+double scaled_error(const Stepper& stepper, const Vector<N>& error, const Vector<N>& x0, const Vector<N>& x1,
+                    const HybridIntegratorOptions<N>& o) {
+  if constexpr (requires { stepper.scaled_error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance); })
+    return stepper.scaled_error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance);
+  else return error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance);
+}
+
+/// Whether the state at an event comes from the dense output instead of a full step to the
+/// event: for steppers whose interpolant has the order of their error estimate (dop853's
+/// 7th-order extension: its error at the event is of the size the step control admits).
+template <class Stepper>
+constexpr bool event_state_from_dense_output() {
+  if constexpr (requires { Stepper::kEventStateFromDenseOutput; }) return Stepper::kEventStateFromDenseOutput;
+  else return false;
+}
+
+/// The step-size controller for a stepper: its own exponents when it declares them (an
+/// error estimate of order other than 4), else dopri5's.
+template <class Stepper>
+PiStepSizeController step_size_controller() {
+  if constexpr (requires { Stepper::kStepErrorExponent; Stepper::kStepRejectionExponent; })
+    return PiStepSizeController(Stepper::kStepErrorExponent, Stepper::kStepRejectionExponent);
+  else return PiStepSizeController();
+}
+
 }  // namespace detail
 
 namespace detail {
@@ -155,7 +184,8 @@ constexpr RunStatus observer_end(ObserverAction action) {
 
 /// The event part of a step cut at `crossing`: the state at the crossing from a full step
 /// of the method to it (the method's own order, not the lower-order interpolant: events then
-/// cost no accuracy), the truncated step shown to the observer, the system's reset, the
+/// cost no accuracy; a stepper whose interpolant has its error estimate's order, dop853,
+/// reads it off the dense output instead), the truncated step shown to the observer, the system's reset, the
 /// event shown to the observer, and the restart. Updates (t, x, f) to the state after the
 /// reset; returns the run's end if it ends here.
 template <class System, class Stepper, class Counted, class Observer>
@@ -166,7 +196,9 @@ std::optional<RunStatus> take_event(System& system, Stepper& stepper, Counted& c
                                     EventPileUpWatch& pile_up, IntegrationCounters& counters) {
   constexpr std::size_t N = System::kDimension;
   Vector<N> before, f_event, error_event;
-  if (crossing.t > t) {
+  if constexpr (detail::event_state_from_dense_output<Stepper>()) {
+    dense.evaluate(crossing.t, before);
+  } else if (crossing.t > t) {
     stepper.step(counted, t, x, f, crossing.t - t, before, f_event, error_event);
     // The full step and the interpolant differ by the local error: if that puts the fired
     // guard back on its old side, take the interpolant's state, which is past the crossing
@@ -233,7 +265,7 @@ requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, 
   } else {
     h = options.fixed_step;  // the next step ends on the next grid point
   }
-  PiStepSizeController controller;
+  PiStepSizeController controller = detail::step_size_controller<Stepper>();
   GuardValues<System::kMaxGuards> guards_at_start;
   detail::EventPileUpWatch pile_up;
 
@@ -251,7 +283,7 @@ requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, 
 
     stepper.step(counted, t, x, f, h_try, x_new, f_new, error);
     if constexpr (Stepper::kAdaptive) {
-      const double err = detail::error_norm(error, x, x_new, options.relative_tolerance, options.absolute_tolerance);
+      const double err = detail::scaled_error(stepper, error, x, x_new, options);
       if (!(err <= 1.0)) {
         ++result.counters.rejected_steps;
         h = controller.after_rejection(h_try, err);
@@ -264,6 +296,7 @@ requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, 
       h = controller.after_acceptance(h_try, err);
     }
     ++result.counters.steps;
+    if constexpr (requires { stepper.complete_dense(counted); }) stepper.complete_dense(counted);
     stepper.dense(x, f, x_new, f_new, dense);
 
     const std::optional<GuardCrossing> crossing =

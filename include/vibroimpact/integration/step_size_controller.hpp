@@ -33,11 +33,17 @@ class PiStepSizeController {
     return std::min(max_step, kInitialStepFraction * std::max(span, 1e-12));
   }
 
+  PiStepSizeController() = default;
+  /// A controller for an error estimate of another order q: error_exponent = 1/(q+1) - 0.75
+  /// beta, rejection_exponent = 1/(q+1).
+  PiStepSizeController(double error_exponent, double rejection_exponent)
+      : error_exponent_(error_exponent), rejection_exponent_(rejection_exponent) {}
+
   /// Next step after a step of size h was rejected with scaled error err (> 1, or not finite).
   double after_rejection(double h, double err) {
     just_rejected_ = true;
     const double factor =
-        std::isfinite(err) ? std::max(kMinFactor, kSafetyFactor * std::pow(err, -kRejectionExponent)) : kMinFactor;
+        std::isfinite(err) ? std::max(kMinFactor, kSafetyFactor * std::pow(err, -rejection_exponent_)) : kMinFactor;
     return h * factor;
   }
 
@@ -45,7 +51,7 @@ class PiStepSizeController {
   double after_acceptance(double h, double err) {
     const double log_error = std::log(std::max(err, kErrorFloor));
     const double factor =
-        std::clamp(kSafetyFactor * std::exp(-kErrorExponent * log_error + kPreviousErrorExponent * log_previous_error_),
+        std::clamp(kSafetyFactor * std::exp(-error_exponent_ * log_error + kPreviousErrorExponent * log_previous_error_),
                    kMinFactor, kMaxFactor);
     log_previous_error_ = std::max(log_error, std::log(kPreviousErrorFloor));
     const double next = h * (just_rejected_ ? std::min(factor, 1.0) : factor);
@@ -54,6 +60,8 @@ class PiStepSizeController {
   }
 
  private:
+  double error_exponent_ = kErrorExponent;
+  double rejection_exponent_ = kRejectionExponent;
   double log_previous_error_ = std::log(kPreviousErrorFloor);
   bool just_rejected_ = false;
 };

@@ -39,13 +39,11 @@ double max_peak_error(const SimulationResult& run, const SimulationResult& refer
   return worst;
 }
 
-/// The 120 s case with `method` at rtol = Arg * 1e-9 and largest step max_step_s (0: the
-/// default, period / 5); the reference is dopri5 at 1e-3 rtol.
-void run_paper_energy_law(benchmark::State& state, IntegrationMethod method, double max_step_s = 0.0) {
+/// The 120 s case with `method` at rtol = Arg * 1e-9; the reference is dopri5 at 1e-3 rtol.
+void run_paper_energy_law(benchmark::State& state, IntegrationMethod method) {
   const double rtol = static_cast<double>(state.range(0)) * 1e-9;  // Arg: rtol in units of 1e-9
   const Case c = paper_energy_case();
-  SimulateOptions options = run_options(rtol, method);
-  options.solver.max_step_s = max_step_s;
+  const SimulateOptions options = run_options(rtol, method);
   const SimulationResult reference = simulate(c, run_options(rtol * 1e-3));
   SimulationResult run;
   for (auto _ : state) {
@@ -69,12 +67,6 @@ void BM_PaperEnergyLaw120sDop853(benchmark::State& state) {
   run_paper_energy_law(state, IntegrationMethod::DormandPrince853);
 }
 BENCHMARK(BM_PaperEnergyLaw120sDop853)->Arg(1000)->Arg(300)->Arg(100)->Arg(30)->Unit(benchmark::kMillisecond);
-
-/// dop853 with a largest step of period / 2.5 (solver.max_step = 25 ms at 16 Hz).
-void BM_PaperEnergyLaw120sDop853MaxStepT2_5(benchmark::State& state) {
-  run_paper_energy_law(state, IntegrationMethod::DormandPrince853, paper_energy_case().excitation.period_s() / 2.5);
-}
-BENCHMARK(BM_PaperEnergyLaw120sDop853MaxStepT2_5)->Arg(1000)->Arg(300)->Unit(benchmark::kMillisecond);
 
 void BM_PaperRK4_10s(benchmark::State& state) {
   Case c = paper_energy_case();

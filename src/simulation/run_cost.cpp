@@ -151,7 +151,8 @@ void check_run_cost(const Case& c, const SolverOptions& s, double duration_s) {
                                             cost.largest_step_s, kRungeKutta4Stability / mode.rate_per_s,
                                             mode.configuration, mode.key, mode.rate_per_s));
   if (cost.estimated_steps > static_cast<double>(s.max_steps)) {
-    const bool by_mode = cost.method == IntegrationMethod::DormandPrince54 &&
+    const bool by_mode = (cost.method == IntegrationMethod::DormandPrince54 ||
+                          cost.method == IntegrationMethod::DormandPrince853) &&
                          cost.explicit_stability_steps >= duration_s / cost.largest_step_s;
     const std::string why =
         by_mode ? fmt::format(

@@ -79,9 +79,6 @@ class DormandPrince853 {
   /// beta (beta = 0.04, as for dopri5) and 1/8 after a rejection.
   static constexpr double kStepErrorExponent = 0.125 - 0.75 * 0.04;
   static constexpr double kStepRejectionExponent = 0.125;
-  /// The state at an event is read off the 7th-order dense output (the order of the error
-  /// estimate), not taken by a 12-stage step to it (integrate_hybrid's take_event).
-  static constexpr bool kEventStateFromDenseOutput = true;
   using Dense = DormandPrince853Dense<N>;
 
   /// One step of size h from (t, x) with derivative dxdt: the 8th-order solution, its

@@ -131,15 +131,6 @@ double scaled_error(const Stepper& stepper, const Vector<N>& error, const Vector
   else return error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance);
 }
 
-/// Whether the state at an event comes from the dense output instead of a full step to the
-/// event: for steppers whose interpolant has the order of their error estimate (dop853's
-/// 7th-order extension: its error at the event is of the size the step control admits).
-template <class Stepper>
-constexpr bool event_state_from_dense_output() {
-  if constexpr (requires { Stepper::kEventStateFromDenseOutput; }) return Stepper::kEventStateFromDenseOutput;
-  else return false;
-}
-
 /// The step-size controller for a stepper: its own exponents when it declares them (an
 /// error estimate of order other than 4), else dopri5's.
 template <class Stepper>
@@ -184,8 +175,7 @@ constexpr RunStatus observer_end(ObserverAction action) {
 
 /// The event part of a step cut at `crossing`: the state at the crossing from a full step
 /// of the method to it (the method's own order, not the lower-order interpolant: events then
-/// cost no accuracy; a stepper whose interpolant has its error estimate's order, dop853,
-/// reads it off the dense output instead), the truncated step shown to the observer, the system's reset, the
+/// cost no accuracy), the truncated step shown to the observer, the system's reset, the
 /// event shown to the observer, and the restart. Updates (t, x, f) to the state after the
 /// reset; returns the run's end if it ends here.
 template <class System, class Stepper, class Counted, class Observer>
@@ -196,9 +186,7 @@ std::optional<RunStatus> take_event(System& system, Stepper& stepper, Counted& c
                                     EventPileUpWatch& pile_up, IntegrationCounters& counters) {
   constexpr std::size_t N = System::kDimension;
   Vector<N> before, f_event, error_event;
-  if constexpr (detail::event_state_from_dense_output<Stepper>()) {
-    dense.evaluate(crossing.t, before);
-  } else if (crossing.t > t) {
+  if (crossing.t > t) {
     stepper.step(counted, t, x, f, crossing.t - t, before, f_event, error_event);
     // The full step and the interpolant differ by the local error: if that puts the fired
     // guard back on its old side, take the interpolant's state, which is past the crossing

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "support/test_helpers.hpp"
 #include "vibroimpact/errors.hpp"
@@ -61,6 +62,24 @@ TEST(RunSettings, ValidationNamesTheCaseFileKey) {
   SimulateOptions bad;
   bad.solver.absolute_tolerance_m = 0.0;
   VIBROIMPACT_EXPECT_THROW_WITH(simulate(short_paper_run(), bad), InvalidCase, "solver.atol");
+}
+
+// Reference: the names of docs/case-file-schema.md; each method is written under its name
+// and read back as itself.
+TEST(RunSettings, EveryMethodNameRoundTripsThroughTheCaseFile) {
+  const std::pair<IntegrationMethod, const char*> methods[] = {{IntegrationMethod::DormandPrince54, "dopri5"},
+                                                               {IntegrationMethod::RungeKutta4, "rk4"},
+                                                               {IntegrationMethod::Rosenbrock, "rosenbrock"},
+                                                               {IntegrationMethod::Auto, "auto"},
+                                                               {IntegrationMethod::DormandPrince853, "dop853"}};
+  for (const auto& [method, name] : methods) {
+    CaseFile f;
+    f.machine.name = "methods";
+    f.solver.method = method;
+    const std::string text = case_to_toml(f);
+    EXPECT_NE(text.find(std::string("method = \"") + name + "\""), std::string::npos) << text;
+    EXPECT_EQ(parse_case_toml(text, "methods.toml").solver.method, method) << name;
+  }
 }
 
 TEST(RunSettings, CaseFileRoundTripsItsSolverAndOutputTablesBitForBit) {

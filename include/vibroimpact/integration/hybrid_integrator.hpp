@@ -18,6 +18,7 @@
 #include <string>
 
 #include "vibroimpact/integration/dormand_prince.hpp"
+#include "vibroimpact/integration/dormand_prince_853.hpp"
 #include "vibroimpact/integration/earliest_crossing.hpp"
 #include "vibroimpact/integration/event_location.hpp"
 #include "vibroimpact/integration/finite_difference_jacobian.hpp"
@@ -118,6 +119,25 @@ double error_norm(const Vector<N>& error, const Vector<N>& x0, const Vector<N>& 
     sum += r * r;
   }
   return std::sqrt(sum / static_cast<double>(N));
+}
+
+/// The step's scaled error: the stepper's own norm when it has one (dop853 combines two
+/// estimates), else the RMS norm of the error vector.
+template <class Stepper, std::size_t N>
+double scaled_error(const Stepper& stepper, const Vector<N>& error, const Vector<N>& x0, const Vector<N>& x1,
+                    const HybridIntegratorOptions<N>& o) {
+  if constexpr (requires { stepper.scaled_error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance); })
+    return stepper.scaled_error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance);
+  else return error_norm(error, x0, x1, o.relative_tolerance, o.absolute_tolerance);
+}
+
+/// The step-size controller for a stepper: its own exponents when it declares them (an
+/// error estimate of order other than 4), else dopri5's.
+template <class Stepper>
+PiStepSizeController step_size_controller() {
+  if constexpr (requires { Stepper::kStepErrorExponent; Stepper::kStepRejectionExponent; })
+    return PiStepSizeController(Stepper::kStepErrorExponent, Stepper::kStepRejectionExponent);
+  else return PiStepSizeController();
 }
 
 }  // namespace detail
@@ -233,7 +253,7 @@ requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, 
   } else {
     h = options.fixed_step;  // the next step ends on the next grid point
   }
-  PiStepSizeController controller;
+  PiStepSizeController controller = detail::step_size_controller<Stepper>();
   GuardValues<System::kMaxGuards> guards_at_start;
   detail::EventPileUpWatch pile_up;
 
@@ -251,7 +271,7 @@ requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, 
 
     stepper.step(counted, t, x, f, h_try, x_new, f_new, error);
     if constexpr (Stepper::kAdaptive) {
-      const double err = detail::error_norm(error, x, x_new, options.relative_tolerance, options.absolute_tolerance);
+      const double err = detail::scaled_error(stepper, error, x, x_new, options);
       if (!(err <= 1.0)) {
         ++result.counters.rejected_steps;
         h = controller.after_rejection(h_try, err);
@@ -264,6 +284,7 @@ requires HybridStepper<Stepper, System::kDimension> && HybridObserver<Observer, 
       h = controller.after_acceptance(h_try, err);
     }
     ++result.counters.steps;
+    if constexpr (requires { stepper.complete_dense(counted); }) stepper.complete_dense(counted);
     stepper.dense(x, f, x_new, f_new, dense);
 
     const std::optional<GuardCrossing> crossing =

@@ -24,9 +24,15 @@
 #include "vibroimpact/analysis/periodic_orbit.hpp"
 #include "vibroimpact/simulation/run_cost.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
+#include "support/monodromy_checks.hpp"
 
 namespace vibroimpact {
 namespace {
+
+using testing::linear_system_matrix;
+using testing::scaled_difference;
+using testing::steady_state_of;
+using testing::with_contact;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -36,25 +42,6 @@ SolverOptions tight_solver(IntegrationMethod method) {
   s.relative_tolerance = 1e-10;
   s.absolute_tolerance_m = 1e-12;
   return s;
-}
-
-/// Largest entry difference, each entry in the units of dx_i/dx_j scaled by omega, relative
-/// to the largest scaled entry of b.
-double scaled_difference(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const std::vector<std::size_t> coords = orbit_coordinates(c);
-  const double omega = 2.0 * kPi * c.excitation.frequency_hz;
-  auto unit = [&](Eigen::Index i) {
-    const std::size_t k = coords[static_cast<std::size_t>(i)];
-    return (k == kW1 || k == kW2) ? 1.0 : omega;
-  };
-  double worst = 0.0, largest = 0.0;
-  for (Eigen::Index r = 0; r < a.rows(); ++r)
-    for (Eigen::Index col = 0; col < a.cols(); ++col) {
-      const double s = unit(col) / unit(r);
-      worst = std::max(worst, std::abs(a(r, col) - b(r, col)) * s);
-      largest = std::max(largest, std::abs(b(r, col)) * s);
-    }
-  return worst / largest;
 }
 
 std::vector<std::complex<double>> sorted(std::vector<std::complex<double>> mu) {
@@ -100,22 +87,6 @@ TEST(MonodromyRosenbrock, BouncingBallMatchesTheExactMonodromy) {
   EXPECT_NEAR(run.jacobian.determinant(), e * e, 1e-7);  // Liouville: det S = e^2
 }
 
-Case with_contact(ContactLaw law) {
-  Case c;
-  c.contact = law;
-  c.initial.kind = InitialConditionKind::StaticEquilibrium;
-  return c;
-}
-
-/// A state on the steady motion, at a stroboscopic instant (40 periods from rest).
-MachineState steady_state_of(const Case& c) {
-  SimulateOptions so;
-  so.solver = tight_solver(IntegrationMethod::DormandPrince54);
-  so.output.timeseries = false;
-  so.record_impacts = false;
-  return simulate_from(c, initial_state(c), 40.0 * c.excitation.period_s(), so).final_state;
-}
-
 TEST(MonodromyRosenbrock, AgreesWithDormandPrinceForEveryLaw) {
   TaylorSeriesContact taylor;
   taylor.alpha[1][0] = 2e7;
@@ -129,7 +100,7 @@ TEST(MonodromyRosenbrock, AgreesWithDormandPrinceForEveryLaw) {
       {"rigid", with_contact(NewtonRestitutionContact{0.5, 1e-4})},
   };
   for (const auto& [name, c] : cases) {
-    const MachineState x0 = steady_state_of(c);
+    const MachineState x0 = steady_state_of(c, tight_solver(IntegrationMethod::DormandPrince54));
     const FlowSensitivity explicit_run = flow_sensitivity(c, x0, 2, tight_solver(IntegrationMethod::DormandPrince54));
     const FlowSensitivity implicit_run = flow_sensitivity(c, x0, 2, tight_solver(IntegrationMethod::Rosenbrock));
     ASSERT_EQ(implicit_run.status, RunStatus::Finished) << name;
@@ -146,7 +117,7 @@ TEST(MonodromyRosenbrock, AgreesWithDormandPrinceForEveryLaw) {
 
 TEST(MonodromyRosenbrock, FloquetMultipliersOfAnImpactingOrbitAgreeWithDormandPrince) {
   const Case c = with_contact(KelvinVoigtContact{2e7, 127680.0});
-  const MachineState guess = steady_state_of(c);
+  const MachineState guess = steady_state_of(c, tight_solver(IntegrationMethod::DormandPrince54));
   const PointScale scale{1e-3, 1e-3 * 2.0 * kPi * c.excitation.frequency_hz};
   std::vector<std::vector<std::complex<double>>> mu;
   for (IntegrationMethod m : {IntegrationMethod::DormandPrince54, IntegrationMethod::Rosenbrock}) {
@@ -168,16 +139,6 @@ Case stiff_machine() {
   c.support.damping_n_s_per_m = 1.3e13;
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
   return c;
-}
-
-Eigen::Matrix4d linear_system_matrix(const Case& c) {
-  const auto& kv = std::get<KelvinVoigtContact>(c.contact);
-  const double m1 = c.frame_mass_kg, m2 = initial_mass(c.load_mass);
-  const double cs = c.support.base_stiffness_n_per_m, hs = c.support.damping_n_s_per_m;
-  const double k = kv.stiffness_n_per_m, h = kv.damping_n_s_per_m;
-  Eigen::Matrix4d a;  // x = (w1, v1, w2, v2)
-  a << 0, 1, 0, 0, (-cs - k) / m1, (-hs - h) / m1, k / m1, h / m1, 0, 0, 0, 1, k / m2, h / m2, -k / m2, -h / m2;
-  return a;
 }
 
 TEST(MonodromyRosenbrock, StiffMachineIsExpATUnderRosenbrockAndAuto) {

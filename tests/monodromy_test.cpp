@@ -19,9 +19,15 @@
 #include "vibroimpact/analysis/monodromy.hpp"
 #include "vibroimpact/analysis/periodic_orbit.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
+#include "support/monodromy_checks.hpp"
 
 namespace vibroimpact {
 namespace {
+
+using testing::linear_system_matrix;
+using testing::scaled_difference;
+using testing::steady_state_of;
+using testing::with_contact;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -146,16 +152,6 @@ Case linear_two_body() {
   return c;
 }
 
-Eigen::Matrix4d linear_system_matrix(const Case& c) {
-  const auto& kv = std::get<KelvinVoigtContact>(c.contact);
-  const double m1 = c.frame_mass_kg, m2 = initial_mass(c.load_mass);
-  const double cs = c.support.base_stiffness_n_per_m, hs = c.support.damping_n_s_per_m;
-  const double k = kv.stiffness_n_per_m, h = kv.damping_n_s_per_m;
-  Eigen::Matrix4d a;
-  a << 0, 1, 0, 0, (-cs - k) / m1, (-hs - h) / m1, k / m1, h / m1, 0, 0, 0, 1, k / m2, h / m2, -k / m2, -h / m2;
-  return a;
-}
-
 TEST(Monodromy, LinearMachineIsExpATAndObeysLiouville) {
   const Case c = linear_two_body();
   const MachineState start = initial_state(c);
@@ -179,23 +175,6 @@ TEST(Monodromy, LinearMachineIsExpATAndObeysLiouville) {
 // ---------------------------------------------------------------------------------------
 // Variational against central differences of the flow map, one impacting period.
 
-Case with_contact(ContactLaw law) {
-  Case c;
-  c.contact = law;
-  c.initial.kind = InitialConditionKind::StaticEquilibrium;
-  return c;
-}
-
-/// A state on the steady motion, at a stroboscopic instant (40 periods from rest).
-MachineState steady_state_of(const Case& c) {
-  SimulateOptions so;
-  so.solver = tight_solver();
-  so.output.timeseries = false;
-  so.record_impacts = false;
-  const SimulationResult r = simulate_from(c, initial_state(c), 40.0 * c.excitation.period_s(), so);
-  return r.final_state;
-}
-
 Eigen::MatrixXd central_difference_jacobian(const Case& c, const MachineState& x0, int periods) {
   const std::vector<std::size_t> coords = orbit_coordinates(c);
   const auto n = static_cast<Eigen::Index>(coords.size());
@@ -218,25 +197,6 @@ Eigen::MatrixXd central_difference_jacobian(const Case& c, const MachineState& x
     }
   }
   return j;
-}
-
-/// Largest entry difference, each entry in the units of dx_i/dx_j scaled by omega, relative
-/// to the largest scaled entry.
-double scaled_difference(const Case& c, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const std::vector<std::size_t> coords = orbit_coordinates(c);
-  const double omega = 2.0 * kPi * c.excitation.frequency_hz;
-  auto unit = [&](Eigen::Index i) {
-    const std::size_t k = coords[static_cast<std::size_t>(i)];
-    return (k == kW1 || k == kW2) ? 1.0 : omega;
-  };
-  double worst = 0.0, largest = 0.0;
-  for (Eigen::Index r = 0; r < a.rows(); ++r)
-    for (Eigen::Index col = 0; col < a.cols(); ++col) {
-      const double s = unit(col) / unit(r);
-      worst = std::max(worst, std::abs(a(r, col) - b(r, col)) * s);
-      largest = std::max(largest, std::abs(b(r, col)) * s);
-    }
-  return worst / largest;
 }
 
 struct LawCase {
@@ -266,7 +226,7 @@ std::vector<LawCase> impacting_cases() {
 TEST(Monodromy, VariationalJacobianMatchesCentralDifferencesForEveryLaw) {
   // Two periods: some laws impact only every other period here.
   for (const LawCase& lc : impacting_cases()) {
-    const MachineState x0 = steady_state_of(lc.c);
+    const MachineState x0 = steady_state_of(lc.c, tight_solver());
     const FlowSensitivity run = flow_sensitivity(lc.c, x0, 2, tight_solver());
     ASSERT_EQ(run.status, RunStatus::Finished) << lc.name;
     EXPECT_GE(run.events.impacts, 1) << lc.name;
@@ -285,7 +245,7 @@ TEST(Monodromy, StickingCollapsesTheRelativeMotion) {
   // period Jacobian has two zero multipliers whatever the rest of the machine does. Started
   // in flight, where central differences of the flow map are defined on both sides.
   const Case c = with_contact(NewtonRestitutionContact{0.0, 1e-4});
-  MachineState x0 = steady_state_of(c);
+  MachineState x0 = steady_state_of(c, tight_solver());
   SimulateOptions so;
   so.solver = tight_solver();
   so.output.timeseries = false;
@@ -308,7 +268,7 @@ TEST(Monodromy, AStuckStartIsProjectedOntoTheConstraint) {
   // of (w1, v1) must equal: exp(A T) with A = [[0, 1], [-C/(m1+m2), -H/(m1+m2)]].
   Case c = with_contact(NewtonRestitutionContact{0.0, 1e-4});
   c.excitation.force_amplitude_n = 20e3;
-  const MachineState x0 = steady_state_of(c);
+  const MachineState x0 = steady_state_of(c, tight_solver());
   ASSERT_EQ(x0.mode, ContactMode::Sticking);
   const FlowSensitivity run = flow_sensitivity(c, x0, 1, tight_solver());
   ASSERT_EQ(run.events.impacts, 0);

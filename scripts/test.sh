@@ -48,8 +48,9 @@ ctest --preset sanitize
 phase "sanitizer tests"
 
 # 3. The case-file mutation test (no crash, no hang, no internal error) on the release binary,
-#    one mutant per core at a time.
-./scripts/mutate-cases.sh build/release/vibroimpact "${MUTANTS:-1000}" 20
+#    one mutant per core at a time. The bound is 40 s: the slowest mutants (0038, 0689) need
+#    6 and 11 s of CPU and passed 20 s on a busy machine; a hang is caught either way.
+./scripts/mutate-cases.sh build/release/vibroimpact "${MUTANTS:-1000}" 40
 phase "mutants"
 
 # 4. A short libFuzzer run of each input reader (clang, ASan + UBSan; builds only the fuzz

@@ -334,6 +334,18 @@ TEST(TomlDocument, NonAsciiInsideAMalformedHeaderIsASyntaxError) {
   }
 }
 
+// A closing brace where an array expects a value tripped toml++ 3.3's assertion
+// `!is_value_terminator(*cp)` in parse_value() (the case-file fuzzer, tests/fuzz/findings): an
+// abort where assertions are on, an assumption that is false under clang's NDEBUG. With the
+// assertions compiled out (src/formats/toml_implementation.cpp) it is a syntax error with its line.
+TEST(TomlDocument, BraceWhereAnArrayExpectsAValueIsASyntaxError) {
+  for (const char* document : {"m = [}\n", "m = [[[}]]]\n", "a = 1\nm = [[[[[[[[[[[[[[[[[[[[[}[[[[[[[n\n"})
+    EXPECT_THROW(parse_toml_document(document, "t.toml"), CaseFileError) << document;
+  const std::string reproducer =
+      testing::read_text_file(std::string(VIBROIMPACT_SOURCE_DIR) + "/tests/fuzz/findings/toml_assert_value_terminator_in_array");
+  EXPECT_THROW(parse_toml_document(reproducer, "t.toml"), CaseFileError);
+}
+
 TEST(CaseFileErrors, ImpossibleValuesNameTheirKey) {
   expect_case_error(replace(kMinimal, "law = \"kelvin_voigt\"\nstiffness = \"2e7 N/m\"\ndamping = \"127680 N*s/m\"",
                             "law = \"restitution\"\nrestitution = 1.5"),

@@ -21,6 +21,14 @@
 #undef TOML_UNREACHABLE
 #define TOML_UNREACHABLE __builtin_unreachable()
 
+// toml++'s internal assertions are compiled as GCC's release build has them, neither checked nor
+// assumed. Its parser states some preconditions it does not establish on malformed input (e.g.
+// `m = [[}`: parse_value() asserts that no value terminator follows, found by fuzzing), and goes
+// on to report a syntax error; as an assertion that aborts a debug build, and as an assumption
+// (clang's __builtin_assume under NDEBUG) it would be undefined behaviour.
+#undef TOML_ASSERT_ASSUME
+#define TOML_ASSERT_ASSUME(expr) static_assert(true)
+
 #include <toml++/toml.h>
 
 static_assert(!toml::impl::is_non_ascii_horizontal_whitespace(U'\u0499'),

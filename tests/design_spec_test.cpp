@@ -95,9 +95,9 @@ TEST(DesignSpec, VariableRangesTakeTheKeysUnits) {
       CaseFileError);
 }
 
-TEST(DesignCommand, WritesTheVerdictAndARecommendedCaseThatPasses) {
-  // The k = 3 window machine of design_envelope_test: C2 = 10 C1 at 36 mm fails from 3500 kg.
-  testing::TempDir dir;
+/// The k = 3 window machine of design_envelope_test (C2 = 10 C1 at `offset`) and a design spec
+/// over its offset, 36..46 mm in 3 points, without start-up or load checks; returns the spec.
+std::filesystem::path write_window_machine_study(testing::TempDir& dir, const std::string& offset) {
   dir.write("machine.toml", R"(name = "window machine"
 duration = "10 s"
 [frame]
@@ -111,7 +111,7 @@ duration = "120 s"
 stiffness = "5280 kN/m"
 damping = "127680 N*s/m"
 extra_stiffness = "52800 kN/m"
-offset = "36 mm"
+offset = ")" + offset + R"("
 [contact]
 law = "kelvin_voigt"
 stiffness = "2e7 N/m"
@@ -121,7 +121,7 @@ kind = "force"
 amplitude = "293 kN"
 frequency = "16 Hz"
 )");
-  const auto spec = dir.write("spec.toml", R"(case = "machine.toml"
+  return dir.write("spec.toml", R"(case = "machine.toml"
 [envelope]
 mass_points = 4
 [envelope.starts]
@@ -138,6 +138,12 @@ min = "36 mm"
 max = "46 mm"
 points = 3
 )");
+}
+
+TEST(DesignCommand, WritesTheVerdictAndARecommendedCaseThatPasses) {
+  // The k = 3 window machine of design_envelope_test: C2 = 10 C1 at 36 mm fails from 3500 kg.
+  testing::TempDir dir;
+  const auto spec = write_window_machine_study(dir, "36 mm");
   const auto out = dir.path() / "out";
   const std::string cmd = std::string(VIBROIMPACT_CLI) + " design " + spec.string() + " --no-plots -q -o " +
                           out.string() + " > " + (dir.path() / "stdout.txt").string() + " 2>&1";
@@ -172,46 +178,7 @@ points = 3
 // a case whose offset is 41 mm). The value in the name is the one in the written file.
 TEST(DesignCommand, RecommendedCaseIsNamedAfterItsOwnDesign) {
   testing::TempDir dir;
-  dir.write("machine.toml", R"(name = "window machine"
-duration = "10 s"
-[frame]
-mass = "15960 kg"
-[load]
-law = "linear"
-initial_mass = "4500 kg"
-final_mass = "1500 kg"
-duration = "120 s"
-[support]
-stiffness = "5280 kN/m"
-damping = "127680 N*s/m"
-extra_stiffness = "52800 kN/m"
-offset = "40 mm"
-[contact]
-law = "kelvin_voigt"
-stiffness = "2e7 N/m"
-damping = "127680 N*s/m"
-[excitation]
-kind = "force"
-amplitude = "293 kN"
-frequency = "16 Hz"
-)");
-  const auto spec = dir.write("spec.toml", R"(case = "machine.toml"
-[envelope]
-mass_points = 4
-[envelope.starts]
-random = 0
-[startup]
-enabled = false
-[loads]
-enabled = false
-[design]
-choice = "nearest_to_current"
-[[design.variable]]
-key = "support.offset"
-min = "36 mm"
-max = "46 mm"
-points = 3
-)");
+  const auto spec = write_window_machine_study(dir, "40 mm");
   const auto out = dir.path() / "out";
   // The file's 40 mm is overridden to the failing 36 mm; a second --set (a key that is no design
   // variable, the file's own value) stays in the name.

@@ -21,6 +21,22 @@ phase "build dependencies"
 mkdir -p build
 ./scripts/install-deps.sh run >build/install-deps-run.log 2>&1 &
 run_deps=$!
+# ctest of a preset. Tests skip (exit 77, GTEST_SKIP) where a tool is missing, so under CI a
+# skip means scripts/install-deps.sh lacks a package: it fails the run. cli.disk_full may skip
+# where the machine forbids mounting a tmpfs, which no package changes.
+run_ctest() {
+  local log="build/ctest-$1.log"
+  ctest --preset "$1" | tee "$log"
+  if [ "${CI:-}" = true ]; then
+    local skipped
+    skipped=$(grep -E '\(Skipped\)' "$log" | grep -v 'cli\.disk_full' || true)
+    if [ -n "$skipped" ]; then
+      echo "test.sh: tests skipped under CI (a package missing from scripts/install-deps.sh?):"
+      echo "$skipped"
+      exit 1
+    fi
+  fi
+}
 jobs=$(nproc)
 # A compiler cache makes a second run on the same machine (CI after a session) rebuild only
 # what changed; paths are taken relative to the checkout, so any clone of it shares the cache.
@@ -38,13 +54,13 @@ phase "release build"
 wait "$run_deps" || { cat build/install-deps-run.log; echo "test.sh: install-deps.sh run failed"; exit 1; }
 tail -1 build/install-deps-run.log
 phase "waiting for the test dependencies"
-ctest --preset release
+run_ctest release
 phase "release tests"
 
 cmake --preset sanitize -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset sanitize -j"$jobs"
 phase "sanitizer build"
-ctest --preset sanitize
+run_ctest sanitize
 phase "sanitizer tests"
 
 # 3. The case-file mutation test (no crash, no hang, no internal error) on the release binary,

@@ -141,7 +141,7 @@ TEST(PlotCommand, ComparesTwoRunFoldersIntoFiguresAndAReport) {
   write_run(dir, "constant_mass", 2e-3);
   write_run(dir, "variable_mass", 2.2e-3);
   std::string err;
-  ASSERT_EQ(run_cli(dir, "plot --compare constant_mass variable_mass -o cmp --size 1000x600", &err), 0) << err;
+  ASSERT_EQ(run_cli(dir, "plot --compare constant_mass variable_mass -o cmp --size 1000x600 --figures png,svg", &err), 0) << err;
   for (const char* stem : {"compare_w1", "compare_w2", "compare_load_mass", "compare_contact_force",
                            "compare_support_force", "compare_dissipated_energy"}) {
     const std::string png = test::read_file_bytes(dir.path() / "cmp" / (std::string(stem) + ".png"));
@@ -166,6 +166,44 @@ TEST(PlotCommand, FolderWithoutTimeseriesIsBadInput) {
   EXPECT_EQ(run_cli(dir, "plot --compare good --size big", &err), 2);
   EXPECT_NE(err.find("--size"), std::string::npos) << err;
   EXPECT_EQ(run_cli(dir, "plot", &err), 2);  // --compare is required
+  EXPECT_EQ(run_cli(dir, "plot --compare good --figures jpg", &err), 2);
+  EXPECT_NE(err.find("--figures"), std::string::npos) << err;
+}
+
+// --figures picks the formats of every command that draws; simulate stands for them (they share
+// cli/figure_flags.cpp). The files are told apart by their signatures, not by their names.
+TEST(FigureFormats, SimulateWritesOnlyTheFormatsAskedFor) {
+  if (!find_executable("gnuplot")) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  TempDir dir;
+  const std::string run = std::string("simulate ") + VIBROIMPACT_SOURCE_DIR +
+                          "/examples/paper_constant_mass.toml --set duration=0.3s --quiet -o ";
+  std::string err;
+  const auto count = [&](const char* folder, const char* extension) {
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path() / folder))
+      if (e.path().extension() == extension) ++n;
+    return n;
+  };
+  ASSERT_EQ(run_cli(dir, run + "default", &err), 0) << err;
+  EXPECT_EQ(count("default", ".png"), 0u);
+  EXPECT_GE(count("default", ".svg"), 5u);
+  EXPECT_NE(read_text_file(dir.path() / "default/report.html").find("data:image/svg+xml;base64,PD94bWwg"),
+            std::string::npos);  // "<?xml " encoded: the SVG document itself is embedded
+
+  ASSERT_EQ(run_cli(dir, run + "raster --figures png", &err), 0) << err;
+  EXPECT_EQ(count("raster", ".svg"), 0u);
+  ASSERT_EQ(count("raster", ".png"), count("default", ".svg"));
+  for (const auto& e : std::filesystem::directory_iterator(dir.path() / "raster"))
+    if (e.path().extension() == ".png") {
+      EXPECT_TRUE(test::has_png_signature(test::read_file_bytes(e.path()))) << e.path();
+    }
+
+  ASSERT_EQ(run_cli(dir, run + "both --figures png,svg", &err), 0) << err;
+  EXPECT_EQ(count("both", ".png"), count("both", ".svg"));
+
+  EXPECT_EQ(run_cli(dir, run + "bad --figures svg,gif", &err), 2);
+  EXPECT_NE(err.find("--figures"), std::string::npos) << err;
+  EXPECT_NE(err.find("gif"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -18,6 +18,13 @@ namespace {
 
 using vibroimpact::testing::TempDir;
 
+// PNG and SVG: the tests below read the raster's pixels too (the default is SVG only).
+PlotOptions both_formats() {
+  PlotOptions options;
+  options.png = true;
+  return options;
+}
+
 #define SKIP_WITHOUT_GNUPLOT()     \
   if (!find_executable("gnuplot")) \
   GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox); figure tests skipped"
@@ -137,7 +144,7 @@ TEST(WriteFigure, BackquotesInTitlesAreNotExecuted) {
   SKIP_WITHOUT_GNUPLOT();
   TempDir dir;
   const auto marker = dir.path() / "pwned";
-  const PlotResult r = write_figure(simple_figure("`touch " + marker.string() + "` @x"), dir.path());
+  const PlotResult r = write_figure(simple_figure("`touch " + marker.string() + "` @x"), dir.path(), both_formats());
   ASSERT_TRUE(r.warnings.empty()) << r.warnings.front();
   EXPECT_FALSE(std::filesystem::exists(marker));
   expect_png(dir.path() / "simple.png", 1200, 700);
@@ -153,7 +160,7 @@ TEST(WriteFigure, MultiPanelFigureWithCustomSize) {
   f.panels[2].series.clear();  // an empty panel says "no data"
   f.columns = 2;
   f.size = {900, 600};
-  const PlotResult r = write_figure(f, dir.path());
+  const PlotResult r = write_figure(f, dir.path(), both_formats());
   keep_for_inspection(dir.path(), "multipanel");
   ASSERT_TRUE(r.warnings.empty()) << r.warnings.front();
   ASSERT_EQ(r.figures.size(), 1u);
@@ -194,14 +201,14 @@ TEST(WriteFigure, MultiplicityMapWithDiscreteLegend) {
   SKIP_WITHOUT_GNUPLOT();
   TempDir dir;
   const Figure linear = multiplicity_map_figure(false), logarithmic = multiplicity_map_figure(true);
-  const std::string script = gnuplot_script(linear, {});
-  EXPECT_NE(script.find("rgbimage"), std::string::npos);  // regular grid: an image
+  const std::string script = gnuplot_script(linear, both_formats());
+  EXPECT_NE(script.find("rgbimage"), std::string::npos);  // regular grid: an image in the PNG
   for (const char* entry : {"'k = 1'", "'k = 5'", "'no period'", "'no impacts'", "'diverged'", "'other'"})
     EXPECT_NE(script.find(entry), std::string::npos) << entry;
   EXPECT_EQ(script.find("'k = 6'"), std::string::npos);  // absent classes are not in the key
   EXPECT_NE(gnuplot_script(logarithmic, {}).find("boxxyerror"), std::string::npos);  // log axis: boxes
   const std::vector<Figure> figures = {linear, logarithmic};
-  const PlotResult r = write_figures(figures, dir.path());
+  const PlotResult r = write_figures(figures, dir.path(), both_formats());
   keep_for_inspection(dir.path(), "maps");
   ASSERT_TRUE(r.warnings.empty()) << r.warnings.front();
   ASSERT_EQ(r.figures.size(), 2u);
@@ -228,11 +235,50 @@ TEST(WriteFigure, SigmaMapWithColourBar) {
   f.name = "sigma";
   f.title = "σ map";
   f.panels = {p};
-  const PlotResult r = write_figure(f, dir.path());
+  const PlotResult r = write_figure(f, dir.path(), both_formats());
   keep_for_inspection(dir.path(), "maps");
   ASSERT_TRUE(r.warnings.empty()) << r.warnings.front();
   expect_png(dir.path() / "sigma.png", 1200, 700);
   expect_svg(dir.path() / "sigma.svg");
+}
+
+// A colour-bar map drawn as boxes (a log axis: boxes in the PNG too) spans the palette from its
+// lowest to its highest value. Independent check: the decoded PNG's pixels. gnuplot leaves boxes
+// that reach past the plot range (every edge cell's, widened by a hair) out of the colour
+// autoscale; before the colour range was set from the data, both cells came out the teal of
+// the default [-10:10]'s middle.
+TEST(WriteFigure, BoxedColourMapSpansThePaletteFromLowestToHighestValue) {
+  SKIP_WITHOUT_GNUPLOT();
+  TempDir dir;
+  HeatMap map;
+  map.x_centres = {2500.0, 5000.0};
+  map.y_centres = {15.5, 16.5};
+  map.values = {1.0, 1.4, 1.4, 1.0};
+  map.legend = ColourBar{axis("σ", DisplayUnit::None)};
+  Panel p;
+  p.x = axis("load mass m₂", DisplayUnit::Kilogram);
+  p.x.log = true;
+  p.y = axis("excitation frequency ν", DisplayUnit::Hertz);
+  p.heat_map = map;
+  Figure f;
+  f.name = "two_by_two";
+  f.panels = {p};
+  const PlotResult r = write_figure(f, dir.path(), both_formats());
+  keep_for_inspection(dir.path(), "maps");
+  ASSERT_TRUE(r.warnings.empty()) << r.warnings.front();
+  const test::PngImage image = test::decode_png(test::read_file_bytes(dir.path() / "two_by_two.png"));
+  ASSERT_GE(image.channels, 3);
+  const auto pixels_near = [&](int red, int green, int blue) {
+    std::size_t n = 0;
+    for (std::size_t at = 0; at + 2 < image.pixels.size(); at += static_cast<std::size_t>(image.channels))
+      if (std::abs(image.pixels[at] - red) < 12 && std::abs(image.pixels[at + 1] - green) < 12 &&
+          std::abs(image.pixels[at + 2] - blue) < 12)
+        ++n;
+    return n;
+  };
+  // Two cells each of the palette's ends (#440154, #fde725), far more than the colour bar holds.
+  EXPECT_GT(pixels_near(0x44, 0x01, 0x54), 40000u);
+  EXPECT_GT(pixels_near(0xfd, 0xe7, 0x25), 40000u);
 }
 
 TEST(WriteFigure, BifurcationDiagramWithTwoSweeps) {
@@ -256,7 +302,7 @@ TEST(WriteFigure, BifurcationDiagramWithTwoSweeps) {
   f.name = "bifurcation";
   f.title = "Bifurcation diagram";
   f.panels = {p};
-  const PlotResult r = write_figure(f, dir.path());
+  const PlotResult r = write_figure(f, dir.path(), both_formats());
   keep_for_inspection(dir.path(), "maps");
   ASSERT_TRUE(r.warnings.empty()) << r.warnings.front();
   expect_png(dir.path() / "bifurcation.png", 1200, 700);

@@ -21,6 +21,13 @@ namespace {
 
 using vibroimpact::testing::TempDir;
 
+// PNG and SVG: the tests below read the raster's pixels too (the default is SVG only).
+PlotOptions both_formats() {
+  PlotOptions options;
+  options.png = true;
+  return options;
+}
+
 #define SKIP_WITHOUT_GNUPLOT()     \
   if (!find_executable("gnuplot")) \
   GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox); figure tests skipped"
@@ -107,7 +114,7 @@ TEST(SimulationFigures, EveryFigureIsAValidNonBlankPngAndSvg) {
   SKIP_WITHOUT_GNUPLOT();
   TempDir dir;
   const Case c = synthetic_case();
-  const PlotResult result = write_simulation_figures(c, synthetic_result(), dir.path());
+  const PlotResult result = write_simulation_figures(c, synthetic_result(), dir.path(), both_formats());
   keep_for_inspection(dir.path(), "simulation");
   EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
   const std::vector<std::string> expected = {"displacements",  "load_mass",         "contact_force", "support_force",
@@ -141,6 +148,7 @@ TEST(SimulationFigures, RequestedSizeIsHonoured) {
   PlotOptions options;
   options.width_px = 800;
   options.height_px = 500;
+  options.png = true;
   options.svg = false;
   const PlotResult result = write_simulation_figures(synthetic_case(), synthetic_result(10.0), dir.path(), options);
   ASSERT_FALSE(result.figures.empty());
@@ -229,7 +237,7 @@ TEST(ComparisonFigures, OverlaysRunsFromTheirFolders) {
   write_csv(dir.path() / "variable_mass", variable.series);
   const auto out = dir.path() / "comparison";
   const PlotResult result = write_comparison_figures(
-      {dir.path() / "constant_mass", dir.path() / "variable_mass", dir.path() / "missing"}, out);
+      {dir.path() / "constant_mass", dir.path() / "variable_mass", dir.path() / "missing"}, out, both_formats());
   keep_for_inspection(out, "comparison");
   ASSERT_EQ(result.warnings.size(), 1u);  // the missing folder
   EXPECT_NE(result.warnings[0].find("missing"), std::string::npos);
@@ -251,11 +259,35 @@ TEST(ComparisonFigures, NoReadableRunGivesWarning) {
   EXPECT_EQ(result.warnings.size(), 2u);
 }
 
-TEST(SimulationReport, EmbedsEveryFigureAndReferencesOnlyExistingFiles) {
+TEST(SimulationReport, DefaultFiguresAreSvgOnlyAndTheReportEmbedsThem) {
   SKIP_WITHOUT_GNUPLOT();
   TempDir dir;
   const Case c = synthetic_case();
   const PlotResult plots = write_simulation_figures(c, synthetic_result(10.0), dir.path());
+  ASSERT_FALSE(plots.figures.empty());
+  for (const WrittenFigure& f : plots.figures) {
+    EXPECT_TRUE(f.png.empty()) << f.name;
+    EXPECT_TRUE(std::filesystem::exists(f.svg)) << f.name;
+  }
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) EXPECT_NE(e.path().extension(), ".png");
+  const WrittenReport report =
+      write_html_report(dir.path(), ReportContent{"svg", "", {}, report_figures(plots), {}});
+  EXPECT_TRUE(report.warnings.empty());
+  const std::string html = vibroimpact::testing::read_text_file(report.file);
+  // Each figure's SVG document ("<?xml " encoded) is embedded, and its file linked.
+  std::size_t embedded = 0;
+  for (std::size_t at = 0; (at = html.find("src=\"data:image/svg+xml;base64,PD94bWwg", at)) != std::string::npos; ++at)
+    ++embedded;
+  EXPECT_EQ(embedded, plots.figures.size());
+  for (const WrittenFigure& f : plots.figures)
+    EXPECT_NE(html.find("href=\"" + f.svg.filename().string() + "\""), std::string::npos) << f.name;
+}
+
+TEST(SimulationReport, EmbedsEveryFigureAndReferencesOnlyExistingFiles) {
+  SKIP_WITHOUT_GNUPLOT();
+  TempDir dir;
+  const Case c = synthetic_case();
+  const PlotResult plots = write_simulation_figures(c, synthetic_result(10.0), dir.path(), both_formats());
   ReportContent content{"Simulation — " + c.name,
                         "name = \"paper\"\n[load]\nmass_kg = 5000\n",
                         {{"frame amplitude", "1.00 mm"}, {"impacts", "160"}},

@@ -125,7 +125,9 @@ TEST(DesignFigures, SafeRegionMapsShareTheirPlotAreaEdges) {
   const std::vector<plot::Figure> figures = design_figures(c, DesignCheck{}, &r);
   const plot::Figure& f = named(figures, "design_safe_region");
   ASSERT_EQ(f.panels.size(), 2U);
-  const std::string script = plot::gnuplot_script(f, plot::PlotOptions{});
+  plot::PlotOptions both_formats;
+  both_formats.png = true;
+  const std::string script = plot::gnuplot_script(f, both_formats);
   for (const char* side : {"lmargin", "rmargin"}) {
     const std::regex margin(std::string("set ") + side + " at screen ([-0-9.e]+)");
     std::vector<std::string> values;

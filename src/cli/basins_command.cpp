@@ -17,6 +17,7 @@
 #include "sweep_ranks.hpp"
 #include "commands.hpp"
 #include "field_flags.hpp"
+#include "figure_flags.hpp"
 #include "progress_line.hpp"
 #include "vibroimpact/analysis/basins.hpp"
 #include "vibroimpact/errors.hpp"
@@ -32,8 +33,9 @@ struct BasinsCommandOptions {
   std::string plane, grid, range, at;
   std::filesystem::path output_dir;  // empty: out/<case stem>/basins
   unsigned threads = 0;
-  bool resume = false, overwrite = false, quiet = false, no_plots = false, no_extrapolation = false;
+  bool resume = false, overwrite = false, quiet = false, no_extrapolation = false;
   std::map<std::string, std::string> field_texts;  // field name -> the text given for its flag
+  FigureFlags figures;
 };
 
 BasinDefinition definition_of(const BasinsCommandOptions& o, const Case& c) {
@@ -147,7 +149,8 @@ void run_basins_command(const BasinsCommandOptions& o) {
     throw std::runtime_error(fmt::format("the store {} lacks records that were appended", store_file.string()));
   const BasinMap map = classify_basins(file.machine, def, stored);
   FigureOutputOptions out;
-  out.plots = !o.no_plots;
+  out.plots = !o.figures.no_plots;
+  out.plot = plot_options(o.figures);
   const WrittenOutput written = write_basin_outputs(dir, file, def, stored, map, out);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(def, map, dir, wall);
@@ -187,7 +190,7 @@ void add_basins_command(CLI::App& app) {
       "the attractor it reaches, attractors matched across the grid (docs/basins.md). Each finished row\n"
       "is appended to DIR/basins.store durably; after an interruption the same command with --resume\n"
       "computes only what is missing. Writes basins.csv, basin_attractors.csv, basins.json, case.toml,\n"
-      "basin_map.png/.svg and report.html. Exit status: 0 done; 2 bad input; 130 interrupted.");
+      "basin_map.svg (--figures png,svg adds the PNG) and report.html. Exit status: 0 done; 2 bad input; 130 interrupted.");
   add_case_input_options(*command, options->input);
   command->add_option("--plane", options->plane, "The two varied start coordinates, e.g. delta,delta_v")->required();
   command->add_option("--grid", options->grid, "Cells along each axis, e.g. 200x200")->required();
@@ -201,7 +204,7 @@ void add_basins_command(CLI::App& app) {
   command->add_flag("--overwrite", options->overwrite, "Discard a map already in the output folder and start again");
   add_field_flags(*command, *options);
   command->add_flag("-q,--quiet", options->quiet, "No progress line on stderr");
-  command->add_flag("--no-plots", options->no_plots, "Do not draw the figure or report.html");
+  add_figure_flags(*command, options->figures, "Do not draw the figure or report.html");
   command->add_flag("--no-extrapolation", options->no_extrapolation,
                     "Do not jump slowly converging transients to their extrapolated limit");
   command->callback([options] { run_basins_command(*options); });

@@ -89,7 +89,8 @@ std::vector<SwitchedBranch> switch_at_period_doublings(const Case& machine, cons
 
 TwoParameterResult run_bifurcation_curve(const Case& machine, const ContinuationResult& k_branch,
                                          const ContinuationOptions& co, const CurveRequest& request,
-                                         const std::filesystem::path& dir, bool plots, bool quiet) {
+                                         const std::filesystem::path& dir, const FigureFlags& figures,
+                                         bool quiet) {
   TwoParameterResult r;
   const BifurcationPoint* start = nullptr;
   for (const BifurcationPoint& b : k_branch.bifurcations)
@@ -122,9 +123,9 @@ TwoParameterResult run_bifurcation_curve(const Case& machine, const Continuation
                                 co.multiplicity, co.key, request.key2, request.from2);
   }
   write_file_atomically(dir / "curve.csv", curve_csv(r, co.key, request.key2, machine));
-  if (plots) {
+  if (!figures.no_plots) {
     const std::vector<plot::Figure> figure{curve_figure(machine, r, co.key, request.key2, request.kind, co.multiplicity)};
-    const plot::PlotResult written = plot::write_figures(figure, dir);
+    const plot::PlotResult written = plot::write_figures(figure, dir, plot_options(figures));
     for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   }
   return r;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "figure_flags.hpp"
 #include "vibroimpact/analysis/branch_switching.hpp"
 #include "vibroimpact/analysis/two_parameter_continuation.hpp"
 
@@ -29,10 +30,11 @@ struct CurveRequest {
 
 /// The curve of the first bifurcation of the requested kind on `k_branch` (computed at
 /// key2 = from2), from from2 towards to2, within the k branch's range of co.key. Writes
-/// curve.csv and (with plots) the figure continuation_curve in `dir`. An empty curve when the
+/// curve.csv and (unless --no-plots) the figure continuation_curve in `dir`. An empty curve when the
 /// branch has no such bifurcation (stop_reason says so).
 TwoParameterResult run_bifurcation_curve(const Case& machine, const ContinuationResult& k_branch,
                                          const ContinuationOptions& co, const CurveRequest& request,
-                                         const std::filesystem::path& dir, bool plots, bool quiet);
+                                         const std::filesystem::path& dir, const FigureFlags& figures,
+                                         bool quiet);
 
 }  // namespace vibroimpact::cli

@@ -44,7 +44,7 @@ struct ContinueCommandOptions {
   double max_step = 0.25;
   int transient_periods = 300;
   int brute_force_values = 40;
-  bool no_plots = false;
+  FigureFlags figures;
   bool quiet = false;
   bool switch_at_pd = false;  // also the 2k branches born at the period doublings
   std::string param2;         // KEY2=FROM:TO: two-parameter curve of the --track bifurcation
@@ -347,11 +347,12 @@ void run_continue(const ContinueCommandOptions& given) {
     branches.push_back({static_cast<int>(i) + 1, 2 * o.k, &switched[i].branch});
   write_file_atomically(dir / "branch.csv", branch_csv(branches, range.key, file.machine));
   write_file_atomically(dir / "bifurcations.csv", bifurcations_csv(branches, range.key));
-  if (!o.no_plots) {
+  if (!o.figures.no_plots) {
     const std::size_t coordinate = file.machine.excitation.kind == ExcitationKind::PrescribedMotion ? kW2 : kW1;
     const double phase_time_s = r.branch.empty() ? start.t_s : r.branch.front().orbit.state.t_s;
     const BruteForceDiagram brute = brute_force(file.machine, range, o, file.solver, coordinate, phase_time_s);
-    const plot::PlotResult written = plot::write_figures(figures(file.machine, range, r, switched, o.k, brute), dir);
+    const plot::PlotResult written = plot::write_figures(figures(file.machine, range, r, switched, o.k, brute), dir,
+                                                             plot_options(o.figures));
     for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   }
   if (!o.quiet) print_summary(r, range.key, dir);
@@ -362,7 +363,7 @@ void run_continue(const ContinueCommandOptions& given) {
   }
   if (!o.quiet) print_switched(switched, range.key, o.k);
   if (curve && !r.branch.empty()) {
-    const TwoParameterResult c = run_bifurcation_curve(file.machine, r, co, *curve, dir, !o.no_plots, o.quiet);
+    const TwoParameterResult c = run_bifurcation_curve(file.machine, r, co, *curve, dir, o.figures, o.quiet);
     if (!o.quiet)
       std::printf("%s curve in (%s, %s): %zu points, %d orbits computed, %d grazings crossed; %s\n",
                   to_string(curve->kind), range.key.c_str(), curve->key2.c_str(), c.curve.size(), c.orbits_computed,
@@ -402,7 +403,7 @@ void add_continue_command(CLI::App& app) {
   command->add_option("--transient", o->transient_periods, "periods simulated at FROM for the start guess (default 300)");
   command->add_option("--brute-force-values", o->brute_force_values,
                       "parameter values of the brute-force diagram (default 40)");
-  command->add_flag("--no-plots", o->no_plots, "write no figures (and skip the brute-force diagram)");
+  add_figure_flags(*command, o->figures, "write no figures (and skip the brute-force diagram)");
   command->add_flag("--quiet", o->quiet, "no progress and no summary");
   command->add_flag("--switch-at-pd", o->switch_at_pd,
                     "also follow the 2k branch born at each period doubling (up to 4), rows of branch id 1.. in branch.csv");

@@ -14,6 +14,7 @@
 
 #include "case_input.hpp"
 #include "commands.hpp"
+#include "figure_flags.hpp"
 #include "study_warnings.hpp"
 #include "vibroimpact/design/design_plausibility.hpp"
 #include "vibroimpact/design/design_spec.hpp"
@@ -35,7 +36,7 @@ struct DesignCommandOptions {
   bool no_recommend = false;
   bool no_startup = false;
   bool no_loads = false;
-  bool no_plots = false;
+  FigureFlags figures;
   bool strict = false;
   bool quiet = false;
 };
@@ -104,7 +105,8 @@ void run_design(DesignCommandOptions o) {
   const std::filesystem::path dir =
       o.output_dir.empty() ? default_output_dir(o.input.case_file, "design") : o.output_dir;
   DesignOutputOptions out_options;
-  out_options.plots = !o.no_plots;
+  out_options.plots = !o.figures.no_plots;
+  out_options.plot = plot_options(o.figures);
   const RunFolder folder = RunFolder::begin(dir);  // one run per folder
   const WrittenOutput written = write_design_result(dir, file, check, rec ? &*rec : nullptr, out_options);
   folder.commit();
@@ -150,7 +152,7 @@ void add_design_command(CLI::App& app) {
   cmd->add_flag("--no-recommend", o->no_recommend, "Check only; do not search the design variables");
   cmd->add_flag("--no-startup", o->no_startup, "Skip the start-up / run-down transient");
   cmd->add_flag("--no-loads", o->no_loads, "Skip the shake-out loads (histograms, rainflow, fatigue)");
-  cmd->add_flag("--no-plots", o->no_plots, "Do not draw figures or report.html");
+  add_figure_flags(*cmd, o->figures, "Do not draw figures or report.html");
   cmd->add_flag("--strict", o->strict, "Exit with status 1 when the design is not safe or a plausibility warning was given");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
   cmd->callback([o] { run_design(*o); });

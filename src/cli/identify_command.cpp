@@ -14,6 +14,7 @@
 
 #include "case_input.hpp"
 #include "commands.hpp"
+#include "figure_flags.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/formats/units.hpp"
@@ -52,7 +53,7 @@ struct IdentifyCommandOptions {
   int threads = 0;
   std::filesystem::path output_dir;
   bool quiet = false;
-  bool no_plots = false;
+  FigureFlags figures;
 };
 
 /// "KEY=VALUE" -> {KEY, VALUE}; `option` names the flag in messages.
@@ -266,7 +267,8 @@ void run_identify(const IdentifyCommandOptions& o) {
       o.output_dir.empty() ? default_output_dir(o.input.case_file, "identify") : o.output_dir;
   const IdentificationResult result = identify(problem);
   IdentificationOutputOptions out_options;
-  out_options.plots = !o.no_plots;
+  out_options.plots = !o.figures.no_plots;
+  out_options.plot = plot_options(o.figures);
   const WrittenOutput written = write_identification_result(dir, problem, result, file, out_options);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   print_summary(problem, result, dir);
@@ -333,7 +335,7 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Simulations at once (0: all hardware threads)")->capture_default_str();
   cmd->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>/identify)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
-  cmd->add_flag("--no-plots", o->no_plots, "Do not draw figures or report.html");
+  add_figure_flags(*cmd, o->figures, "Do not draw figures or report.html");
   cmd->callback([o] { run_identify(*o); });
 }
 

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "figure_flags.hpp"
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
@@ -27,6 +28,7 @@ struct PlotCommandOptions {
   double zoom_s = 0.5;
   std::string size = "1200x700";
   bool quiet = false;
+  FigureFlags figures;  // only its formats: --figures
 };
 
 void parse_size(const std::string& text, plot::PlotOptions& options) {
@@ -44,7 +46,7 @@ std::string read_text(const std::filesystem::path& p) {
 }
 
 void run_plot(const PlotCommandOptions& o) {
-  plot::PlotOptions options;
+  plot::PlotOptions options = plot_options(o.figures);
   options.comparison_zoom_s = o.zoom_s;
   parse_size(o.size, options);
   try {
@@ -116,6 +118,7 @@ void add_plot_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command->add_option("--size", options->size, "Figure size in pixels, WIDTHxHEIGHT (default 1200x700)");
   command->add_flag("-q,--quiet", options->quiet, "Print only warnings and errors");
+  add_figure_format_option(*command, options->figures.formats);
   command->callback([options] { run_plot(*options); });
 }
 

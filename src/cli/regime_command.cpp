@@ -75,7 +75,8 @@ void run_regime(const RegimeCommandOptions& o) {
     search = find_attractors(c, search_options);
   }
   StudyOutputOptions out;
-  out.plots = !o.study.no_plots;
+  out.plots = !o.study.figures.no_plots;
+  out.plot = plot_options(o.study.figures);
   const RunFolder folder = RunFolder::begin(dir);  // one run per folder
   const WrittenOutput written = write_regime_outputs(dir, file, search, search_options, out);
   folder.commit();

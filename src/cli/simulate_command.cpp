@@ -11,6 +11,7 @@
 
 #include "case_input.hpp"
 #include "commands.hpp"
+#include "figure_flags.hpp"
 #include "progress_line.hpp"
 #include "vibroimpact/analysis/plausibility.hpp"
 #include "vibroimpact/analysis/run_measures.hpp"
@@ -33,7 +34,7 @@ struct SimulateCommandOptions {
   CaseInput input;
   std::filesystem::path output_dir;  // empty: out/<case stem>/simulate
   bool quiet = false;
-  bool no_plots = false;
+  FigureFlags figures;
   bool strict = false;  // a plausibility warning makes the exit status 1
 };
 
@@ -137,7 +138,7 @@ void run_simulate(const SimulateCommandOptions& o) {
   SimulateOptions options;
   options.solver = file.solver;
   options.output = file.output;
-  options.output.timeseries = file.output.timeseries || !o.no_plots;  // the figures need it
+  options.output.timeseries = file.output.timeseries || !o.figures.no_plots;  // the figures need it
   // Once per period after any ramp: the samples the steady state's multiplicity is read from.
   if (c.excitation.frequency_hz > 0.0) {
     options.stroboscope_period_s = c.excitation.period_s();
@@ -158,7 +159,7 @@ void run_simulate(const SimulateCommandOptions& o) {
   std::optional<TimeSeriesCsvWriter> csv;
   if (file.output.timeseries) csv.emplace(dir / "timeseries.csv");
   std::optional<plot::FigureSeriesCollector> figure_rows;
-  if (!o.no_plots) {
+  if (!o.figures.no_plots) {
     plot::PlotOptions collect;  // raw zoom rows for the largest zoom any detected k needs
     collect.zoom_periods = plot::zoom_periods_for(RunMeasureOptions{}.max_multiplicity);
     figure_rows.emplace(c, 0.0, c.duration_s, options.output.sample_rate_hz, collect);
@@ -196,10 +197,10 @@ void run_simulate(const SimulateCommandOptions& o) {
 
   // Figures (write_simulation_figures, include/vibroimpact/plot/). A missing gnuplot is a
   // warning, never a failure: the data files are already written.
-  if (!o.no_plots) {
+  if (!o.figures.no_plots) {
     try {
-      plot::PlotOptions plot_options;  // zooms of whole cycles of the detected k
-      plot_options.zoom_periods = plot::zoom_periods_for(extras.steady->multiplicity);
+      plot::PlotOptions plot_options = cli::plot_options(o.figures);
+      plot_options.zoom_periods = plot::zoom_periods_for(extras.steady->multiplicity);  // whole cycles of the detected k
       const plot::FigureSeries figure_series = figure_rows->finish();
       figure_rows.reset();  // its buckets and ring are in figure_series now: memory for the drawing
       // The measure figures drawn by the same gnuplot process as the others.
@@ -253,7 +254,7 @@ void add_simulate_command(CLI::App& app) {
   add_case_input_options(*command, options->input);
   command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/simulate)");
   command->add_flag("-q,--quiet", options->quiet, "No progress line on stderr");
-  command->add_flag("--no-plots", options->no_plots, "Do not draw figures");
+  add_figure_flags(*command, options->figures, "Do not draw figures or report.html");
   command->add_flag("--strict", options->strict, "Exit with status 1 when a plausibility warning was given");
   command->callback([options] { run_simulate(*options); });
 }

@@ -58,7 +58,7 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
       "--no-harmonic-orbit-reference", [&o](std::int64_t) { o.field_texts["search.harmonic_orbit_reference"] = "false"; },
       "Do not seek the point's own harmonic orbit (Newton) as sigma's reference");
   command.add_flag("-q,--quiet", o.quiet, "No progress line on stderr");
-  command.add_flag("--no-plots", o.no_plots, "Do not draw figures or report.html");
+  add_figure_flags(command, o.figures, "Do not draw figures or report.html");
   command.add_flag("--no-extrapolation", o.no_extrapolation,
                    "Do not jump slowly converging transients to their extrapolated limit (docs/regimes-and-sweeps.md)");
 }

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "figure_flags.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/model/case.hpp"
 
@@ -22,7 +23,7 @@ struct StudyCommandOptions {
   unsigned threads = 0;                            // 0: all cores
   std::map<std::string, std::string> field_texts;  // field name -> the text given for its flag
   bool quiet = false;
-  bool no_plots = false;
+  FigureFlags figures;  // --no-plots, --figures
   bool no_extrapolation = false;
 };
 
@@ -30,7 +31,7 @@ struct StudyCommandOptions {
 /// --min-transient, --max-transient, --analysis-periods, --chaos-periods, --tolerance,
 /// --loose-tolerance, --mass, --frozen-mass, --box, --velocity-box, --reference-force, and
 /// the derived ones: --settle-window, --capture-tolerance, ...), --no-extrapolation, --quiet,
-/// --no-plots.
+/// --no-plots, --figures.
 void add_study_options(CLI::App& command, StudyCommandOptions& options);
 
 /// The search options they describe, validated. Throws InvalidOption naming the field (the

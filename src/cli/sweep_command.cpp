@@ -161,7 +161,8 @@ void run_sweep_command(const SweepCommandOptions& o) {
   if (!stored.complete(def))
     throw std::runtime_error(fmt::format("the store {} lacks records that were appended", store_file.string()));
   StudyOutputOptions out;
-  out.plots = !o.study.no_plots;
+  out.plots = !o.study.figures.no_plots;
+  out.plot = plot_options(o.study.figures);
   const WrittenOutput written = write_sweep_outputs(dir, base, def, stored, out);
   for (const auto& w : written.warnings) std::fprintf(stderr, "vibroimpact: warning: %s\n", w.c_str());
   const std::size_t warnings =

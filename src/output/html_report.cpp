@@ -96,7 +96,8 @@ details summary { cursor: pointer; }
 std::vector<ReportFigure> report_figures(const plot::PlotResult& plots) {
   std::vector<ReportFigure> out;
   for (const plot::WrittenFigure& f : plots.figures)
-    if (!f.png.empty()) out.push_back({f.png.filename().string(), f.caption.empty() ? f.title : f.caption});
+    if (const std::filesystem::path& file = f.png.empty() ? f.svg : f.png; !file.empty())
+      out.push_back({file.filename().string(), f.caption.empty() ? f.title : f.caption});
   return out;
 }
 
@@ -136,10 +137,10 @@ WrittenReport write_html_report(const std::filesystem::path& dir, const ReportCo
     if (file.extension() == ".svg") mime = "image/svg+xml";
     figures << "<figure>\n<img alt=\"" << html_escape(f.caption) << "\" src=\"data:" << mime << ";base64,"
             << base64(bytes) << "\" />\n<figcaption>" << html_escape(f.caption);
-    // The vector version beside it, linked only when it is there.
+    // The vector version, linked only when it is there (to open it alone, zoomed).
     std::filesystem::path svg = file;
     svg.replace_extension(".svg");
-    if (file.extension() != ".svg" && std::filesystem::is_regular_file(svg, ec)) {
+    if (std::filesystem::is_regular_file(svg, ec)) {
       std::filesystem::path svg_name(f.file);
       svg_name.replace_extension(".svg");
       figures << " <a href=\"" << html_escape(svg_name.generic_string()) << "\">SVG</a>";

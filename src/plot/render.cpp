@@ -285,12 +285,16 @@ std::vector<double> cell_edges(const std::vector<double>& c, bool log_axis) {
   return e;
 }
 
-// Cell [lo, hi] widened by 3 % on each side (side -1: new lo, +1: new hi), so that
-// neighbouring boxes overlap and antialiasing leaves no light seams between them.
-double widen(double lo, double hi, bool log_axis, int side) {
-  constexpr double f = 0.03;
-  if (log_axis) return side < 0 ? lo * std::pow(lo / hi, f) : hi * std::pow(hi / lo, f);
-  return side < 0 ? lo - f * (hi - lo) : hi + f * (hi - lo);
+// Cell [lo, hi] of a grid whose edges are `edges` widened on one side (side -1: new lo, +1: new
+// hi), so that neighbouring boxes overlap and antialiasing leaves no light seams between them:
+// by 3 % of the cell, at most 0.1 % of the grid's span (about a pixel), so that the boxes drawn
+// later do not visibly move the edges of big cells.
+double widen(double lo, double hi, const std::vector<double>& edges, bool log_axis, int side) {
+  const auto to_axis = [log_axis](double v) { return log_axis ? std::log(v) : v; };
+  const auto from_axis = [log_axis](double v) { return log_axis ? std::exp(v) : v; };
+  const double a = to_axis(lo), b = to_axis(hi);
+  const double overlap = std::min(0.03 * (b - a), 1e-3 * std::abs(to_axis(edges.back()) - to_axis(edges.front())));
+  return from_axis(side < 0 ? a - overlap : b + overlap);
 }
 
 bool evenly_spaced(const std::vector<double>& c) {
@@ -411,6 +415,9 @@ CellText colour_bar_cell(const ColourBar& bar, double colour_factor, double v) {
 struct HeatRows {
   std::string image, boxes;
   ClassesPresent present;
+  // The drawable colour-bar values, display units (lowest > highest: none).
+  double lowest = std::numeric_limits<double>::infinity();
+  double highest = -std::numeric_limits<double>::infinity();
 };
 
 HeatRows heat_rows(const Panel& panel, const HeatGrid& g, double colour_factor) {
@@ -426,12 +433,16 @@ HeatRows heat_rows(const Panel& panel, const HeatGrid& g, double colour_factor) 
       const CellText cell =
           discrete ? discrete_cell(*discrete, v, out.present) : colour_bar_cell(*bar, colour_factor, v);
       if (g.image) image_rows << number(g.cx[ix]) << " " << number(g.cy[iy]) << " " << cell.image_value << "\n";
+      if (bar && !cell.box_value.empty()) {
+        out.lowest = std::min(out.lowest, v * colour_factor);
+        out.highest = std::max(out.highest, v * colour_factor);
+      }
       if (!cell.box_value.empty())
         box_rows << number(g.cx[ix]) << " " << number(g.cy[iy]) << " "
-                 << number(widen(g.ex[ix], g.ex[ix + 1], panel.x.log, -1)) << " "
-                 << number(widen(g.ex[ix], g.ex[ix + 1], panel.x.log, +1)) << " "
-                 << number(widen(g.ey[iy], g.ey[iy + 1], panel.y.log, -1)) << " "
-                 << number(widen(g.ey[iy], g.ey[iy + 1], panel.y.log, +1)) << " " << cell.box_value << "\n";
+                 << number(widen(g.ex[ix], g.ex[ix + 1], g.ex, panel.x.log, -1)) << " "
+                 << number(widen(g.ex[ix], g.ex[ix + 1], g.ex, panel.x.log, +1)) << " "
+                 << number(widen(g.ey[iy], g.ey[iy + 1], g.ey, panel.y.log, -1)) << " "
+                 << number(widen(g.ey[iy], g.ey[iy + 1], g.ey, panel.y.log, +1)) << " " << cell.box_value << "\n";
     }
     if (g.image) image_rows << "\n";
   }
@@ -452,7 +463,23 @@ void add_class_key_entries(const DiscreteLegend& legend, const ClassesPresent& p
                       other_class_colour + "' title 'other'");
 }
 
-void write_colour_bar_settings(const ColourBar& bar, double colour_factor, const PanelBox& box, std::ostream& body) {
+// The colour range: the bar's fixed ends, the data's for the ends left open. gnuplot leaves a
+// box that reaches past the plot's x or y range out of the colour autoscale (the edge cells'
+// boxes do, by the hair they are widened), which gave the SVG's boxes the default [-10:10].
+std::string colour_range(const ColourBar& bar, double colour_factor, const HeatRows& rows) {
+  if (rows.lowest > rows.highest) return range(bar.axis.min, bar.axis.max, colour_factor);
+  double lo = bar.axis.min ? *bar.axis.min * colour_factor : rows.lowest;
+  double hi = bar.axis.max ? *bar.axis.max * colour_factor : rows.highest;
+  if (lo == hi) {  // one value: a range around it (gnuplot warns about an empty one)
+    const double half_width = lo == 0 ? 1.0 : 0.01 * std::abs(lo);
+    if (!bar.axis.min) lo -= half_width;
+    if (!bar.axis.max) hi += half_width;
+  }
+  return "[" + number(lo) + ":" + number(hi) + "]";
+}
+
+void write_colour_bar_settings(const ColourBar& bar, double colour_factor, const HeatRows& rows, const PanelBox& box,
+                               std::ostream& body) {
   body << "set palette defined (0 '#440154', 0.13 '#482878', 0.25 '#3e4989', 0.38 '#31688e', "
           "0.5 '#26828e', 0.63 '#1f9e89', 0.75 '#35b779', 0.88 '#6ece58', 1 '#fde725')\n";
   // The bar, its tic labels and its rotated label must fit inside the panel's box (they ran
@@ -464,7 +491,7 @@ void write_colour_bar_settings(const ColourBar& bar, double colour_factor, const
   if (!box.right_edge) body << "set rmargin at screen " << number(bar_x - 0.025) << "\n";
   body << "set cblabel " << gnuplot_string_literal(axis_label(bar.axis.quantity, bar.axis.unit)) << "\n";
   if (bar.axis.log) body << "set logscale cb\n";
-  if (bar.axis.min || bar.axis.max) body << "set cbrange " << range(bar.axis.min, bar.axis.max, colour_factor) << "\n";
+  body << "set cbrange " << colour_range(bar, colour_factor, rows) << "\n";
 }
 
 // The heat map's data blocks, its clauses for PNG and SVG, its ranges and its legend.
@@ -497,7 +524,7 @@ void add_heat_map(const Panel& panel, const std::string& prefix, const PanelBox&
     parts.discrete_key = true;
     add_class_key_entries(*discrete, rows.present, parts.clauses);
   } else {
-    write_colour_bar_settings(*bar, colour_factor, box, body);
+    write_colour_bar_settings(*bar, colour_factor, rows, box, body);
   }
 }
 

@@ -8,7 +8,7 @@
 //                         max_support_force_n,frame_amplitude_m,impacts_per_cycle
 //   basins.json           the plane, grid and options, every attractor with its share and
 //                         standard error, the boundary fraction; the case as TOML
-//   case.toml, basin_map.png/.svg (plot/basin_figures.hpp), report.html
+//   case.toml, basin_map.svg/.png (plot/basin_figures.hpp), report.html
 // Numbers in shortest round-trip form; equal results give equal files. Every CSV loads with
 // numpy.genfromtxt(..., delimiter=",", names=True).
 #include <filesystem>

@@ -13,7 +13,7 @@
 //                            the excitation frequency, natural-frequency band shaded
 //   loads                    impact-peak histogram and rainflow-range histograms
 //   report.html              all of it on one page
-// (figures as .png and .svg). And the text summary for the terminal.
+// (figures as .svg, and .png when asked for). And the text summary for the terminal.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // report.html: one self-contained page per output folder that opens offline — the case as
-// run, the summary table, the figures and the warnings. PNGs are embedded as base64 data URIs
-// (so the file can be mailed alone); the SVG next to each PNG is linked when it exists.
+// run, the summary table, the figures and the warnings. Each figure is embedded as a base64
+// data URI (so the file can be mailed alone): its PNG when there is one, else its SVG; the SVG
+// file is linked when it exists.
 // No scripts, no external style sheets, fonts or images.
 #include <filesystem>
 #include <string>
@@ -14,7 +15,7 @@
 namespace vibroimpact {
 
 struct ReportFigure {
-  std::string file;  // PNG file name relative to the report's folder, e.g. "displacements.png"
+  std::string file;  // PNG or SVG file name relative to the report's folder, e.g. "displacements.svg"
   std::string caption;
 };
 
@@ -26,7 +27,8 @@ struct ReportContent {
   std::vector<std::string> warnings;
 };
 
-/// ReportFigures for the figures of a PlotResult (PNG file names relative to their folder).
+/// ReportFigures for the figures of a PlotResult (file names relative to their folder: the PNG
+/// when it was written, else the SVG).
 std::vector<ReportFigure> report_figures(const plot::PlotResult& plots);
 
 struct WrittenReport {

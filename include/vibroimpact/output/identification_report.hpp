@@ -7,7 +7,7 @@
 //   fitted_case.toml  the base case with the fitted values filled in (case_to_toml), so the
 //                     next `simulate` uses them
 //   fit.csv           t, and per channel measured, fitted, residual (SI)
-//   identify_<ch>.png/.svg  measured vs fitted motion and the residual, per channel
+//   identify_<ch>.svg/.png measured vs fitted motion and the residual, per channel
 //   report.html       the above on one page
 #include <filesystem>
 #include <string>

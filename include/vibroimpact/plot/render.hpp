@@ -30,7 +30,9 @@ class InvalidFigure : public std::invalid_argument {
 struct PlotOptions {
   int width_px = 1200;  // default figure size, px (PNG) / SVG px
   int height_px = 700;
-  bool png = true;                   // write <name>.png (pngcairo)
+  // Formats: SVG by default. gnuplot's pngcairo costs about 20 times the CPU of its svg
+  // terminal (PNG encoding is most of it; docs/plotting.md), and report.html embeds either.
+  bool png = false;                  // write <name>.png (pngcairo)
   bool svg = true;                   // write <name>.svg
   std::string font = "DejaVu Sans";  // font family (cairo / SVG)
   int font_size_pt = 11;

@@ -3,7 +3,7 @@
 // The figures of one simulation run (the paper's figures 2-7 and 10) and the overlay of
 // several runs (figures 4-5: constant vs variable mass).
 //
-// Figures of write_simulation_figures (file stems; each <stem>.png and <stem>.svg):
+// Figures of write_simulation_figures (file stems; each <stem>.svg, and <stem>.png when asked for):
 //   displacements      w1(t), w2(t), mm: whole run | last PlotOptions::zoom_periods periods
 //   load_mass          m2(t), kg: whole run | [0, PlotOptions::mass_zoom_s] (variable mass only)
 //   contact_force      contact force, kN: whole run | zoom

@@ -185,6 +185,21 @@ TEST(CliSimulate, RunThatDoesNotFinishExitsOne) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "run" / "summary.json"));
 }
 
+// A run that ends before its steady window has no samples of it: every sampled measure says
+// "unknown" instead of a number (the accelerations printed "nan m/s^2 = nan g").
+TEST(CliSimulate, EarlyEndPrintsUnknownForTheWindowsSampledMeasures) {
+  TempDir dir;
+  const CliRun r = simulate_text(dir, kGood, "--set duration=2s --set solver.max_steps=300");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  for (const char* row : {"steady frame amplitude", "grid acceleration", "load acceleration peak"}) {
+    const std::size_t at = r.out.find(row);
+    ASSERT_NE(at, std::string::npos) << row << "\n" << r.out;
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(line.find("unknown"), std::string::npos) << line;
+  }
+}
+
 TEST(CliVersion, PrintsTheVersion) {
   TempDir dir;
   const CliRun r = run_cli(dir, "--version");

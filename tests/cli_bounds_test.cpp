@@ -53,6 +53,18 @@ TEST(CliBounds, RegimeRefusesBudgetsBeyondTheirDomain) {
   expect_clean_failure(run_cli(dir, regime + "--min-transient -1"), "--min-transient: must be in 0..10000000, got -1");
 }
 
+TEST(CliBounds, ThreadCountIsAWholeNumberForEveryCommand) {
+  TempDir dir;
+  const std::string c = example("paper_dual_spring.toml");
+  for (const std::string& command :
+       {"regime " + c + " --starts 1", "sweep " + c + " --vary support.offset=20mm:30mm:2",
+        "basins " + c + " --plane delta,delta_v --grid 2x2"}) {
+    expect_clean_failure(run_cli(dir, command + " --quiet --no-plots -o t --threads -1"),
+                         "--threads: takes a thread count: 0 (all cores) or a positive whole number, not '-1'");
+    expect_clean_failure(run_cli(dir, command + " --quiet --no-plots -o t --threads 2x"), "not '2x'");
+  }
+}
+
 TEST(CliBounds, DirectoryAsInputFileSaysSo) {
   TempDir dir;
   dir.write("folder/keep.txt", "");

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "threads_flag.hpp"
 #include "study_interrupt.hpp"
 #include "case_input.hpp"
 #include "sweep_ranks.hpp"
@@ -199,7 +200,7 @@ void add_basins_command(CLI::App& app) {
                       "Values of off-plane start coordinates, NAME=VALUE[,...] (e.g. v1=0.1,phase=0.3; units "
                       "allowed); the others stay at their static values");
   command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/basins)");
-  command->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
+  add_threads_option(*command, options->threads, "Worker threads (0: all cores)");
   command->add_flag("--resume", options->resume, "Continue the map in the output folder (computes only missing rows)");
   command->add_flag("--overwrite", options->overwrite, "Discard a map already in the output folder and start again");
   add_field_flags(*command, *options);

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "threads_flag.hpp"
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "figure_flags.hpp"
@@ -148,7 +149,7 @@ void add_design_command(CLI::App& app) {
       ->take_all()
       ->allow_extra_args(false);
   cmd->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>/design)");
-  cmd->add_option("--threads", o->threads, "Regime analyses at once (0: all hardware threads)")->capture_default_str();
+  add_threads_option(*cmd, o->threads, "Regime analyses at once (0: all hardware threads)");
   cmd->add_flag("--no-recommend", o->no_recommend, "Check only; do not search the design variables");
   cmd->add_flag("--no-startup", o->no_startup, "Skip the start-up / run-down transient");
   cmd->add_flag("--no-loads", o->no_loads, "Skip the shake-out loads (histograms, rainflow, fatigue)");

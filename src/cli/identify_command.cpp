@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "threads_flag.hpp"
 #include "case_input.hpp"
 #include "commands.hpp"
 #include "figure_flags.hpp"
@@ -50,7 +51,7 @@ struct IdentifyCommandOptions {
   bool central = false;
   std::string sampling = "dense";
   int max_iterations = IdentificationOptions{}.max_iterations;
-  int threads = 0;
+  unsigned threads = 0;
   std::filesystem::path output_dir;
   bool quiet = false;
   FigureFlags figures;
@@ -220,7 +221,7 @@ IdentificationOptions identification_options(const IdentifyCommandOptions& o, co
   io.finite_difference = o.central ? FiniteDifference::Central : FiniteDifference::Forward;
   io.sampling.method = sampling_method_from(o.sampling);
   io.max_iterations = o.max_iterations;
-  io.threads = o.threads;
+  io.threads = static_cast<int>(o.threads);
   io.validate();
   return io;
 }
@@ -332,7 +333,7 @@ void add_identify_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-iterations", o->max_iterations, "Levenberg-Marquardt iterations per start")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Simulations at once (0: all hardware threads)")->capture_default_str();
+  add_threads_option(*cmd, o->threads, "Simulations at once (0: all hardware threads)");
   cmd->add_option("-o,--output", o->output_dir, "Output folder (default: out/<case file stem>/identify)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
   add_figure_flags(*cmd, o->figures, "Do not draw figures or report.html");

@@ -69,6 +69,15 @@ std::string engineering(double v, const char* unit) {
 
 std::string millimetres(double v) { return std::isnan(v) ? "unknown" : fmt::format("{:.4g} mm", v * 1e3); }
 
+// "21.33 m/s^2 = 2.18 g (amplitude; peak 2.22 g)"; "unknown" when the window had no samples.
+std::string accelerations(double value_mps2, const char* what, double peak_mps2) {
+  if (std::isnan(value_mps2)) return "unknown";
+  const double g = kStandardGravity_mps2;
+  std::string text = fmt::format("{:.4g} m/s^2 = {:.3g} g", value_mps2, value_mps2 / g);
+  if (*what) text += fmt::format(" ({}; peak {:.3g} g)", what, peak_mps2 / g);
+  return text;
+}
+
 // The report's and the terminal's rows: whole-run maxima, then the steady state at the end.
 std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, const SimulationResult& r,
                                                               const SteadyStateMeasures& m) {
@@ -79,7 +88,6 @@ std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, con
       {"max contact force, whole run", engineering(r.max_contact_force_n, "N")},
       {"max support force, whole run", engineering(r.max_support_force_n, "N")}};
   if (m.available) {
-    const double g = kStandardGravity_mps2;
     rows.insert(rows.end(),
                 {{"steady window", m.note},
                  {"regime at the end", m.regime},
@@ -88,12 +96,9 @@ std::vector<std::pair<std::string, std::string>> summary_rows(const Case& c, con
                  {"steady max support force", engineering(m.max_support_force_n, "N")},
                  {"steady frame amplitude", millimetres(m.frame_amplitude_m)},
                  {"steady load amplitude", millimetres(m.load_amplitude_m)},
-                 {"grid acceleration", fmt::format("{:.4g} m/s^2 = {:.3g} g (amplitude; peak {:.3g} g)",
-                                                   m.frame_acceleration_amplitude_mps2,
-                                                   m.frame_acceleration_amplitude_mps2 / g,
-                                                   m.frame_acceleration_peak_mps2 / g)},
-                 {"load acceleration peak", fmt::format("{:.4g} m/s^2 = {:.3g} g", m.load_acceleration_peak_mps2,
-                                                        m.load_acceleration_peak_mps2 / g)},
+                 {"grid acceleration", accelerations(m.frame_acceleration_amplitude_mps2, "amplitude",
+                                                     m.frame_acceleration_peak_mps2)},
+                 {"load acceleration peak", accelerations(m.load_acceleration_peak_mps2, "", std::nan(""))},
                  {"foundation force amplitude", engineering(m.foundation_force_amplitude_n, "N")},
                  {"impact energy per period", engineering(m.impact_energy_per_period_j, "J")}});
     if (m.transmissibility)

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "threads_flag.hpp"
 #include "study_options.hpp"
 
 #include <CLI/CLI.hpp>
@@ -36,7 +37,7 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
                   "Initial conditions per point: zero, static equilibrium, and N - 2 random ones from a box "
                   "around the equilibrium (1: static equilibrium only)")
       ->capture_default_str();
-  command.add_option("--threads", o.threads, "Worker threads (0: all cores)")->capture_default_str();
+  add_threads_option(command, o.threads, "Worker threads (0: all cores)");
   const AttractorSearchOptions defaults;
   for (const auto& f : attractor_search_option_fields()) {
     if (!has_generated_flag(f)) continue;

@@ -68,6 +68,12 @@ void BM_PaperEnergyLaw120sDop853(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperEnergyLaw120sDop853)->Arg(1000)->Arg(300)->Arg(100)->Arg(30)->Unit(benchmark::kMillisecond);
 
+// solver.method = "exact_flight": free flight in closed form, dop853 in contact.
+void BM_PaperEnergyLaw120sExactFlight(benchmark::State& state) {
+  run_paper_energy_law(state, IntegrationMethod::ExactFlight);
+}
+BENCHMARK(BM_PaperEnergyLaw120sExactFlight)->Arg(1000)->Arg(300)->Arg(100)->Arg(30)->Unit(benchmark::kMillisecond);
+
 void BM_PaperRK4_10s(benchmark::State& state) {
   Case c = paper_energy_case();
   c.duration_s = 10.0;

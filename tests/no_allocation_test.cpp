@@ -17,6 +17,7 @@
 #include "vibroimpact/integration/hybrid_integrator.hpp"
 #include "vibroimpact/integration/rosenbrock.hpp"
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/simulation/exact_flight.hpp"
 #include "vibroimpact/simulation/machine_system.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -208,6 +209,34 @@ TEST(NoAllocation, SteppingWithDop853DoesNotAllocate) {
   EXPECT_EQ(n.status, RunStatus::Finished);
   EXPECT_GT(n.events, 90);
   EXPECT_EQ(n.allocations, 0) << "heap allocations in the stepping loop (" << n.steps << " steps)";
+}
+
+// solver.method = "exact_flight": the closed-form flight segments and dop853's stages are
+// fixed-size members of the stepper (built, like the system, outside the counted region).
+TEST(NoAllocation, SteppingWithExactFlightDoesNotAllocate) {
+  Case c;
+  c.duration_s = 3.0;
+  c.load_mass = EnergyDissipationMassLaw{5000.0, 2500.0, 4.9e-3};
+  SolverOptions solver;
+  solver.method = IntegrationMethod::ExactFlight;
+  const KelvinVoigtContact& law = std::get<KelvinVoigtContact>(c.contact);
+  const MachineState start = initial_state(c);
+  MachineSystem<KelvinVoigtContact> system(c, law, start, solver.divergence_bound_m);
+  ExactFlightStepper<MachineSystem<KelvinVoigtContact>> stepper(system, c);
+  ASSERT_TRUE(stepper.flight_is_exact());
+  const auto options = machine_options(c, solver);
+  ModeObserver<MachineSystem<KelvinVoigtContact>> observer{system, {}, 0};
+  ContinuousState x = start.x;
+  long allocations = -1;
+  HybridIntegrationResult result;
+  {
+    AllocationCounter counter;
+    result = integrate_hybrid(system, stepper, start.t_s, x, c.duration_s, options, observer);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(result.status, RunStatus::Finished);
+  EXPECT_GT(observer.counts.events, 90);
+  EXPECT_EQ(allocations, 0) << "heap allocations in the stepping loop (" << observer.counts.steps << " steps)";
 }
 
 // Rodas4 (Rosenbrock): its Jacobian, LU and stages are Eigen fixed-size members.

@@ -71,7 +71,8 @@ TEST(RunSettings, EveryMethodNameRoundTripsThroughTheCaseFile) {
                                                                {IntegrationMethod::RungeKutta4, "rk4"},
                                                                {IntegrationMethod::Rosenbrock, "rosenbrock"},
                                                                {IntegrationMethod::Auto, "auto"},
-                                                               {IntegrationMethod::DormandPrince853, "dop853"}};
+                                                               {IntegrationMethod::DormandPrince853, "dop853"},
+                                                               {IntegrationMethod::ExactFlight, "exact_flight"}};
   for (const auto& [method, name] : methods) {
     CaseFile f;
     f.machine.name = "methods";

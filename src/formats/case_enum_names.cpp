@@ -14,7 +14,8 @@ constexpr std::array<std::string_view, 5> kContactLawNames = {"taylor", "kelvin_
                                                               "restitution"};
 constexpr std::array<std::string_view, 3> kExcitationKindNames = {"force", "unbalance", "motion"};
 constexpr std::array<std::string_view, 3> kInitialKindNames = {"zero", "static", "given"};
-constexpr std::array<std::string_view, 5> kMethodNames = {"dopri5", "rk4", "rosenbrock", "auto", "dop853"};
+constexpr std::array<std::string_view, 6> kMethodNames = {"dopri5", "rk4", "rosenbrock", "auto", "dop853",
+                                                          "exact_flight"};
 constexpr std::array<std::string_view, 2> kReactiveTermNames = {"none", "meshchersky"};
 
 static_assert(std::variant_size_v<MassLaw> == kMassLawNames.size());

@@ -122,8 +122,10 @@ RunCostEstimate estimate_run_cost(const Case& c, const SolverOptions& s, double 
   const double by_step = duration_s / out.largest_step_s;
   // dop853 gets dopri5's stability bound per step too: its interval is larger, so the
   // estimate errs high (a refusal for it is conservative).
-  const bool explicit_adaptive =
-      out.method == IntegrationMethod::DormandPrince54 || out.method == IntegrationMethod::DormandPrince853;
+  // exact_flight integrates contact with dop853: the same bound (flight would need none).
+  const bool explicit_adaptive = out.method == IntegrationMethod::DormandPrince54 ||
+                                 out.method == IntegrationMethod::DormandPrince853 ||
+                                 out.method == IntegrationMethod::ExactFlight;
   out.estimated_steps = std::max(by_step, explicit_adaptive ? out.explicit_stability_steps : 0.0);
   return out;
 }
@@ -168,7 +170,8 @@ void check_run_cost(const Case& c, const SolverOptions& s, double duration_s) {
                                             mode.configuration, mode.key, mode.rate_per_s));
   if (cost.estimated_steps > static_cast<double>(s.max_steps)) {
     const bool by_mode = (cost.method == IntegrationMethod::DormandPrince54 ||
-                          cost.method == IntegrationMethod::DormandPrince853) &&
+                          cost.method == IntegrationMethod::DormandPrince853 ||
+                          cost.method == IntegrationMethod::ExactFlight) &&
                          cost.explicit_stability_steps >= duration_s / cost.largest_step_s;
     const std::string why =
         by_mode ? fmt::format(

@@ -13,6 +13,7 @@
 #include "vibroimpact/errors.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
 #include "vibroimpact/integration/rosenbrock.hpp"
+#include "vibroimpact/simulation/exact_flight.hpp"
 #include "vibroimpact/simulation/machine_system.hpp"
 #include "vibroimpact/simulation/run_cost.hpp"
 
@@ -98,6 +99,7 @@ static_assert(HybridStepper<DormandPrince54<kStateSize>, kStateSize>);
 static_assert(HybridStepper<RungeKutta4<kStateSize>, kStateSize>);
 static_assert(HybridStepper<DormandPrince853<kStateSize>, kStateSize>);
 static_assert(HybridStepper<Rodas4<kStateSize>, kStateSize>);
+static_assert(HybridStepper<ExactFlightStepper<MachineSystem<KelvinVoigtContact>>, kStateSize>);
 
 template <class Law>
 void run_machine(const Case& c, const Law& law, const MachineState& start, double t_end, const SimulateOptions& options,
@@ -116,6 +118,9 @@ void run_machine(const Case& c, const Law& law, const MachineState& start, doubl
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   } else if (method == IntegrationMethod::DormandPrince853) {
     DormandPrince853<kStateSize> stepper;
+    run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
+  } else if (method == IntegrationMethod::ExactFlight) {
+    ExactFlightStepper<MachineSystem<Law>> stepper(system, c);
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   } else if (method == IntegrationMethod::Rosenbrock) {
     Rodas4<kStateSize> stepper(jacobian_differences(c));

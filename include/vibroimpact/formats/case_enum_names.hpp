@@ -20,7 +20,7 @@ std::string_view contact_law_name(const ContactLaw& law);
 std::string_view excitation_kind_name(ExcitationKind kind);
 /// "zero" | "static" | "given"
 std::string_view initial_condition_kind_name(InitialConditionKind kind);
-/// "dopri5" | "rk4" | "rosenbrock" | "auto" | "dop853"
+/// "dopri5" | "rk4" | "rosenbrock" | "auto" | "dop853" | "exact_flight"
 std::string_view integration_method_name(IntegrationMethod method);
 /// "none" | "meshchersky"
 std::string_view reactive_term_name(ReactiveTerm term);

@@ -10,8 +10,10 @@ namespace vibroimpact {
 /// dopri5, rk4 (explicit); rosenbrock: Rodas4, linearly implicit and L-stable, for stiff
 /// machines; auto: dopri5 unless the run-cost estimate says the explicit method would be
 /// stiff-limited (simulation/run_cost.hpp: resolved_method), then rosenbrock; dop853:
-/// Dormand-Prince 8(5,3), explicit, order 8 (listed last: the others keep their values).
-enum class IntegrationMethod { DormandPrince54, RungeKutta4, Rosenbrock, Auto, DormandPrince853 };
+/// Dormand-Prince 8(5,3), explicit, order 8; exact_flight: free flight in closed form, dop853
+/// in contact (simulation/exact_flight.hpp; dop853 everywhere for a case without the closed
+/// form). New methods are listed last: the others keep their values.
+enum class IntegrationMethod { DormandPrince54, RungeKutta4, Rosenbrock, Auto, DormandPrince853, ExactFlight };
 
 /// The integrator's settings (case-file table [solver]).
 struct SolverOptions {

@@ -63,7 +63,8 @@ FrameFlightModel frame_flight_model(const Case& c, double w1_m, double v1_mps) {
   const double m1 = c.frame_mass_kg, h = s.damping_n_s_per_m;
   FrameFlightModel f;
   f.omega_rad_per_s = 2.0 * std::numbers::pi * c.excitation.frequency_hz;
-  f.phase_rad = c.excitation.phase_rad;
+  f.frequency_hz = c.excitation.frequency_hz;
+  f.phase_turns = c.excitation.phase_rad / (2.0 * std::numbers::pi);
   f.gravity_mps2 = c.gravity_mps2;
   f.alpha_per_s = h / (2.0 * m1);
   f.omega0_sq_per_s2 = k / m1;

@@ -29,6 +29,7 @@
 
 #include "vibroimpact/integration/dormand_prince_853.hpp"
 #include "vibroimpact/model/case.hpp"
+#include "vibroimpact/simulation/harmonic_excitation.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
@@ -42,7 +43,8 @@ struct FrameFlightModel {
   double w_eq_m = 0.0;           // (m1 g + S) / K, m
   double p_m = 0.0, q_m = 0.0;   // Re Z, Im Z: w_p = p cos(theta) - q sin(theta), m
   double omega_rad_per_s = 0.0;  // excitation angular frequency, rad/s
-  double phase_rad = 0.0;        // phi, rad
+  double frequency_hz = 0.0;     // omega / (2 pi), Hz
+  double phase_turns = 0.0;      // phi / (2 pi), turns
   double gravity_mps2 = 0.0;     // g, m/s^2
 };
 
@@ -57,22 +59,29 @@ FrameFlightModel frame_flight_model(const Case& c, double w1_m, double v1_mps);
 std::uint32_t engaged_stages(const MultiStageSpring& support, double w1_m, double v1_mps);
 
 namespace detail {
-/// sin and cos of a step's angle (|x| <= 1.6 rad: Taylor series to x^17 at x / 2, then the
-/// double-angle formulas, within a few rounding units; std beyond). Cheaper than libm, which
+/// sin and cos of a step's angle (|x| <= 0.8 rad: Taylor series to x^17; up to 1.6 rad the
+/// same at x / 2 and the double-angle formulas; within a few rounding units; std beyond). Cheaper than libm, which
 /// also saves and restores the rounding mode.
 inline void step_sincos(double x, double& sn, double& cs) {
-  if (!(std::abs(x) <= 1.6)) {
+  const double ax = std::abs(x);
+  if (!(ax <= 1.6)) {
     sn = std::sin(x);
     cs = std::cos(x);
     return;
   }
-  const double y = 0.5 * x, y2 = y * y;
+  const bool halve = ax > 0.8;
+  const double y = halve ? 0.5 * x : x, y2 = y * y;
   const double sy = y * (1.0 + y2 * (-1.0 / 6 + y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 +
                     y2 * (-1.0 / 39916800 + y2 * (1.0 / 6227020800 + y2 * (-1.0 / 1307674368000 +
                     y2 * (1.0 / 355687428096000)))))))));
   const double cy = 1.0 + y2 * (-0.5 + y2 * (1.0 / 24 + y2 * (-1.0 / 720 + y2 * (1.0 / 40320 +
                     y2 * (-1.0 / 3628800 + y2 * (1.0 / 479001600 + y2 * (-1.0 / 87178291200 +
                     y2 * (1.0 / 20922789888000))))))));
+  if (!halve) {
+    sn = sy;
+    cs = cy;
+    return;
+  }
   sn = 2.0 * sy * cy;
   cs = (cy - sy) * (cy + sy);
 }
@@ -93,43 +102,46 @@ struct FlightSegment {
   ContinuousState x0{};
   double u0_m = 0.0, du0_mps = 0.0;  // free part of the frame's motion at t0
   double p0_m = 0.0, q0_m = 0.0;     // P, Q: the particular solution's phase at t0
+  // u = e^{-alpha s} (u0 C + a_s S'), u' = e^{-alpha s} (u0' C - b_s S'), S' = beta S (or S):
+  double a_s_m = 0.0, b_s_mps = 0.0;
 
   void start(const FrameFlightModel& m, double t, const ContinuousState& x) {
     model = m;
     t0 = t;
     x0 = x;
-    const double theta = model.omega_rad_per_s * t + model.phase_rad;
-    const double c = std::cos(theta), sn = std::sin(theta);
+    // theta = 2 pi (f t + phi / 2 pi), whole turns removed as in the contact steps' force.
+    const double turns = model.frequency_hz * t + model.phase_turns;
+    const double c = sin_of_turns(turns + 0.25), sn = sin_of_turns(turns);
     p0_m = model.p_m * c - model.q_m * sn;
     q0_m = model.p_m * sn + model.q_m * c;
     u0_m = x[kW1] - model.w_eq_m - p0_m;
     du0_mps = x[kV1] + model.omega_rad_per_s * q0_m;
+    const double a = model.alpha_per_s, b = model.beta_sq_per_s2 != 0.0 ? model.beta_per_s : 1.0;
+    a_s_m = (du0_mps + a * u0_m) / b;
+    b_s_mps = (model.omega0_sq_per_s2 * u0_m + a * du0_mps) / b;
   }
   void evaluate(double t, ContinuousState& x) const {
-    const double s = t - t0, a = model.alpha_per_s;
+    const double s = t - t0;
     double sw, cw, c, sn;
     detail::step_sincos(model.omega_rad_per_s * s, sw, cw);
     free_functions(s, c, sn);
-    const double decay = detail::step_exp(-a * s);
+    const double decay = detail::step_exp(-model.alpha_per_s * s);
     x = x0;
-    x[kW1] = model.w_eq_m + (p0_m * cw - q0_m * sw) + decay * (u0_m * c + (du0_mps + a * u0_m) * sn);
-    x[kV1] = -model.omega_rad_per_s * (q0_m * cw + p0_m * sw) +
-             decay * (du0_mps * c - (model.omega0_sq_per_s2 * u0_m + a * du0_mps) * sn);
+    x[kW1] = model.w_eq_m + (p0_m * cw - q0_m * sw) + decay * (u0_m * c + a_s_m * sn);
+    x[kV1] = -model.omega_rad_per_s * (q0_m * cw + p0_m * sw) + decay * (du0_mps * c - b_s_mps * sn);
     x[kW2] = x0[kW2] + s * (x0[kV2] + 0.5 * model.gravity_mps2 * s);
     x[kV2] = x0[kV2] + model.gravity_mps2 * s;
   }
 
  private:
-  /// C(s) and S(s) of the free oscillation.
+  /// C(s) and S'(s) = beta S(s) of the free oscillation (S' = s when beta = 0).
   void free_functions(double s, double& c, double& sn) const {
     const double b = model.beta_per_s;
     if (model.beta_sq_per_s2 > 0.0) {
-      double sb;
-      detail::step_sincos(b * s, sb, c);
-      sn = sb / b;
+      detail::step_sincos(b * s, sn, c);
     } else if (model.beta_sq_per_s2 < 0.0) {
       c = std::cosh(b * s);
-      sn = std::sinh(b * s) / b;
+      sn = std::sinh(b * s);
     } else {
       c = 1.0;
       sn = s;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <cstdio>
 
 #include "support/physics_helpers.hpp"
 #include "vibroimpact/integration/hybrid_integrator.hpp"
@@ -122,6 +123,10 @@ TEST(ExactFlight, EnergyLawImpactsAgreeWithDopri5AtRtol1e12) {
     worst_peak = std::max(worst_peak, std::abs(e.peak_force_n - r.peak_force_n) / r.peak_force_n);
     worst_onset = std::max(worst_onset, std::abs(e.onset_s - r.onset_s));
   }
+  RecordProperty("impacts", static_cast<int>(exact.impacts.size()));
+  char text[64];
+  std::snprintf(text, sizeof text, "peak force %.3g, onset %.3g s", worst_peak, worst_onset);
+  RecordProperty("worst_errors", text);
   EXPECT_LT(worst_peak, 1e-6);
   EXPECT_LT(worst_onset, 1e-7);
   EXPECT_NEAR(exact.final_mass_kg, reference.final_mass_kg, 1e-6 * reference.final_mass_kg);

@@ -75,7 +75,8 @@ TEST(ExactFlight, UndampedFlightIsTheTextbookForcedOscillator) {
 // (MachineSystem::derivative, Separated), for an underdamped, an overdamped and a critically
 // damped frame, with a phase and an engaged second spring stage.
 TEST(ExactFlight, DampedFlightAgreesWithTheIntegratedEquations) {
-  for (double damping : {127680.0, 2.0 * std::sqrt(5.28e6 * 15960.0) * 3.0, 2.0 * std::sqrt(5.28e6 * 15960.0)}) {
+  const double critical = 2.0 * std::sqrt((5.28e6 + 3.0e6) * 15960.0);  // of C1 + C2, the engaged stiffness
+  for (double damping : {127680.0, 3.0 * critical, critical}) {
     Case c;
     c.support = dual_spring(5.28e6, 3.0e6, -0.01, damping);  // stage engaged from w1 = -10 mm
     c.excitation.phase_rad = 0.7;

@@ -65,6 +65,7 @@ std::string identity_before_field_lists(const SweepDefinition& def) {
   line("harmonic orbit reference", def.search.harmonic_orbit_reference);
   line("neighbour sigma reference", def.search.neighbour_sigma_reference);
   line("neighbour seeds", def.search.neighbour_seeds);
+  line("irregular capture", def.search.irregular_capture);  // added with the irregular capture (issue 14)
   line("bifurcation", def.bifurcation.enabled);
   line("bifurcation sample periods", def.bifurcation.sample_periods);
   return s;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "known_orbit_capture.hpp"
 
+#include <algorithm>
+
 namespace vibroimpact {
 
 std::vector<KnownOrbit> known_orbits(const std::vector<RegimeReport>& known, double omega) {
@@ -26,6 +28,35 @@ std::optional<int> captured_by(const std::vector<StroboscopicPoint>& samples, co
                                   orbit.scale) <= tolerance;
       if (follows) return orbit.index;
     }
+  }
+  return std::nullopt;
+}
+
+std::vector<KnownCloud> known_clouds(const std::vector<RegimeReport>& known) {
+  constexpr std::size_t kMinPoints = 8;  // clouds_overlap's least sample
+  std::vector<KnownCloud> clouds;
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    const RegimeReport& r = known[i];
+    const bool irregular = r.regime == RegimeClass::QuasiPeriodic || r.regime == RegimeClass::Chaotic;
+    if (irregular && r.stroboscope.size() >= kMinPoints) clouds.push_back({static_cast<int>(i), r.stroboscope});
+  }
+  return clouds;
+}
+
+std::optional<int> captured_by_cloud(std::span<const StroboscopicPoint> samples, const std::vector<KnownCloud>& clouds,
+                                     double omega_rad_s, std::size_t least_samples) {
+  for (const KnownCloud& cloud : clouds) {
+    const std::size_t w = cloud.points.size();
+    // Disjoint windows of w from the first sample; a sample count short of a whole window waits.
+    const std::size_t windows = std::max<std::size_t>(2, (least_samples + w - 1) / w);
+    if (samples.size() != windows * w) continue;
+    bool inside = true;
+    for (std::size_t i = 0; i < windows && inside; ++i) {
+      const std::vector<StroboscopicPoint> window(samples.begin() + static_cast<std::ptrdiff_t>(i * w),
+                                                  samples.begin() + static_cast<std::ptrdiff_t>((i + 1) * w));
+      inside = clouds_overlap(window, cloud.points, omega_rad_s);
+    }
+    if (inside) return cloud.index;
   }
   return std::nullopt;
 }

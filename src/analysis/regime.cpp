@@ -60,12 +60,16 @@ RegimeReport captured_report(const RegimeSetup& setup, const SettledTransient& t
   RegimeReport report = known[static_cast<std::size_t>(index)];
   report.captured_by = index;
   report.transient_periods = periods;
-  report.settled = true;
+  report.settled = t.captured_by_cloud ? report.settled : true;  // an irregular set never "settles"
   report.end_state = t.run.final_state;
-  report.detail = setup.mass_note + "captured after " + std::to_string(periods) +
-                  (t.captured_by_track ? std::string(" periods: followed a known transient to that attractor")
-                                       : " periods: followed a known attractor's orbit for k + 2 periods within " +
-                                             std::to_string(setup.options.capture_tolerance));
+  const std::string how =
+      t.captured_by_cloud
+          ? fmt::format(" periods: two windows of {} samples overlap that quasi-periodic or chaotic attractor's window",
+                        report.stroboscope.size())
+      : t.captured_by_track ? std::string(" periods: followed a known transient to that attractor")
+                            : " periods: followed a known attractor's orbit for k + 2 periods within " +
+                                  std::to_string(setup.options.capture_tolerance);
+  report.detail = setup.mass_note + "captured after " + std::to_string(periods) + how;
   report.method = "capture by a known attractor";
   return report;
 }

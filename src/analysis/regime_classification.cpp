@@ -45,8 +45,8 @@ std::optional<PeriodFound> repeat_at_end(const RegimeSetup& setup, const std::ve
   return std::nullopt;
 }
 
-/// Quasi-periodic or chaotic, by the 0-1 test on the samples from `first` on, of the
-/// coordinate that varies most (w1 is constant when the frame's motion is prescribed).
+}  // namespace
+
 RegimeClassification zero_one_classification(const RegimeSetup& setup, const std::vector<StroboscopicPoint>& points,
                                              std::size_t first) {
   const RegimeOptions& o = setup.options;
@@ -73,6 +73,8 @@ RegimeClassification zero_one_classification(const RegimeSetup& setup, const std
                std::to_string(o.max_transient_periods) + " periods";
   return out;
 }
+
+namespace {
 
 /// Periodic with multiplicity found.k; the residual over all `points`.
 RegimeClassification periodic_classification(const RegimeSetup& setup, const std::vector<StroboscopicPoint>& points,

@@ -32,6 +32,11 @@ struct RegimeClassification {
   MachineState steady_start;  // where the steady window starts (when not ended)
 };
 
+/// Quasi-periodic or chaotic, by the 0-1 test on the samples from `first` on, of the
+/// coordinate that varies most (w1 is constant when the frame's motion is prescribed).
+RegimeClassification zero_one_classification(const RegimeSetup& setup, const std::vector<StroboscopicPoint>& points,
+                                             std::size_t first);
+
 /// Classifies the transient that settle_transient() finished (status Finished, no capture).
 /// Its samples are extended by those of the extra periods.
 RegimeClassification classify_regime(const RegimeSetup& setup, SettledTransient& transient);

@@ -154,6 +154,12 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
                     "studies: also start each point from its neighbouring points' attractors, and Newton for its "
                     "harmonic orbit from theirs (computed in passes: deterministic)",
                     {}, line<A>("neighbour seeds")));
+  // Added with the capture by irregular attractors (issue 14): a store from before lacks
+  // this line and is refused as another study.
+  f.push_back(field("search.irregular_capture", &A::irregular_capture, kDimensionless,
+                    "studies: stop a start once its last stroboscopic samples overlap those of a quasi-periodic or "
+                    "chaotic attractor already found at the point (the merge test, applied early)",
+                    {}, line<A>("irregular capture")));
   f.push_back(field("search.threads", &A::threads, kDimensionless, "worker threads (0: all cores), 1", {},
                     excluded<A>("results do not depend on the thread count")));
   f.push_back(field("search.sequential_starts", &A::sequential_starts, kDimensionless,

@@ -44,6 +44,7 @@ std::optional<SweepPointResult> compute_sweep_point(const CaseFile& base, const 
   o.regime.solver = point.solver;
   o.threads = 1;  // points run in parallel; the starts of one point one after another
   o.sequential_starts = true;
+  o.regime.capture_irregular = o.irregular_capture;
   o.regime.record_portrait = false;
   // A point seeded from both sides has states from nearby parameters already: the two
   // continuation probes (states from f (1 +- step)) play the same part and are not run. At the

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <span>
 
+#include "regime_classification.hpp"
 #include "vibroimpact/analysis/fixed_point_extrapolation.hpp"
 
 namespace vibroimpact {
@@ -55,6 +56,8 @@ TransientSampler::TransientSampler(const RegimeSetup& setup, const std::vector<R
   if (o.capture_tolerance > 0.0 && setup.test == PeriodTest::Repeat) {
     orbits_ = known_orbits(known, setup.omega_rad_s);
     if (tracks && !tracks->empty()) tracks_ = tracks;
+    if (o.capture_irregular) clouds_ = known_clouds(known);
+    known_ = &known;
   }
   // Extrapolation needs a fixed map and smooth dependence on the state (soft contact).
   may_extrapolate_ = o.extrapolate && setup.test == PeriodTest::Repeat &&
@@ -74,9 +77,24 @@ TransientDecision TransientSampler::judge(const MachineState& s) {
   const PointScale scale = setup_.tail_scale(points_);
   const std::vector<double> residuals = period_residuals(points_, setup_.max_k, setup_.window, setup_.test, scale);
   if (const auto lag = smallest_lag_within(residuals, o.tolerance)) return SamplesRepeat{*lag};
+  const std::optional<int> near = smallest_lag_within(residuals, o.extrapolation_trigger);
+  // Far from any repeat: the samples after the first min_transient_periods (of a run without
+  // a jump) may overlap a known irregular attractor's cloud, window after window, up to
+  // half the transient budget at least: a start on a chaotic transient to a periodic orbit
+  // that coexists leaves the cloud within that time as a rule (IrregularCapture tests).
+  if (!near && !clouds_.empty() && last_jump_ == 0) {
+    const std::size_t from = static_cast<std::size_t>(o.min_transient_periods);
+    const std::size_t budget = static_cast<std::size_t>(o.max_transient_periods);
+    const std::size_t least = budget / 2 > from ? budget / 2 - from : 0;
+    if (const auto known = captured_by_cloud(std::span(points_).subspan(from), clouds_, setup_.omega_rad_s, least))
+      // ... and only by one of the class the 0-1 test gives the samples' second half (the
+      // samples classify_regime would test at this length): a torus within a chaotic set's
+      // spread overlaps its cloud but is no part of it.
+      if (zero_one_classification(setup_, points_, n / 2).regime == (*known_)[static_cast<std::size_t>(*known)].regime)
+        return CapturedByKnown{*known, false, true};
+  }
   if (!may_extrapolate_) return KeepSampling{};
-  const std::optional<MachineState> to = extrapolation_jump(
-      setup_.c, s, points_, last_jump_, smallest_lag_within(residuals, o.extrapolation_trigger), scale, o);
+  const std::optional<MachineState> to = extrapolation_jump(setup_.c, s, points_, last_jump_, near, scale, o);
   if (!to) return KeepSampling{};
   points_.back() = stroboscopic_point(*to);
   last_jump_ = n - 1;
@@ -112,6 +130,7 @@ SettledTransient settle_transient(const RegimeSetup& setup, const std::vector<Re
   if (const auto* capture = std::get_if<CapturedByKnown>(&decision)) {
     out.captured_by = capture->index;
     out.captured_by_track = capture->by_track;
+    out.captured_by_cloud = capture->by_cloud;
   }
   out.points = std::move(sampler.points());
   return out;

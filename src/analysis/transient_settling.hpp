@@ -26,6 +26,7 @@ struct SamplesRepeat {
 struct CapturedByKnown {
   int index = 0;          // into analyse_regime's `known`
   bool by_track = false;  // by a known transient leading there, not the orbit itself
+  bool by_cloud = false;  // by a known irregular attractor's cloud (captured_by_cloud)
 };
 struct JumpToLimit {
   MachineState state;
@@ -39,7 +40,8 @@ class TransientSampler {
   TransientSampler(const RegimeSetup& setup, const std::vector<RegimeReport>& known, const KnownTrackIndex* tracks);
 
   /// Adds the sample of `s` and decides: capture first (by a known orbit, then a known track), then (after min_transient_periods)
-  /// the repeat test, then an extrapolation jump. A jump replaces the sample by the limit.
+  /// the repeat test, then an extrapolation jump if the samples nearly repeat, else capture by
+  /// a known irregular attractor. A jump replaces the sample by the limit.
   TransientDecision judge(const MachineState& s);
 
   std::vector<StroboscopicPoint>& points() { return points_; }
@@ -47,6 +49,8 @@ class TransientSampler {
  private:
   const RegimeSetup& setup_;
   std::vector<KnownOrbit> orbits_;  // empty: no capture
+  std::vector<KnownCloud> clouds_;  // empty: no capture by irregular attractors
+  const std::vector<RegimeReport>* known_ = nullptr;  // the attractors the clouds are of
   const KnownTrackIndex* tracks_ = nullptr;  // null: no capture by known transients
   bool may_extrapolate_ = false;
   std::vector<StroboscopicPoint> points_;
@@ -60,6 +64,7 @@ struct SettledTransient {
   std::optional<int> repeat_lag;          // the samples repeat at this lag (before divisor checks)
   std::optional<int> captured_by;         // index into `known` of the capturing attractor
   bool captured_by_track = false;         // by a known transient leading to it (known_tracks.hpp)
+  bool captured_by_cloud = false;         // by a known irregular attractor's cloud
   int extrapolations = 0;                 // jumps to an extrapolated limit
 };
 

@@ -61,6 +61,13 @@ struct RegimeOptions {
   /// this scaled distance has reached it: the run stops there (see analyse_regime's `known`).
   /// 0 disables capture.
   double capture_tolerance = 1e-3;
+  /// Capture by a known quasi-periodic or chaotic attractor (see analyse_regime's `known`):
+  /// once min_transient_periods have passed and the samples come nowhere near repeating (no
+  /// lag within extrapolation_trigger), a start whose last 2 W samples, W by W, overlap the W samples of
+  /// that attractor's window (clouds_overlap, the test by which same_attractor merges two
+  /// windows of one irregular set) has reached it and stops there. Needs capture_tolerance > 0.
+  /// Not an option of the field lists: studies set it from AttractorSearchOptions::irregular_capture.
+  bool capture_irregular = false;
   /// Extrapolation (fixed_point_extrapolation.hpp): once the samples nearly repeat at some
   /// lag k (within extrapolation_trigger, scaled), the run jumps to the extrapolated limit of
   /// its last six lag-k samples, if the map fitted to them contracts (every multiplier below
@@ -244,6 +251,9 @@ struct AttractorSearchOptions {
   /// Studies only: each point's search also starts from its neighbouring points' attractors and
   /// takes their harmonic orbit as Newton's first guess (SearchSeeds; the passes of sweep.hpp).
   bool neighbour_seeds = true;
+  /// Studies only: a start of a point whose samples overlap the cloud of a quasi-periodic or
+  /// chaotic attractor already found at that point stops there (RegimeOptions::capture_irregular).
+  bool irregular_capture = true;
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).

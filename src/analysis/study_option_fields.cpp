@@ -157,8 +157,9 @@ OptionFieldList<AttractorSearchOptions> build_search_fields() {
   // Added with the capture by irregular attractors (issue 14): a store from before lacks
   // this line and is refused as another study.
   f.push_back(field("search.irregular_capture", &A::irregular_capture, kDimensionless,
-                    "studies: stop a start once its last stroboscopic samples overlap those of a quasi-periodic or "
-                    "chaotic attractor already found at the point (the merge test, applied early)",
+                    "studies: stop a start whose stroboscopic samples stay on the cloud of a quasi-periodic or "
+                    "chaotic attractor already found at the point for half the transient budget (the merge test, "
+                    "window by window, and the same 0-1 class)",
                     {}, line<A>("irregular capture")));
   f.push_back(field("search.threads", &A::threads, kDimensionless, "worker threads (0: all cores), 1", {},
                     excluded<A>("results do not depend on the thread count")));

@@ -64,7 +64,8 @@ RegimeReport captured_report(const RegimeSetup& setup, const SettledTransient& t
   report.end_state = t.run.final_state;
   const std::string how =
       t.captured_by_cloud
-          ? fmt::format(" periods: two windows of {} samples overlap that quasi-periodic or chaotic attractor's window",
+          ? fmt::format(" periods: window by window of {} samples, for half the transient budget, its samples "
+                        "overlap that quasi-periodic or chaotic attractor's window, of the same 0-1 class",
                         report.stroboscope.size())
       : t.captured_by_track ? std::string(" periods: followed a known transient to that attractor")
                             : " periods: followed a known attractor's orbit for k + 2 periods within " +

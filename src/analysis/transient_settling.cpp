@@ -86,12 +86,13 @@ TransientDecision TransientSampler::judge(const MachineState& s) {
     const std::size_t from = static_cast<std::size_t>(o.min_transient_periods);
     const std::size_t budget = static_cast<std::size_t>(o.max_transient_periods);
     const std::size_t least = budget / 2 > from ? budget / 2 - from : 0;
-    if (const auto known = captured_by_cloud(std::span(points_).subspan(from), clouds_, setup_.omega_rad_s, least))
-      // ... and only by one of the class the 0-1 test gives the samples' second half (the
-      // samples classify_regime would test at this length): a torus within a chaotic set's
-      // spread overlaps its cloud but is no part of it.
-      if (zero_one_classification(setup_, points_, n / 2).regime == (*known_)[static_cast<std::size_t>(*known)].regime)
-        return CapturedByKnown{*known, false, true};
+    const auto known = captured_by_cloud(std::span(points_).subspan(from), clouds_, setup_.omega_rad_s, least);
+    // ... and only by one of the class the 0-1 test gives the samples' second half (the
+    // samples classify_regime would test at this length): a torus within a chaotic set's
+    // spread overlaps its cloud but is no part of it.
+    if (known && zero_one_classification(setup_, points_, n / 2).regime ==
+                     (*known_)[static_cast<std::size_t>(*known)].regime)
+      return CapturedByKnown{*known, false, true};
   }
   if (!may_extrapolate_) return KeepSampling{};
   const std::optional<MachineState> to = extrapolation_jump(setup_.c, s, points_, last_jump_, near, scale, o);

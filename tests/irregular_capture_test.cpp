@@ -135,7 +135,7 @@ TEST(IrregularCapture, MapWithCaptureSameForOneTwoAndThreeThreads) {
   def.axes.push_back(parse_sweep_axis("support.extra_stiffness=86944kN/m:148192kN/m:3", c));
   def.search.regime = map_regime(c);
   def.search.starts.random_starts = 2;
-  ASSERT_TRUE(def.search.irregular_capture);  // the default
+  def.search.irregular_capture = true;  // opt-in (--irregular-capture)
   std::vector<std::string> csv;
   for (unsigned threads : {1u, 2u, 3u}) {
     SweepRunOptions run;

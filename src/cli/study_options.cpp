@@ -56,9 +56,9 @@ void add_study_options(CLI::App& command, StudyCommandOptions& o) {
       "--no-neighbour-seeds", [&o](std::int64_t) { o.field_texts["search.neighbour_seeds"] = "false"; },
       "Studies: search every point on its own, not also from its neighbouring points' attractors");
   command.add_flag_function(
-      "--no-irregular-capture", [&o](std::int64_t) { o.field_texts["search.irregular_capture"] = "false"; },
-      "Studies: run every start to its own classification, not stop it on a known quasi-periodic or chaotic "
-      "attractor's cloud");
+      "--irregular-capture", [&o](std::int64_t) { o.field_texts["search.irregular_capture"] = "true"; },
+      "Studies: stop a start on a known quasi-periodic or chaotic attractor's cloud after half the transient "
+      "budget (about 10 % less CPU; may lose a coexisting attractor: docs/regimes-and-sweeps.md)");
   command.add_flag_function(
       "--no-harmonic-orbit-reference", [&o](std::int64_t) { o.field_texts["search.harmonic_orbit_reference"] = "false"; },
       "Do not seek the point's own harmonic orbit (Newton) as sigma's reference");

@@ -253,7 +253,9 @@ struct AttractorSearchOptions {
   bool neighbour_seeds = true;
   /// Studies only: a start of a point whose samples overlap the cloud of a quasi-periodic or
   /// chaotic attractor already found at that point stops there (RegimeOptions::capture_irregular).
-  bool irregular_capture = true;
+  /// Off by default: about 10 % less CPU on a map, but it loses attractors a full run finds
+  /// (docs/regimes-and-sweeps.md section 8).
+  bool irregular_capture = false;
   /// false: the first start runs alone, then the others in parallel, knowing its attractor.
   /// true: the starts run one after another, each knowing every attractor found before it
   /// (more capture, no parallelism across starts; sweeps parallelise over points instead).

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/sweep_thread_counts.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/study_output.hpp"
@@ -136,17 +137,8 @@ TEST(IrregularCapture, MapWithCaptureSameForOneTwoAndThreeThreads) {
   def.search.regime = map_regime(c);
   def.search.starts.random_starts = 2;
   def.search.irregular_capture = true;  // opt-in (--irregular-capture)
-  std::vector<std::string> csv;
-  for (unsigned threads : {1u, 2u, 3u}) {
-    SweepRunOptions run;
-    run.threads = threads;
-    const SweepResults r = run_sweep(c, def, SweepResults::empty_for(def), run);
-    ASSERT_TRUE(r.complete(def));
-    csv.push_back(sweep_csv(def, r));
-  }
-  EXPECT_EQ(csv[0], csv[1]);
-  EXPECT_EQ(csv[0], csv[2]);
-  EXPECT_NE(csv[0].find(",chaotic,"), std::string::npos);
+  const SweepResults first = testing::expect_same_sweep_for_one_two_and_three_threads(c, def);
+  EXPECT_NE(sweep_csv(def, first).find(",chaotic,"), std::string::npos);
 }
 
 }  // namespace

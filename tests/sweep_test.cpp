@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "support/cli_runner.hpp"
+#include "support/sweep_thread_counts.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/errors.hpp"
@@ -231,18 +232,8 @@ TEST(SweepDeterminism, NeighbourSeededMapSameForOneTwoAndThreeThreads) {
   EXPECT_EQ(seed_sources(def, 1), (std::vector<std::size_t>{0, 2}));
   EXPECT_EQ(seed_sources(def, 6), (std::vector<std::size_t>{0, 2, 10, 12}));  // (1, 1): the four diagonals
   EXPECT_EQ(seed_sources(def, 5), (std::vector<std::size_t>{0, 10}));         // (0, 1): above and below
-  std::vector<std::string> csv;
-  SweepResults first;
-  for (unsigned threads : {1u, 2u, 3u}) {
-    SweepRunOptions run;
-    run.threads = threads;
-    const SweepResults r = run_sweep(c, def, SweepResults::empty_for(def), run);
-    ASSERT_TRUE(r.complete(def));
-    csv.push_back(sweep_csv(def, r));
-    if (threads == 1) first = r;
-  }
-  EXPECT_EQ(csv[0], csv[1]);
-  EXPECT_EQ(csv[0], csv[2]);
+  const SweepResults first = testing::expect_same_sweep_for_one_two_and_three_threads(c, def);
+  ASSERT_TRUE(first.complete(def));
   // Seeding took place: a pass-1 point has seeds (at most one per attractor of its sources),
   // and its record keeps its own end states and harmonic orbit for later resumes.
   const SearchSeeds seeds = neighbour_seeds(def, first, 6);

@@ -133,20 +133,24 @@ DesignSpec design_spec(const CaseFile& file, const std::string& spec) {
   return is_text ? parse_design_spec_toml(spec, "<string>", file.machine) : read_design_spec(spec, file.machine);
 }
 
-py::dict run_design(const CaseFile& file, const std::string& spec_text, bool recommend, unsigned threads,
-                    py::kwargs kw) {
+py::object run_design(const CaseFile& file, const std::string& spec_text, bool recommend, unsigned threads,
+                      py::kwargs kw) {
   DesignSpec spec = design_spec(file, spec_text);
   spec.check.solver = file.solver;
   spec.check.envelope_check.threads = threads;
   apply_kwargs(design_kwargs(), spec.check, kw);
   spec.check.validate(file.machine);
+  std::atomic<bool> cancel{false};
+  spec.check.envelope_check.search.cancel = &cancel;  // Ctrl-C: as the CLI's design
+  PythonCallbacks callbacks{py::none()};
   DesignCheck check;
   std::optional<DesignRecommendation> rec;
-  {
-    py::gil_scoped_release release;
-    check = check_design(file.machine, spec.check);
-    if (spec.search && recommend) rec = recommend_design(file.machine, *spec.search, spec.check);
-  }
+  run_interruptible(
+      [&] {
+        check = check_design(file.machine, spec.check);
+        if (spec.search && recommend && !cancel.load()) rec = recommend_design(file.machine, *spec.search, spec.check);
+      },
+      cancel, callbacks);
   py::dict out;
   out["safe"] = check.verdict.safe;
   out["summary"] = check.verdict.summary;
@@ -155,7 +159,7 @@ py::dict run_design(const CaseFile& file, const std::string& spec_text, bool rec
   out["recommended_case"] = rec && rec->recommended_case
                                 ? py::cast(CaseFile{*rec->recommended_case, file.solver, file.output})
                                 : py::none();
-  return out;
+  return result_or_rethrow(callbacks, out);
 }
 
 std::string identify_doc() {
@@ -182,7 +186,9 @@ operating envelope, the start-up, the shake-out loads and fatigue, the verdict, 
 spec names design variables and recommend=True) the recommended detuned design. spec: a
 design-spec file path, or its TOML text. The keyword options override the spec's fields.
 Returns a dict: safe, summary, text (the CLI's printed summary), document (design.json as a
-dict), recommended_case (Case or None). Options:
+dict), recommended_case (Case or None). Ctrl-C stops the envelope check within a moment and
+raises KeyboardInterrupt with the finished points' dict as .partial_result (no
+recommendation). Options:
 )" + design_kwargs().doc();
 }
 

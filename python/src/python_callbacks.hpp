@@ -5,9 +5,13 @@
 // Python's signal handler, checked with PyErr_CheckSignals on the main thread) records it and
 // asks the C++ run to stop; the binding re-raises it once the run has returned and the GIL is
 // held again. The run itself never sees a Python exception.
+#include <atomic>
+#include <chrono>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include <pybind11/pybind11.h>
 
@@ -74,5 +78,42 @@ class PythonCallbacks {
   bool cancelled_ = false;
   std::optional<py::error_already_set> error_;
 };
+
+/// Runs `work` without the GIL on a worker thread while the calling thread checks for Ctrl-C
+/// every 20 ms; Ctrl-C (or a callback's stop) sets `cancel`, which the run reads. The run's own
+/// exception is rethrown here; a recorded Python one is for the caller (callbacks.rethrow()).
+template <class Work>
+void run_interruptible(Work&& work, std::atomic<bool>& cancel, PythonCallbacks& callbacks) {
+  std::atomic<bool> done{false};
+  std::exception_ptr failure;
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        work();
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      done.store(true);
+    });
+    while (!done.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!callbacks.check_signals()) cancel.store(true);
+    }
+    worker.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+/// With the GIL, after an interruptible run: raises the recorded exception (KeyboardInterrupt
+/// after Ctrl-C) with `partial` attached as its `partial_result`; else returns `partial`.
+inline py::object result_or_rethrow(PythonCallbacks& callbacks, py::object partial) {
+  if (callbacks.has_error()) {
+    py::object error = callbacks.error_value();
+    if (!error.is_none()) py::setattr(error, "partial_result", partial);
+    callbacks.rethrow();
+  }
+  return partial;
+}
 
 }  // namespace vibroimpact::python

@@ -88,13 +88,13 @@ AttractorSearchOptions search_options(const CaseFile& file, py::kwargs& kw) {
   return options;
 }
 
-py::dict attractors(const CaseFile& file, py::kwargs kw) {
-  const AttractorSearchOptions options = search_options(file, kw);
+py::object attractors(const CaseFile& file, py::kwargs kw) {
+  AttractorSearchOptions options = search_options(file, kw);
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;  // Ctrl-C: the starts that finished (a start stops within 256 steps)
+  PythonCallbacks callbacks{py::none()};
   AttractorSearch search;
-  {
-    py::gil_scoped_release release;
-    search = find_attractors(file.machine, options);
-  }
+  run_interruptible([&] { search = find_attractors(file.machine, options); }, cancel, callbacks);
   py::list list;
   for (const Attractor& a : search.attractors) {
     py::dict d;
@@ -111,8 +111,9 @@ py::dict attractors(const CaseFile& file, py::kwargs kw) {
   out["starts"] = search.starts;
   out["harmonic_force_n"] = search.harmonic_force_n ? py::object(py::float_(*search.harmonic_force_n)) : py::none();
   out["note"] = search.note;
+  out["stopped"] = search.stopped;
   out["document"] = json_document(regime_json(file, search, options));
-  return out;
+  return result_or_rethrow(callbacks, out);
 }
 
 // ---- sweep ------------------------------------------------------------------------------
@@ -244,32 +245,16 @@ SweepDefinition sweep_definition(const CaseFile& base, const std::vector<std::st
 // (Ctrl-C, a callback's False or exception) no new unit starts; the units in progress finish.
 void run_with_interrupts(SweepRun& run, unsigned threads, PythonCallbacks& callbacks) {
   std::atomic<bool> cancel{false};
-  std::atomic<bool> done{false};
   SweepRunOptions options;
   options.threads = threads;
   options.cancel = &cancel;
   options.on_progress = [&](std::size_t units_done, std::size_t total) {
     if (!callbacks.call(units_done, total)) cancel.store(true);
   };
-  std::exception_ptr failure;
-  {
-    py::gil_scoped_release release;
-    std::thread worker([&] {
-      try {
-        run.results = run_sweep(run.base, run.definition, SweepResults::empty_for(run.definition), options);
-      } catch (...) {
-        failure = std::current_exception();
-      }
-      done.store(true);
-    });
-    while (!done.load()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (!callbacks.check_signals()) cancel.store(true);
-    }
-    worker.join();
-  }
+  run_interruptible(
+      [&] { run.results = run_sweep(run.base, run.definition, SweepResults::empty_for(run.definition), options); },
+      cancel, callbacks);
   run.cancelled = cancel.load();
-  if (failure) std::rethrow_exception(failure);
 }
 
 py::object sweep(const CaseFile& base, const std::vector<std::string>& vary, bool bifurcation, py::object progress,
@@ -279,13 +264,7 @@ py::object sweep(const CaseFile& base, const std::vector<std::string>& vary, boo
   run->definition = sweep_definition(base, vary, bifurcation, kw);
   PythonCallbacks callbacks(std::move(progress));
   run_with_interrupts(*run, threads, callbacks);
-  py::object result = py::cast(std::move(run));
-  if (callbacks.has_error()) {
-    py::object error = callbacks.error_value();
-    if (!error.is_none()) py::setattr(error, "partial_result", result);
-    callbacks.rethrow();
-  }
-  return result;
+  return result_or_rethrow(callbacks, py::cast(std::move(run)));
 }
 
 std::string regime_doc() {
@@ -308,8 +287,10 @@ attractors merged, basin shares counted, sigma = Fmax(k) / Fmax(1). Runs in para
 (threads, 0: all cores; the result does not depend on it) without the GIL. starts=N is the
 CLI's --starts N (zero, static equilibrium and N - 2 random starts). Returns a dict:
 attractors (list of dicts: report (RegimeReport), starts_reached, basin_share,
-start_indices, sigma, sigma_reference), starts, harmonic_force_n (N or None), note, and
-document (the CLI's regime.json as a dict). Options:
+start_indices, sigma, sigma_reference), starts, harmonic_force_n (N or None), note, stopped
+(empty, or why the search stopped early), and document (the CLI's regime.json as a dict).
+Ctrl-C stops it within a moment and raises KeyboardInterrupt with the finished starts' dict as
+.partial_result. Options:
 )" + search_kwargs().doc();
 }
 

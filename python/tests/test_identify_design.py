@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: MIT
 """identify() with NumPy arrays and design(): the same answers as the CLI."""
 import math
+import os
+import signal
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -74,3 +78,24 @@ def test_design_check_matches_the_cli(examples, cli, tmp_path):
     assert {k: v for k, v in result["document"].items() if k not in drop} == \
         {k: v for k, v in expected.items() if k not in drop}
     assert result["summary"].startswith("SAFE") or result["summary"].startswith("NOT SAFE")
+
+
+def test_ctrl_c_stops_a_long_design_check(examples, tmp_path):
+    # Envelope points of 10^6 transient periods each: hours of work. SIGINT after 0.5 s must end
+    # it within seconds (the search's cancel flag reaches into a running start) and raise
+    # KeyboardInterrupt with what was finished as .partial_result: no recommendation.
+    spec = examples / "paper_design.toml"
+    case = vi.Case.from_file(str(examples / "paper_design_machine.toml"))
+    text = spec.read_text().replace('case = "paper_design_machine.toml"',
+                                    f'case = "{examples / "paper_design_machine.toml"}"')
+    small = tmp_path / "spec.toml"
+    small.write_text(text)
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt) as e:
+        vi.design(case, str(small), threads=1, min_transient_periods=1000000, max_transient_periods=1000000)
+    timer.join()
+    assert time.monotonic() - started < 20
+    partial = e.value.partial_result
+    assert partial["recommended_case"] is None and not partial["safe"]

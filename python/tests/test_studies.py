@@ -106,6 +106,22 @@ def test_ctrl_c_stops_a_long_sweep_cleanly(dual):
     assert vi.sweep(dual, ["support.offset=20mm:21mm:2"], starts=1).complete
 
 
+def test_ctrl_c_stops_find_attractors_inside_a_start(dual):
+    # Two starts of 10^6 transient periods each: hours of work. SIGINT after 0.5 s must end it
+    # within seconds (a start checks the flag every 256 steps) with the finished starts (none
+    # here) in e.partial_result and the reason in its "stopped".
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt) as e:
+        vi.find_attractors(dual, starts=2, threads=1, min_transient_periods=1000000, max_transient_periods=1000000)
+    timer.join()
+    assert time.monotonic() - started < 20
+    partial = e.value.partial_result
+    assert partial["stopped"] and partial["starts"] < 2
+    assert vi.find_attractors(dual, starts=1, max_transient_periods=50)["stopped"] == ""
+
+
 def test_stubs_list_every_generated_option():
     with open(STUB) as f:
         stub = f.read()

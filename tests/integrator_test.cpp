@@ -90,6 +90,23 @@ double final_error_with_uniform_steps(double h, double t_end) {
   return std::hypot(x[0] - exact.position(t_end), x[1] - exact.velocity(t_end));
 }
 
+
+/// Observed convergence order at uniform steps h, h/2, h/4 over [0, 10] s: both halvings must
+/// give `order` within +-`tolerance` (errors against the exact solution).
+template <class Stepper>
+void expect_observed_order(double h, double order, double tolerance, const char* name) {
+  const double t_end = 10.0;
+  const double e1 = final_error_with_uniform_steps<Stepper>(h, t_end);
+  const double e2 = final_error_with_uniform_steps<Stepper>(h / 2, t_end);
+  const double e3 = final_error_with_uniform_steps<Stepper>(h / 4, t_end);
+  const double p12 = observed_order(e1, e2), p23 = observed_order(e2, e3);
+  std::printf("[ measured ] %s errors %.3e %.3e %.3e, orders %.3f %.3f\n", name, e1, e2, e3, p12, p23);
+  EXPECT_GT(p12, order - tolerance);
+  EXPECT_LT(p12, order + tolerance);
+  EXPECT_GT(p23, order - tolerance);
+  EXPECT_LT(p23, order + tolerance);
+}
+
 }  // namespace
 
 // Reference: exact solution of the forced damped linear oscillator (homogeneous + particular).
@@ -116,47 +133,20 @@ TEST(DormandPrince54, ForcedDampedOscillatorMatchesExactSolution) {
 // Reference: measured convergence order. RK4's global error is O(h^4): halving the step
 // divides it by 16, i.e. an observed order of 4.
 TEST(RungeKutta4, ObservedOrderIsFour) {
-  const double t_end = 10.0;
-  const double e1 = final_error_with_uniform_steps<RungeKutta4<2>>(0.1, t_end);
-  const double e2 = final_error_with_uniform_steps<RungeKutta4<2>>(0.05, t_end);
-  const double e3 = final_error_with_uniform_steps<RungeKutta4<2>>(0.025, t_end);
-  const double p12 = observed_order(e1, e2), p23 = observed_order(e2, e3);
-  std::printf("[ measured ] RK4 errors %.3e %.3e %.3e, orders %.3f %.3f\n", e1, e2, e3, p12, p23);
-  EXPECT_GT(p12, 3.7);
-  EXPECT_LT(p12, 4.3);
-  EXPECT_GT(p23, 3.7);
-  EXPECT_LT(p23, 4.3);
+  expect_observed_order<RungeKutta4<2>>(0.1, 4, 0.3, "RK4");
 }
 
 // Reference: measured convergence order. Dormand-Prince's propagated (5th-order) solution
 // has global error O(h^5): halving a uniform step divides it by 32.
 TEST(DormandPrince54, ObservedOrderIsFiveAtUniformSteps) {
-  const double t_end = 10.0;
-  const double e1 = final_error_with_uniform_steps<DormandPrince54<2>>(0.1, t_end);
-  const double e2 = final_error_with_uniform_steps<DormandPrince54<2>>(0.05, t_end);
-  const double e3 = final_error_with_uniform_steps<DormandPrince54<2>>(0.025, t_end);
-  const double p12 = observed_order(e1, e2), p23 = observed_order(e2, e3);
-  std::printf("[ measured ] DP54 errors %.3e %.3e %.3e, orders %.3f %.3f\n", e1, e2, e3, p12, p23);
-  EXPECT_GT(p12, 4.7);
-  EXPECT_LT(p12, 5.3);
-  EXPECT_GT(p23, 4.7);
-  EXPECT_LT(p23, 5.3);
+  expect_observed_order<DormandPrince54<2>>(0.1, 5, 0.3, "DP54");
 }
 
 // Reference: measured convergence order. Dormand-Prince 8(5,3)'s propagated solution has
 // global error O(h^8): halving a uniform step divides it by 256. (Steps omega h = 1.2 down
 // to 0.3 on the forcing, 0.8 to 0.2 on the oscillator, so the error stays far above rounding.)
 TEST(DormandPrince853, ObservedOrderIsEightAtUniformSteps) {
-  const double t_end = 10.0;
-  const double e1 = final_error_with_uniform_steps<DormandPrince853<2>>(0.4, t_end);
-  const double e2 = final_error_with_uniform_steps<DormandPrince853<2>>(0.2, t_end);
-  const double e3 = final_error_with_uniform_steps<DormandPrince853<2>>(0.1, t_end);
-  const double p12 = observed_order(e1, e2), p23 = observed_order(e2, e3);
-  std::printf("[ measured ] DOP853 errors %.3e %.3e %.3e, orders %.3f %.3f\n", e1, e2, e3, p12, p23);
-  EXPECT_GT(p12, 7.5);
-  EXPECT_LT(p12, 8.5);
-  EXPECT_GT(p23, 7.5);
-  EXPECT_LT(p23, 8.5);
+  expect_observed_order<DormandPrince853<2>>(0.4, 8, 0.5, "DOP853");
 }
 
 // Reference: exact solution of the forced damped oscillator, at the adaptive method's

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <Eigen/Dense>
 
+#include "support/monodromy_checks.hpp"
 #include "vibroimpact/analysis/lyapunov.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -29,12 +30,7 @@ TEST(Lyapunov, DampedLinearMachineHasExponentsMinusZetaOmega) {
   Case c;
   c.excitation.force_amplitude_n = 2e3;  // the load never lifts off: a linear 2-DOF oscillator
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
-  const auto& kv = std::get<KelvinVoigtContact>(c.contact);
-  const double m1 = c.frame_mass_kg, m2 = initial_mass(c.load_mass);
-  const double cs = c.support.base_stiffness_n_per_m, hs = c.support.damping_n_s_per_m;
-  const double k = kv.stiffness_n_per_m, h = kv.damping_n_s_per_m;
-  Eigen::Matrix4d a;
-  a << 0, 1, 0, 0, (-cs - k) / m1, (-hs - h) / m1, k / m1, h / m1, 0, 0, 0, 1, k / m2, h / m2, -k / m2, -h / m2;
+  const Eigen::Matrix4d a = testing::linear_system_matrix(c);
   Eigen::EigenSolver<Eigen::Matrix4d> eigen(a);
   std::vector<double> expected;
   for (int i = 0; i < 4; ++i) expected.push_back(eigen.eigenvalues()[i].real());

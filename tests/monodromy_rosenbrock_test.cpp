@@ -24,6 +24,7 @@
 #include "vibroimpact/analysis/periodic_orbit.hpp"
 #include "vibroimpact/simulation/run_cost.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
+#include "support/bouncing_ball.hpp"
 #include "support/monodromy_checks.hpp"
 
 namespace vibroimpact {
@@ -54,25 +55,11 @@ std::vector<std::complex<double>> sorted(std::vector<std::complex<double>> mu) {
 // Bouncing ball on a table w1 = a sin(w t + theta) with one impact per period at t = 0 (mod T),
 // started at the apex t = T/2 (monodromy_test.cpp derives it): monodromy F(T/2) S F(T/2).
 TEST(MonodromyRosenbrock, BouncingBallMatchesTheExactMonodromy) {
-  const double gamma = 1.3, e = 0.5, f = 10.0, w = 2.0 * kPi * f, g = 9.81, period = 1.0 / f;
-  const double a = gamma * g / (w * w);
-  const double cos_theta = -kPi * (1.0 - e) / (gamma * (1.0 + e));
-  const double sin_theta = -std::sqrt(1.0 - cos_theta * cos_theta);
-  Case c;
-  c.gravity_mps2 = g;
-  c.load_mass = ConstantMass{1.0};
-  c.contact = NewtonRestitutionContact{e, 1e-6};
-  c.excitation.kind = ExcitationKind::PrescribedMotion;
-  c.excitation.motion_amplitude_m = a;
-  c.excitation.frequency_hz = f;
-  c.excitation.phase_rad = std::atan2(sin_theta, cos_theta);
-  MachineState apex;
-  apex.t_s = 0.5 * period;
-  apex.x[kW1] = c.excitation.prescribed_position(apex.t_s);
-  apex.x[kV1] = c.excitation.prescribed_velocity(apex.t_s);
-  apex.x[kW2] = a * sin_theta - g * period * period / 8.0;
-  apex.x[kMass] = 1.0;
+  const double gamma = 1.3, e = bouncing_ball::kE, period = 1.0 / bouncing_ball::kFrequency;
+  auto [c, apex] = bouncing_ball::ball(gamma);
+  apex.x[kW2] -= 1e-5;  // ball() starts 1e-5 m off the orbit: on it here
   apex.mode = ContactMode::Separated;
+  const double sin_theta = std::sin(c.excitation.phase_rad);
   Eigen::Matrix2d flight, jump;
   flight << 1.0, 0.5 * period, 0.0, 1.0;
   jump << -e, 0.0, (1.0 + e) * (1.0 + e) * (1.0 + gamma * sin_theta) / period, -e;

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "support/monodromy_checks.hpp"
 #include "vibroimpact/analysis/periodic_orbit.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -34,17 +35,6 @@ ShootingOptions tight_shooting() {
   return o;
 }
 
-Eigen::Matrix4d system_matrix(const Case& c) {
-  const auto& kv = std::get<KelvinVoigtContact>(c.contact);
-  const double m1 = c.frame_mass_kg, m2 = initial_mass(c.load_mass);
-  const double cs = c.support.base_stiffness_n_per_m, hs = c.support.damping_n_s_per_m;
-  const double k = kv.stiffness_n_per_m, h = kv.damping_n_s_per_m;
-  // x = (w1, v1, w2, v2); contact force k (w2 - w1) + h (v2 - v1) pushes the frame down.
-  Eigen::Matrix4d a;
-  a << 0, 1, 0, 0, (-cs - k) / m1, (-hs - h) / m1, k / m1, h / m1, 0, 0, 0, 1, k / m2, h / m2, -k / m2, -h / m2;
-  return a;
-}
-
 TEST(PeriodicOrbit, FloquetMultipliersOfALinearMachineAreTheEigenvaluesOfExpAT) {
   Case c = linear_two_body();
   c.initial.kind = InitialConditionKind::StaticEquilibrium;
@@ -57,7 +47,7 @@ TEST(PeriodicOrbit, FloquetMultipliersOfALinearMachineAreTheEigenvaluesOfExpAT) 
   EXPECT_LE(orbit.iterations, 3);  // an affine map: Newton is exact up to the difference Jacobian
 
   const double period = c.excitation.period_s();
-  const Eigen::Matrix4d propagator = (system_matrix(c) * period).exp();
+  const Eigen::Matrix4d propagator = (testing::linear_system_matrix(c) * period).exp();
   Eigen::EigenSolver<Eigen::Matrix4d> exact(propagator);
   std::vector<std::complex<double>> expected(exact.eigenvalues().data(), exact.eigenvalues().data() + 4);
   auto by_value = [](std::complex<double> a, std::complex<double> b) {

@@ -173,14 +173,10 @@ bool parse_basin_record_line(std::string_view line, BasinRecord& record) {
 const StoreKind kBasinStoreKind{
     .format_line = kFormatLine,
     .noun = "basin store",
-    .overwrite_key = "basin_store.overwrite",
-    .resume_key = "basin_store.resume",
     .exists_message = "{} already holds a basin map: resume it to continue it, or overwrite it to start again",
-    .missing_message = "there is no basin store {} to resume",
     .no_header_message = "{} has no valid basin-store header; start the map again, overwriting it",
     .other_case_message = "refused: {} was started with a different case: {}",
     .other_study_message = "refused: {} was started with a different basin map (plane, grid, range or options): {}",
-    .not_a_store_message = "{} is not a basin store (no valid header)",
     .other_definition_message = "{} holds a different basin map",
 };
 

@@ -303,15 +303,11 @@ bool parse_continuation_record_line(std::string_view line, ContinuationRecord& r
 const StoreKind kContinuationStoreKind{
     .format_line = kFormatLine,
     .noun = "continuation store",
-    .overwrite_key = "continuation_store.overwrite",
-    .resume_key = "continuation_store.resume",
     .exists_message = "{} already holds a continuation: resume it to continue it, or overwrite it to start again",
-    .missing_message = "there is no continuation store {} to resume",
     .no_header_message = "{} has no valid continuation-store header; start again, overwriting it",
     .other_case_message = "refused: {} was started with a different case: {}",
     .other_study_message = "refused: {} was started with a different continuation (parameter range, k, options or "
                            "start): {}",
-    .not_a_store_message = "{} is not a continuation store (no valid header)",
     .other_definition_message = "{} holds a different continuation",
 };
 

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -65,6 +66,17 @@ std::optional<std::string_view> checked_line_body(std::string_view line) {
   return body;
 }
 
+namespace {
+
+// "sweep store" -> "sweep_store.<action>": the InputError key of a store's create or resume.
+std::string store_key(const StoreKind& kind, const char* action) {
+  std::string key = kind.noun;
+  std::replace(key.begin(), key.end(), ' ', '_');
+  return key + "." + action;
+}
+
+}  // namespace
+
 RecordFile create_store_file(const fs::path& file, const Header& header, bool overwrite, StoreDurability durability,
                              const StoreKind& kind) {
   std::error_code ec;
@@ -74,7 +86,7 @@ RecordFile create_store_file(const fs::path& file, const Header& header, bool ov
   }
   LockGuard lock{lock_study(file)};  // lock first: the checks below are then not racing anyone
   if (fs::exists(file, ec) && !overwrite)
-    throw InputError(kind.overwrite_key, fmt::format(fmt::runtime(kind.exists_message), file.string()));
+    throw InputError(store_key(kind, "overwrite"), fmt::format(fmt::runtime(kind.exists_message), file.string()));
   // The header goes to a temporary file of this process, made durable, then renamed over the store.
   replace_file(file, header_text(header), durability == StoreDurability::SyncEveryRecord);
   const int fd = open_for_append(file);
@@ -84,20 +96,21 @@ RecordFile create_store_file(const fs::path& file, const Header& header, bool ov
 ResumedStoreFile resume_store_file(const fs::path& file, const Header& now, StoreDurability durability,
                                    const StoreKind& kind) {
   std::error_code ec;
+  const std::string resume_key = store_key(kind, "resume");
   if (!fs::exists(file, ec))
-    throw InputError(kind.resume_key, fmt::format(fmt::runtime(kind.missing_message), file.string()));
+    throw InputError(resume_key, fmt::format("there is no {} {} to resume", kind.noun, file.string()));
   // Lock first: another study still writing this store must not be read, cut or continued.
   LockGuard lock{lock_study(file)};
   const int fd = open_for_append(file);
   ResumedStoreFile opened{RecordFile(file, fd, lock.release(), durability, kind.noun),
                           read_file_content(file, kind.format_line)};
   const FileContent& fc = opened.content;
-  if (!fc.header) throw InputError(kind.resume_key, fmt::format(fmt::runtime(kind.no_header_message), file.string()));
+  if (!fc.header) throw InputError(resume_key, fmt::format(fmt::runtime(kind.no_header_message), file.string()));
   if (!same_case(*fc.header, now))
-    throw InputError(kind.resume_key, fmt::format(fmt::runtime(kind.other_case_message), file.string(),
+    throw InputError(resume_key, fmt::format(fmt::runtime(kind.other_case_message), file.string(),
                                                   describe_differences(fc.header->case_lines, now.case_lines)));
   if (fc.header->study_hash != now.study_hash)
-    throw InputError(kind.resume_key, fmt::format(fmt::runtime(kind.other_study_message), file.string(),
+    throw InputError(resume_key, fmt::format(fmt::runtime(kind.other_study_message), file.string(),
                                                   describe_differences(fc.header->study_lines, now.study_lines)));
   // Cut off a torn last line so that new records start on a line of their own.
   if (fc.torn_tail) opened.file.truncate(fc.valid_bytes);
@@ -106,7 +119,7 @@ ResumedStoreFile resume_store_file(const fs::path& file, const Header& now, Stor
 
 FileContent read_store_file(const fs::path& file, std::uint64_t study_hash, const StoreKind& kind) {
   FileContent fc = read_file_content(file, kind.format_line);
-  if (!fc.header) throw InputError(fmt::format(fmt::runtime(kind.not_a_store_message), file.string()));
+  if (!fc.header) throw InputError(fmt::format("{} is not a {} (no valid header)", file.string(), kind.noun));
   if (fc.header->study_hash != study_hash)
     throw InputError(fmt::format(fmt::runtime(kind.other_definition_message), file.string()));
   return fc;

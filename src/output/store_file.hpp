@@ -89,16 +89,15 @@ namespace vibroimpact::store_file {
 /// How one kind of store names itself: its format line, error keys and messages (fmt
 /// formats; the first {} is the store's path, the second the lines that differ).
 struct StoreKind {
+  // The noun gives the rest: the InputError keys "sweep_store.overwrite" and
+  // "sweep_store.resume", "there is no sweep store {file} to resume" and "{file} is not a
+  // sweep store (no valid header)" (record_file.cpp).
   const char* format_line;         // "# vibroimpact sweep store, format 1"
   const char* noun;                // "sweep store"
-  const char* overwrite_key;       // InputError key of an existing store not to overwrite
-  const char* resume_key;          // InputError key of a refused resume
   const char* exists_message;      // {file}
-  const char* missing_message;     // {file}
   const char* no_header_message;   // {file}
   const char* other_case_message;  // {file} {differences}
   const char* other_study_message;       // {file} {differences}
-  const char* not_a_store_message;       // read(): {file}
   const char* other_definition_message;  // read(): {file}
 };
 

@@ -519,18 +519,14 @@ bool parse_sweep_record_line(std::string_view line, SweepRecord& record) {
 const StoreKind kSweepStoreKind{
     .format_line = kFormatLine,
     .noun = "sweep store",
-    .overwrite_key = "sweep_store.overwrite",
-    .resume_key = "sweep_store.resume",
     .exists_message = "{} already holds a study: resume it to continue it, or create the store with overwrite to "
                       "discard it and start again",
-    .missing_message = "there is no sweep store {} to resume",
     .no_header_message = "{} has no valid sweep-store header; start the study again, overwriting it",
     .other_case_message = "refused: {} was started with a different case (the case file or an override changed): {}. "
                           "Resume with the case it was started with, or start a new study (another folder, or "
                           "overwrite this one)",
     .other_study_message = "refused: {} was started with a different study definition (the axes or analysis options "
                            "changed): {}. Resume with the options it was started with, or start a new study",
-    .not_a_store_message = "{} is not a sweep store (no valid header)",
     .other_definition_message = "{} holds a different study definition",
 };
 

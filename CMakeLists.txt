@@ -63,8 +63,8 @@ target_include_directories(vibroimpact_lib PUBLIC
   $<BUILD_INTERFACE:${VIBROIMPACT_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:include>)
 # fmt and toml++ are also compiled into the library (src/util/fmt_implementation.cpp,
-# src/formats/toml_implementation.cpp), so the command-line tool, linked --as-needed, does not
-# load their shared libraries (start-up time; see vibroimpact below).
+# src/formats/toml_implementation.cpp), so the command-line tool needs no shared library of
+# theirs (it is a static program: see vibroimpact below).
 target_link_libraries(vibroimpact_lib
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE Ceres::ceres tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
@@ -87,24 +87,45 @@ if(VIBROIMPACT_MPI)
   add_dependencies(vibroimpact_lib vibroimpact_mpi)
 endif()
 
-# The command-line tool: a thin layer over the library. `identify` (the only user of Ceres)
-# runs in a helper executable beside it, so that the other commands do not load Ceres and its
-# ~20 shared libraries at start-up (src/cli/launcher/identify_launcher.cpp).
+# The command-line tool: a thin layer over the library, built twice.
+# - `vibroimpact-full`: every command, dynamically linked (Ceres for `identify`, the MPI module
+#   opened on demand).
+# - `vibroimpact`: the same commands as a static program (static-pie: no shared library to
+#   load or relocate at start-up, about 1 ms less at every start, address randomisation kept).
+#   It hands `identify` and the ranks started by an MPI launcher to `vibroimpact-full`
+#   (src/cli/launcher/hand_over.cpp). It links the library's archive and the C and C++
+#   runtimes only, not the library's usage requirements (Ceres and its shared libraries,
+#   which nothing it runs references). The linker's warning that dlopen in a static program
+#   needs this glibc at run time is about the MPI module's loader (src/distributed/job.cpp),
+#   which this program never reaches: it hands MPI runs over first.
 file(GLOB_RECURSE VIBROIMPACT_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-list(FILTER VIBROIMPACT_CLI_SOURCES EXCLUDE REGEX "/src/cli/(launcher/|identify_command\\.cpp)")
+list(FILTER VIBROIMPACT_CLI_SOURCES EXCLUDE REGEX "/src/cli/(launcher/|identify_command\\.cpp|full_front_end\\.cpp)")
 add_library(vibroimpact_cli_objects OBJECT ${VIBROIMPACT_CLI_SOURCES})
 target_link_libraries(vibroimpact_cli_objects PUBLIC vibroimpact_lib CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 vibroimpact_enable_warnings(vibroimpact_cli_objects)
-add_executable(vibroimpact-identify src/cli/identify_command.cpp)
-target_link_libraries(vibroimpact-identify PRIVATE vibroimpact_cli_objects)
-vibroimpact_enable_warnings(vibroimpact-identify)
-add_executable(vibroimpact src/cli/launcher/identify_launcher.cpp)
-target_link_libraries(vibroimpact PRIVATE vibroimpact_cli_objects)
-# The C++ runtime linked in: with fmt and toml++ in the library, the tool loads only libc and
-# libm (about 3 ms less at every start than resolving libstdc++'s symbols; bench/README.md). Not for the helper,
-# whose Ceres libraries use the shared libstdc++.
-target_link_options(vibroimpact PRIVATE LINKER:--as-needed -static-libstdc++ -static-libgcc)
-add_dependencies(vibroimpact vibroimpact-identify)
+add_executable(vibroimpact-full src/cli/identify_command.cpp src/cli/full_front_end.cpp)
+target_link_libraries(vibroimpact-full PRIVATE vibroimpact_cli_objects)
+vibroimpact_enable_warnings(vibroimpact-full)
+add_library(vibroimpact_front_objects OBJECT src/cli/launcher/hand_over.cpp)
+target_link_libraries(vibroimpact_front_objects PRIVATE vibroimpact_cli_objects)
+vibroimpact_enable_warnings(vibroimpact_front_objects)
+# Not under a sanitizer: its runtime is a shared library.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(VIBROIMPACT_STATIC_FRONT_DEFAULT OFF)
+else()
+  set(VIBROIMPACT_STATIC_FRONT_DEFAULT ON)
+endif()
+option(VIBROIMPACT_STATIC_FRONT "Link the vibroimpact executable as a static program (static-pie)"
+  ${VIBROIMPACT_STATIC_FRONT_DEFAULT})
+add_executable(vibroimpact $<TARGET_OBJECTS:vibroimpact_cli_objects> $<TARGET_OBJECTS:vibroimpact_front_objects>)
+target_link_libraries(vibroimpact PRIVATE $<TARGET_FILE:vibroimpact_lib> Threads::Threads)
+if(VIBROIMPACT_STATIC_FRONT)
+  target_link_options(vibroimpact PRIVATE -static-pie)
+else()
+  target_link_libraries(vibroimpact PRIVATE ${CMAKE_DL_LIBS})
+  target_link_options(vibroimpact PRIVATE LINKER:--as-needed -static-libstdc++ -static-libgcc)
+endif()
+add_dependencies(vibroimpact vibroimpact_lib vibroimpact-full)
 vibroimpact_enable_warnings(vibroimpact)
 
 # Install and export, so other CMake projects can find_package(vibroimpact) and link
@@ -113,7 +134,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(vibroimpact_lib PROPERTIES EXPORT_NAME vibroimpact)
 install(TARGETS vibroimpact_lib EXPORT vibroimpactTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS vibroimpact vibroimpact-identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS vibroimpact vibroimpact-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ ${VIBROIMPACT_GENERATED_INCLUDE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT vibroimpactTargets NAMESPACE vibroimpact::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vibroimpact)

@@ -76,6 +76,13 @@ set_tests_properties(package.consumer PROPERTIES TIMEOUT 300)
 # `vibroimpact --version` prints the version of project().
 add_test(NAME cli.version COMMAND vibroimpact --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^${PROJECT_VERSION}\n$")
+if(VIBROIMPACT_STATIC_FRONT)
+  # The static front end: no shared library; without vibroimpact-full, identify and MPI ranks
+  # are refused with a message (tests/scripts/static_front.sh).
+  add_test(NAME cli.static_front_hands_over
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/static_front.sh $<TARGET_FILE:vibroimpact>
+                   ${CMAKE_BINARY_DIR}/static_front)
+endif()
 
 # `sweep` under mpirun (tests/mpi/mpi_sweep_test.py): same files as the threaded run for 1, 2
 # and 4 ranks, a rank killed mid-study and resumed, an uneven study's load balance; `design`
@@ -124,21 +131,23 @@ set_tests_properties(plot.gnuplot_child_ends_with_killed_command PROPERTIES TIME
 # Partial results on an early end: regime and design interrupted by SIGINT write what finished
 # with the status (tests/scripts/partial_results.sh).
 # An injected std::bad_alloc (support/fail_alloc.cpp, LD_PRELOADed) in a later start too;
-# not under the sanitizers, whose runtime must be the first library loaded.
-set(fail_alloc_lib "")
+# not under the sanitizers, whose runtime must be the first library loaded. Those runs use
+# vibroimpact-full, the same commands dynamically linked: nothing can be preloaded into the
+# static vibroimpact.
+set(fail_alloc_args "")
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_library(vibroimpact_fail_alloc SHARED support/fail_alloc.cpp)
-  set(fail_alloc_lib $<TARGET_FILE:vibroimpact_fail_alloc>)
+  set(fail_alloc_args $<TARGET_FILE:vibroimpact_fail_alloc> $<TARGET_FILE:vibroimpact-full>)
 endif()
 add_test(NAME cli.partial_results_on_interrupt
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/partial_results.sh $<TARGET_FILE:vibroimpact>
-                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/partial_results ${fail_alloc_lib})
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/partial_results ${fail_alloc_args})
 set_tests_properties(cli.partial_results_on_interrupt PROPERTIES TIMEOUT 300)
 # SIGINT inside one long start of regime and design (polled: ends within 2 s), and design out
 # of memory in an envelope point and in the load run (tests/scripts/early_end_in_start.sh).
 add_test(NAME cli.early_end_in_start
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scripts/early_end_in_start.sh $<TARGET_FILE:vibroimpact>
-                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/early_end_in_start ${fail_alloc_lib})
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/early_end_in_start ${fail_alloc_args})
 set_tests_properties(cli.early_end_in_start PROPERTIES TIMEOUT 120)
 # A full disk (a 1 MB tmpfs) during simulate and sweep: clear errors, the store intact, resume
 # byte-identical (tests/scripts/disk_full.sh). Skipped, saying so, where mounting is not permitted.

@@ -10,6 +10,11 @@ class App;
 
 namespace vibroimpact::cli {
 
+/// First thing in main: the static `vibroimpact` hands a run it cannot do (a rank under an MPI
+/// launcher) to the full front end `vibroimpact-full` by execv, and does not return then
+/// (launcher/hand_over.cpp); `vibroimpact-full` runs everything itself (full_front_end.cpp).
+void hand_over_runs_done_elsewhere(int argc, char** argv);
+
 void add_simulate_command(CLI::App& app);  // simulate_command.cpp
 // Declared for the commands other files add; main.cpp calls the ones that exist.
 void add_regime_command(CLI::App& app);    // regime_command.cpp

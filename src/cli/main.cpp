@@ -19,6 +19,12 @@
 #include "vibroimpact/version.hpp"
 
 int main(int argc, char** argv) {
+  try {
+    vibroimpact::cli::hand_over_runs_done_elsewhere(argc, argv);
+  } catch (const vibroimpact::UserError& e) {
+    std::fprintf(stderr, "vibroimpact: error: %s\n", e.what());
+    return 2;
+  }
   CLI::App app{
       "vibroimpact: dynamics of vibroimpact shake-out machines with variable load mass\n"
       "and nonlinear supports. Every command reads a case file (TOML, see\n"

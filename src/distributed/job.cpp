@@ -22,14 +22,14 @@
 
 namespace vibroimpact::distributed {
 
-#ifdef VIBROIMPACT_HAVE_MPI
-namespace {
-
 bool started_by_mpi_launcher() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
     if (std::getenv(name)) return true;
   return false;
 }
+
+#ifdef VIBROIMPACT_HAVE_MPI
+namespace {
 
 // Where the MPI module may be: beside the running executable (the build tree), in the
 // install tree of the running executable, then where `cmake --install` puts it, then where

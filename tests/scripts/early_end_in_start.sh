@@ -13,9 +13,10 @@
 #    a message on stderr, design.json written with the finished points, "stopped_early", the
 #    reason and the verdict INCOMPLETE. Before: "internal error: std::bad_alloc", exit 3, no
 #    output folder (the load run was not guarded).
-# Usage: early_end_in_start.sh VIBROIMPACT_CLI EXAMPLES_DIR WORK_DIR [FAIL_ALLOC_LIB]
+# Usage: early_end_in_start.sh VIBROIMPACT_CLI EXAMPLES_DIR WORK_DIR [FAIL_ALLOC_LIB DYNAMIC_CLI]
+# (DYNAMIC_CLI: the same commands dynamically linked, for the LD_PRELOAD runs)
 set -u
-cli=$1 examples=$2 work=$3 fail_alloc=${4:-}
+cli=$1 examples=$2 work=$3 fail_alloc=${4:-} preload_cli=${5:-$1}
 bound_s=${BOUND_S:-2}
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail=0
@@ -114,7 +115,7 @@ EOF
   design_oom() {
     name=$1 bytes=$2 nth=$3 reason=$4
     shift 4
-    FAIL_ALLOC_ABOVE_BYTES=$bytes FAIL_ALLOC_NTH=$nth LD_PRELOAD=$fail_alloc "$cli" design "$work/oom.toml" \
+    FAIL_ALLOC_ABOVE_BYTES=$bytes FAIL_ALLOC_NTH=$nth LD_PRELOAD=$fail_alloc "$preload_cli" design "$work/oom.toml" \
       --no-recommend --threads 1 --no-plots -q -o "$work/$name" "$@" >"$work/$name.out" 2>"$work/$name.err"
     rc=$?
     json=$work/$name/design.json

@@ -9,9 +9,10 @@
 # injected std::bad_alloc in the first start's 2000-period window; later starts are captured
 # early and allocate less): exit 1 with regime.json saying so, not exit 3 with nothing written
 # (the behaviour before).
-# Usage: partial_results.sh VIBROIMPACT_CLI EXAMPLES_DIR WORK_DIR [FAIL_ALLOC_LIB]
+# Usage: partial_results.sh VIBROIMPACT_CLI EXAMPLES_DIR WORK_DIR [FAIL_ALLOC_LIB DYNAMIC_CLI]
+# (DYNAMIC_CLI: the same commands dynamically linked, for the LD_PRELOAD runs)
 set -u
-cli=$1 examples=$2 work=$3 fail_alloc=${4:-}
+cli=$1 examples=$2 work=$3 fail_alloc=${4:-} preload_cli=${5:-$1}
 wait_s=${WAIT:-3}
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail=0
@@ -57,7 +58,7 @@ fi
 
 if [ -n "$fail_alloc" ]; then
   # The 2nd allocation of 1 MB or more (a steady window of 2000 periods) fails.
-  FAIL_ALLOC_ABOVE_BYTES=1000000 FAIL_ALLOC_NTH=${FAIL_NTH:-2} LD_PRELOAD=$fail_alloc "$cli" regime \
+  FAIL_ALLOC_ABOVE_BYTES=1000000 FAIL_ALLOC_NTH=${FAIL_NTH:-2} LD_PRELOAD=$fail_alloc "$preload_cli" regime \
     "$examples/paper_constant_mass.toml" --starts 20 --threads 1 --analysis-periods 2000 --no-plots \
     -o "$work/oom" >"$work/oom.out" 2>"$work/oom.err"
   rc=$?

@@ -42,6 +42,10 @@ struct JobPlace {
 /// Whether this build has MPI (CMake option VIBROIMPACT_MPI).
 bool mpi_built();
 
+/// Whether an MPI launcher started this process (OMPI_COMM_WORLD_SIZE, PMIX_RANK, PMI_RANK or
+/// PMI_SIZE set), whether or not the build has MPI. Touches nothing of MPI.
+bool started_by_mpi_launcher();
+
 /// The job of this process. The first call initialises MPI when the build has it and the
 /// process was started by an MPI launcher (OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_RANK set);
 /// MPI is finalised at exit. Otherwise {0, 1, false}, and MPI is never touched.

@@ -281,6 +281,30 @@ TEST(WriteFigure, BoxedColourMapSpansThePaletteFromLowestToHighestValue) {
   EXPECT_GT(pixels_near(0xfd, 0xe7, 0x25), 40000u);
 }
 
+// The axes of a map span exactly its grid points, on linear and log axes alike: the outer
+// cells end there. Independent check: the grid's own first and last values (a 2 x 2 design
+// grid whose cells, extended by half a cell, reached a negative spring stiffness).
+TEST(WriteFigure, MapAxesSpanExactlyTheGridPoints) {
+  HeatMap map;
+  map.x_centres = {20.0, 50.0};         // mm
+  map.y_centres = {10560.0, 52800.0};  // kN/m
+  map.values = {1.0, 2.0, 2.0, 1.0};
+  map.legend = ColourBar{axis("Fmax", DisplayUnit::None)};
+  Panel p;
+  p.x = axis("support.offset", DisplayUnit::None);
+  p.y = axis("support.extra_stiffness", DisplayUnit::None);
+  p.heat_map = map;
+  Figure f;
+  f.name = "design_grid";
+  f.panels = {p};
+  const std::string linear = gnuplot_script(f, both_formats());
+  EXPECT_NE(linear.find("set xrange [20:50]"), std::string::npos) << linear;
+  EXPECT_NE(linear.find("set yrange [10560:52800]"), std::string::npos) << linear;
+  f.panels[0].y.log = true;  // log axis: boxes, the same span
+  const std::string logarithmic = gnuplot_script(f, both_formats());
+  EXPECT_NE(logarithmic.find("set yrange [10560:52800]"), std::string::npos) << logarithmic;
+}
+
 TEST(WriteFigure, BifurcationDiagramWithTwoSweeps) {
   SKIP_WITHOUT_GNUPLOT();
   TempDir dir;

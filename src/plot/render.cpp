@@ -269,7 +269,9 @@ std::string key_command(KeyPlacement key, double figure_key_y) {
 }
 
 // Cell edges for centres c (display units): half way to the neighbours (geometric mean on
-// log axes); the outer cells extend as far out as in.
+// log axes). The outer cells end at the first and last centres: the map spans exactly the
+// values computed, and shows none outside them (half a cell past a 2 x 2 design grid's edge is
+// a negative spring stiffness; docs/plotting.md "Maps").
 std::vector<double> cell_edges(const std::vector<double>& c, bool log_axis) {
   const std::size_t n = c.size();
   std::vector<double> e(n + 1);
@@ -280,8 +282,8 @@ std::vector<double> cell_edges(const std::vector<double>& c, bool log_axis) {
     return e;
   }
   for (std::size_t i = 1; i < n; ++i) e[i] = mid(c[i - 1], c[i]);
-  e[0] = log_axis ? c[0] * c[0] / e[1] : 2 * c[0] - e[1];
-  e[n] = log_axis ? c[n - 1] * c[n - 1] / e[n - 1] : 2 * c[n - 1] - e[n - 1];
+  e[0] = c[0];
+  e[n] = c[n - 1];
   return e;
 }
 

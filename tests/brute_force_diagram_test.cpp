@@ -9,7 +9,9 @@
 // Every sample at the stroboscopic phase of the start (t = T/2 mod T) must lie on it, and on
 // the branch that continue_orbit follows from the same start. The frame's state carried from
 // one amplitude to the next used to keep the old amplitude's velocity, and the frame, which
-// integrates the prescribed acceleration, drifted (metres in w2 after 40 values).
+// integrates the prescribed acceleration, drifted (metres in w2 after 40 values). The steps of a
+// bifurcation branch (`sweep --bifurcation`) carry their start the same way, and must lie on
+// the same exact orbit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +19,7 @@
 #include "support/bouncing_ball.hpp"
 #include "vibroimpact/analysis/brute_force_diagram.hpp"
 #include "vibroimpact/analysis/continuation.hpp"
+#include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
 namespace vibroimpact {
@@ -86,6 +89,40 @@ TEST(BruteForceDiagram, PrescribedMotionSamplesLieOnTheExactOrbitAndTheContinued
     EXPECT_NEAR(d.value[i], exact_w2(c, p, start.t_s), 1e-7);
     // The branch between its points: linear interpolation of a smooth curve, steps of ~1e-2 in Gamma.
     EXPECT_NEAR(d.value[i], branch_w2(p), 2e-6);
+  }
+}
+
+// Each step of a bifurcation branch starts from the previous step's end state carried into its
+// case (carried_over). Reference: the closed-form orbit above, and the prescribed motion itself
+// (the frame at every stroboscopic instant is where the step's motion puts it). Before the
+// carry put the frame on the new amplitude's motion, it kept the old velocity and drifted.
+TEST(BifurcationBranch, PrescribedMotionStepsLieOnTheExactOrbit) {
+  const auto [c, start] = ball(1.2);
+  CaseFile base;
+  base.machine = c;
+  base.solver = accurate();
+  SweepDefinition def;
+  def.axes.push_back(SweepAxis{"excitation.amplitude", {}, "excitation.amplitude (test)"});
+  for (int i = 0; i < 7; ++i) def.axes[0].values.push_back(amplitude_of(1.15 + 0.05 * i));
+  def.bifurcation.sample_periods = 4;
+  std::optional<MachineState> from = start;  // a state of Gamma 1.2, carried into the first step
+  for (std::size_t step = 0; step < def.axes[0].values.size(); ++step) {
+    const BifurcationStep r = compute_bifurcation_step(base, def, BranchDirection::Up, step, from);
+    const double a = r.value;
+    SCOPED_TRACE("Gamma " + std::to_string(gamma_of(a)));
+    ASSERT_EQ(r.regime, RegimeClass::Periodic);
+    EXPECT_EQ(r.multiplicity, 1);
+    Case cs = c;
+    cs.excitation.motion_amplitude_m = a;
+    // The stroboscopic instants are whole periods apart: the frame is at one place at all of
+    // them. It integrates the prescribed acceleration, so it drifts by the solver's error only
+    // (5e-9 m after some hundred periods at rtol 1e-10); a frame carried off its motion by the
+    // 4 % amplitude step drifts by about 1e-4 m per period.
+    ASSERT_EQ(r.stroboscope_w1_m.size(), 4u);
+    for (const double w1 : r.stroboscope_w1_m) EXPECT_NEAR(w1, cs.excitation.prescribed_position(r.end_state.t_s), 1e-7);
+    EXPECT_NEAR(r.end_state.x[kV1], cs.excitation.prescribed_velocity(r.end_state.t_s), 1e-7);
+    EXPECT_NEAR(r.end_state.x[kW2], exact_w2(cs, a, r.end_state.t_s), 1e-7);
+    from = r.end_state;
   }
 }
 

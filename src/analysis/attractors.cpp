@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "vibroimpact/analysis/carried_state.hpp"
 #include "vibroimpact/analysis/harmonic_orbit.hpp"
 #include "vibroimpact/analysis/regime.hpp"
 #include "vibroimpact/analysis/sigma_reference.hpp"
@@ -100,18 +101,6 @@ std::vector<MachineState> initial_states(const Case& c, const InitialConditionSe
   }
   return states;
 }
-
-namespace {
-/// A state from other parameters carried over to c as a continuation step would: the same
-/// excitation phase, c's (frozen) load mass, a consistent contact mode.
-MachineState carried_over(const Case& c, MachineState s, const RegimeOptions& o) {
-  s.t_s = next_stroboscopic_instant(c, s.t_s, o.stroboscope_phase_rad);
-  s.x[kMass] = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));
-  s.mass_at_floor = false;
-  s.mode = consistent_contact_mode(c, s.x);
-  return s;
-}
-}  // namespace
 
 std::vector<MachineState> continuation_states(const Case& c, const InitialConditionSet& set,
                                               const RegimeOptions& regime, unsigned threads) {

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "vibroimpact/analysis/carried_state.hpp"
 #include "vibroimpact/analysis/sweep.hpp"
 #include "vibroimpact/simulation/simulate.hpp"
 
@@ -14,20 +15,15 @@ namespace vibroimpact {
 namespace {
 
 /// The start of a step in case `c`: the static equilibrium for a branch's first step,
-/// otherwise the previous end state carried over (same phase of the excitation: the next
-/// stroboscopic instant of this case; this case's load mass; a consistent contact mode).
+/// otherwise the previous end state carried over (carried_over: the same excitation phase,
+/// this case's load mass, a prescribed frame on this case's motion).
 MachineState step_start(const Case& c, const RegimeOptions& o, const std::optional<MachineState>& previous) {
   if (!previous) {
     Case cs = c;
     cs.initial.kind = InitialConditionKind::StaticEquilibrium;
     return initial_state(cs);
   }
-  MachineState s = *previous;
-  s.t_s = next_stroboscopic_instant(c, s.t_s, o.stroboscope_phase_rad);
-  s.x[kMass] = o.frozen_mass_kg.value_or(initial_mass(c.load_mass));
-  s.mass_at_floor = false;
-  s.mode = consistent_contact_mode(c, s.x);
-  return s;
+  return carried_over(c, *previous, o);
 }
 
 /// Records sample_periods periods from `from` (the analysis end state, a stroboscopic instant)

@@ -9,18 +9,6 @@
 
 namespace vibroimpact {
 
-MachineState carried_into(const Case& c, MachineState s) {
-  if (c.excitation.kind == ExcitationKind::PrescribedMotion) {
-    const double w1 = c.excitation.prescribed_position(s.t_s), v1 = c.excitation.prescribed_velocity(s.t_s);
-    s.x[kW2] += w1 - s.x[kW1];
-    s.x[kV2] += v1 - s.x[kV1];
-    s.x[kW1] = w1;
-    s.x[kV1] = v1;
-  }
-  s.mode = consistent_contact_mode(c, s.x);
-  return s;
-}
-
 BruteForceDiagram brute_force_diagram(const Case& base, const MachineState& start, const BruteForceOptions& o) {
   BruteForceDiagram d;
   MachineState state = start;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "vibroimpact/analysis/carried_state.hpp"
 #include "vibroimpact/model/case.hpp"
 #include "vibroimpact/model/run_settings.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
@@ -30,14 +31,6 @@ struct BruteForceDiagram {
   std::vector<double> parameter;  // SI, p_i of each sample
   std::vector<double> value;      // SI, the sampled coordinate
 };
-
-/// A state `s` of another case carried into case `c` at the same time s.t_s (a step along a
-/// parameter): under a prescribed frame motion the frame is put on c's motion,
-///   w1 = a sin(theta(t) + phi), v1 = a omega cos(theta(t) + phi),
-/// and the load keeps its gap w2 - w1 and relative velocity v2 - v1 (the frame equation
-/// integrates the prescribed acceleration, so a frame off its motion would drift); then a
-/// contact mode consistent with the state. A frame driven by a force keeps its state.
-MachineState carried_into(const Case& c, MachineState s);
 
 /// The diagram from `start` (a state of `base` or of the case at FROM). A value whose run does
 /// not finish gives no samples, and the next one starts again from that case's initial state.

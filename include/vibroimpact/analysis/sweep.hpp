@@ -158,9 +158,9 @@ std::vector<BranchDifference> branch_differences(const std::vector<BifurcationSt
 
 /// One continuation step: the regime analysis from `start` (or, for the first step of a branch,
 /// the case's static equilibrium when `start` is empty), then sample_periods more periods
-/// recorded. The start state is carried over to the step's case: time moved to the next
-/// stroboscopic instant of that case, the load mass set to the case's (frozen) mass, the
-/// contact mode made consistent.
+/// recorded. The start state is carried over to the step's case (carried_over(): time moved to
+/// the next stroboscopic instant of that case, the load mass set to the case's (frozen) mass, a
+/// prescribed frame put on that case's motion, the contact mode made consistent).
 BifurcationStep compute_bifurcation_step(const CaseFile& base, const SweepDefinition& def, BranchDirection d,
                                          std::size_t step, const std::optional<MachineState>& start);
 

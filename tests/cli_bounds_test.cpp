@@ -53,6 +53,22 @@ TEST(CliBounds, RegimeRefusesBudgetsBeyondTheirDomain) {
   expect_clean_failure(run_cli(dir, regime + "--min-transient -1"), "--min-transient: must be in 0..10000000, got -1");
 }
 
+// A step budget that ends every start before its regime is found: the command has no answer,
+// says which bound ended the starts, and exits 1 (it reported "finished" with exit 0 before,
+// the table's only row a "failed" attractor). 2000 steps end each start at about t = 4.3 s, 68
+// periods into a transient that settles later.
+TEST(CliBounds, RegimeWhoseEveryStartHitsTheStepBudgetExitsOne) {
+  TempDir dir;
+  const CliRun r = run_cli(dir, "regime " + example("paper_dual_spring.toml") +
+                                    " --quiet --no-plots -o r --starts 2 --set solver.max_steps=2000");
+  EXPECT_FALSE(r.signalled) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("2 of 2 starts ended before their regime was found (max_steps_exceeded: solver.max_steps"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("no start found a regime"), std::string::npos) << r.err;
+}
+
 TEST(CliBounds, ThreadCountIsAWholeNumberForEveryCommand) {
   TempDir dir;
   const std::string c = example("paper_dual_spring.toml");

@@ -4,7 +4,9 @@
 // conditions, with its basin share, loads and sigma.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -54,6 +56,26 @@ void print_table(const Case& c, const AttractorSearch& s, const std::filesystem:
   std::printf("  output: %s\n", dir.string().c_str());
 }
 
+// Starts whose runs ended before a regime was found (a solver bound: the step budget, the
+// smallest step, the memory budget) are named on stderr with the bound; when no start found a
+// regime, the command has no answer: exit status 1.
+void report_failed_starts(const AttractorSearch& search, const std::filesystem::path& dir) {
+  int failed = 0;
+  std::string first_detail;
+  for (const Attractor& a : search.attractors) {
+    if (a.report.regime != RegimeClass::Failed) continue;
+    failed += a.starts_reached;
+    if (first_detail.empty()) first_detail = a.report.detail;
+  }
+  if (failed == 0) return;
+  std::fprintf(stderr, "vibroimpact: warning: %d of %d starts ended before their regime was found (%s)\n", failed,
+               search.starts, first_detail.c_str());
+  if (failed < search.starts) return;
+  std::fprintf(stderr, "vibroimpact: no start found a regime: raise the bound named above; results written to %s\n",
+               dir.string().c_str());
+  throw CLI::RuntimeError(1);
+}
+
 void run_regime(const RegimeCommandOptions& o) {
   const CaseFile file = load_case(o.input);
   const Case& c = file.machine;
@@ -88,6 +110,7 @@ void run_regime(const RegimeCommandOptions& o) {
                  search.starts, search.planned_starts, search.stopped.c_str(), dir.string().c_str());
     throw CLI::RuntimeError(1);
   }
+  report_failed_starts(search, dir);
   exit_if_strict(o.strict, warnings);
 }
 
@@ -104,7 +127,8 @@ void add_regime_command(CLI::App& app) {
       "Writes regime.json, attractor_<i>_cycle.csv, attractor_<i>_stroboscope.csv, case.toml,\n"
       "figures and report.html to the output folder. Ctrl-C stops the search at once (a start under way\n"
       "within 256 steps; it is left out) and writes what the finished starts found. Exit status: 0 done;\n"
-      "1 stopped early (Ctrl-C, SIGTERM, out of memory) or a plausibility warning with --strict; 2 bad input.");
+      "1 stopped early (Ctrl-C, SIGTERM, out of memory), no start found a regime (a solver bound such as\n"
+      "solver.max_steps ended every start), or a plausibility warning with --strict; 2 bad input.");
   add_case_input_options(*command, options->input);
   command->add_option("-o,--output", options->output_dir, "Output folder (default: out/<case file stem>/regime)");
   add_study_options(*command, options->study);

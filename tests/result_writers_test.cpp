@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 
+#include "../src/output/shortest_number.hpp"
 #include "support/test_helpers.hpp"
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/formats/case_file.hpp"
@@ -123,6 +124,22 @@ TEST(ResultWriters, TimeseriesRowsAreFmtShortestRoundTripText) {
                     values[i + 4], values[i + 5], values[i + 6], values[i + 7], values[i + 8]);
     ASSERT_EQ(written, expected) << "row " << i / 9;
   }
+}
+
+// The eight-digit block of the shortest-number writer (fixed-point multiplications, no
+// division) against the definition of the decimal digits, for every x < 10^8: exhaustive.
+TEST(ResultWriters, EightDigitBlockIsExactForEveryValue) {
+  char text[8];
+  std::uint32_t wrong = 0, first_wrong = 0;
+  for (std::uint32_t x = 0; x < 100000000u; ++x) {
+    detail::write_eight_digits(text, x);
+    std::uint32_t read = 0;
+    for (const char c : text) read = read * 10 + static_cast<std::uint32_t>(c - '0');
+    if (read != x && wrong++ == 0) first_wrong = x;
+  }
+  EXPECT_EQ(wrong, 0u) << "first at " << first_wrong;
+  detail::write_eight_digits(text, 4020051u);
+  EXPECT_EQ(std::string(text, 8), "04020051");
 }
 
 TEST(ResultWriters, ImpactsHeaderAndNaN) {

@@ -21,17 +21,31 @@ constexpr char kDigitPairs[] =
 
 void write_pair(char* out, std::uint32_t pair) { std::memcpy(out, kDigitPairs + 2 * pair, 2); }
 
-// The n decimal digits of v (v < 10^n) at out[0..n).
+// x < 10^8 as exactly eight digits. x / 10^6 in 32.32 fixed point, rounded up
+// (ceil(2^48 / 10^6) = 281474977, then + 1 after the shift): its integer part is the first
+// pair, and each multiplication of the fraction by 100 brings the next pair into the integer
+// part (J. Anhalt's method). The excess over x / 10^6 stays below 10^-6, so no pair is off by
+// one (checked for every x: tests/result_writers_test.cpp).
+inline void eight_digits(char* out, std::uint32_t x) {
+  std::uint64_t y = (std::uint64_t{x} * 281474977u >> 16) + 1;
+  write_pair(out, static_cast<std::uint32_t>(y >> 32));
+  y = (y & 0xffffffffu) * 100u;
+  write_pair(out + 2, static_cast<std::uint32_t>(y >> 32));
+  y = (y & 0xffffffffu) * 100u;
+  write_pair(out + 4, static_cast<std::uint32_t>(y >> 32));
+  y = (y & 0xffffffffu) * 100u;
+  write_pair(out + 6, static_cast<std::uint32_t>(y >> 32));
+}
+
+// The n decimal digits of v (v < 10^n, n <= 17: a double's shortest significand) at
+// out[0..n): eight at a time from the right, the leading ones pair by pair. (Whole blocks of
+// eight into a scratch buffer and one copy cost 29 % more instructions here.)
 void write_digits(char* out, std::uint64_t v, int n) {
   char* p = out + n;
-  while (v >= 100000000u) {  // eight digits at a time in 32-bit arithmetic
-    const auto low = static_cast<std::uint32_t>(v % 100000000u);
-    v /= 100000000u;
+  while (v >= 100000000u) {
     p -= 8;
-    write_pair(p, low / 1000000u);
-    write_pair(p + 2, low / 10000u % 100u);
-    write_pair(p + 4, low / 100u % 100u);
-    write_pair(p + 6, low % 100u);
+    eight_digits(p, static_cast<std::uint32_t>(v % 100000000u));
+    v /= 100000000u;
   }
   auto w = static_cast<std::uint32_t>(v);
   for (; w >= 100; w /= 100) {
@@ -77,10 +91,10 @@ char* write_fixed_form(char* out, std::uint64_t significand, int n, int power) {
     out[integer_digits] = '.';
     return out + n + 1;
   }
-  *out++ = '0';
-  *out++ = '.';
-  std::memset(out, '0', static_cast<std::size_t>(-integer_digits));
-  out += -integer_digits;
+  // "0." and up to three zeros (fixed form down to 10^-4): one store of "0.000", then past
+  // the zeros this number has (-integer_digits, 0..3).
+  std::memcpy(out, "0.000", 5);
+  out += 2 - integer_digits;
   write_digits(out, significand, n);
   return out + n;
 }
@@ -104,5 +118,7 @@ char* write_shortest_number(char* out, double value) noexcept {
     return write_exponent_form(out, decimal.significand, n, exponent);
   return write_fixed_form(out, decimal.significand, n, decimal.exponent);
 }
+
+void write_eight_digits(char* out, std::uint32_t x) noexcept { eight_digits(out, x); }
 
 }  // namespace vibroimpact::detail

@@ -11,6 +11,7 @@
 // Checked against fmt's "{}" on 40 M random bit patterns and decades (identical bytes), and by
 // tests/result_writers_test.cpp; README.md (speed of the whole command) has the cost.
 #include <cstddef>
+#include <cstdint>
 
 namespace vibroimpact::detail {
 
@@ -19,5 +20,8 @@ inline constexpr std::size_t kMaxShortestNumberChars = 24;
 
 /// Writes `value` at `out` (room for kMaxShortestNumberChars); returns the end.
 char* write_shortest_number(char* out, double value) noexcept;
+
+/// Writes x < 10^8 as exactly eight decimal digits (leading zeros) at out[0..8).
+void write_eight_digits(char* out, std::uint32_t x) noexcept;
 
 }  // namespace vibroimpact::detail

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <condition_variable>
 #include <cstring>
+#include <system_error>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -19,20 +22,65 @@ namespace vibroimpact {
 
 namespace fs = std::filesystem;
 
+// The sync thread: waits for records, syncs, and keeps the first error for append() to report.
+// Records written while a sync is under way are covered by the next one, so syncs batch by
+// themselves when the disk is slow.
+struct RecordFile::SyncThread {
+  int fd = -1;
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool unsynced = false, closing = false;
+  int error = 0;  // errno of the first failed sync
+  std::thread thread;
+
+  void run() {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      changed.wait(lock, [this] { return unsynced || closing; });
+      if (!unsynced) return;  // closing, and everything is synced
+      unsynced = false;
+      lock.unlock();
+      const int failed = ::fdatasync(fd) == 0 ? 0 : errno;
+      lock.lock();
+      if (failed != 0 && error == 0) error = failed;
+    }
+  }
+  void stop() {
+    {
+      std::lock_guard lock(mutex);
+      closing = true;
+    }
+    changed.notify_one();
+    thread.join();
+  }
+};
+
 RecordFile::RecordFile(fs::path file, int fd, int lock_fd, StoreDurability durability, const char* noun)
-    : file_(std::move(file)), fd_(fd), lock_fd_(lock_fd), durability_(durability), noun_(noun) {}
+    : file_(std::move(file)), fd_(fd), lock_fd_(lock_fd), noun_(noun) {
+  if (durability != StoreDurability::SyncEveryRecord) return;
+  sync_ = std::make_unique<SyncThread>();
+  sync_->fd = fd_;
+  try {
+    sync_->thread = std::thread([s = sync_.get()] { s->run(); });
+  } catch (const std::system_error& e) {
+    ::close(fd_);
+    ::close(lock_fd_);
+    throw OutputError(fmt::format("cannot start the sync thread of the {} {}: {}", noun_, file_.string(), e.what()));
+  }
+}
 
 RecordFile::RecordFile(RecordFile&& other) noexcept
     : file_(std::move(other.file_)),
       fd_(other.fd_),
       lock_fd_(other.lock_fd_),
-      durability_(other.durability_),
+      sync_(std::move(other.sync_)),
       noun_(other.noun_) {
   other.fd_ = -1;
   other.lock_fd_ = -1;
 }
 
 RecordFile::~RecordFile() {
+  if (sync_) sync_->stop();  // the last records synced before the file closes
   if (fd_ >= 0) ::close(fd_);
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
@@ -43,9 +91,14 @@ void RecordFile::append(std::string_view lines) {
     std::lock_guard lock(mutex_);
     store_file::write_all(fd_, lines, file_);
   }
-  // The sync covers these lines (and any other thread's written before them).
-  if (durability_ == StoreDurability::SyncEveryRecord && ::fdatasync(fd_) != 0)
-    throw OutputError(fmt::format("cannot sync the {} {}: {}", noun_, file_.string(), std::strerror(errno)));
+  if (!sync_) return;
+  {
+    std::lock_guard lock(sync_->mutex);
+    if (sync_->error != 0)
+      throw OutputError(fmt::format("cannot sync the {} {}: {}", noun_, file_.string(), std::strerror(sync_->error)));
+    sync_->unsynced = true;
+  }
+  sync_->changed.notify_one();
 }
 
 void RecordFile::truncate(std::uintmax_t bytes) {

@@ -2,7 +2,7 @@
 #pragma once
 // The resumable result store of a basin map (analysis/basins.hpp): the sweep store's file
 // format (sweep_store.hpp: header written atomically, one checksummed JSON line per record,
-// each made durable with fdatasync, torn or corrupted lines ignored, an exclusive lock), with
+// each made durable with fdatasync by the store's sync thread, torn or corrupted lines ignored, an exclusive lock), with
 // its own format line "# vibroimpact basin store, format 1", the basin definition as the
 // study text and the rows as units. Records: {"type":"seeds",...} once, then
 // {"type":"row","row":iy,"cells":[...]} per row. Doubles are exact (shortest round trip).

@@ -2,7 +2,7 @@
 #pragma once
 // The resumable store of a continuation run (analysis/continuation.hpp): the sweep store's
 // file format (sweep_store.hpp: header written atomically, one checksummed JSON line per
-// record made durable with fdatasync, torn or corrupted lines ignored, an exclusive lock),
+// record made durable with fdatasync by the store's sync thread, torn or corrupted lines ignored, an exclusive lock),
 // with its own format line "# vibroimpact continuation store, format 1", the continuation's
 // definition (continuation_definition_text) as the study text and max_points as the units.
 // Records:

@@ -6,12 +6,18 @@
 // the header checks, the torn-tail cut) is shared by every store in output/store_file.hpp.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <string_view>
 
 namespace vibroimpact {
 
-/// Whether every append is made durable (fdatasync) before it returns.
+/// SyncEveryRecord: every record is made durable (fdatasync) as soon as it is written, by the
+/// file's sync thread, so that the study's threads never wait for the disk (a sync takes
+/// about 1 ms on an idle disk and can take seconds behind other programs' writes). A record
+/// is in the file once append() returns (a killed process loses nothing appended) and on the
+/// disk one sync later (a power loss loses at most the records of the sync under way).
+/// NoSync: the records are left to the system's write-back.
 enum class StoreDurability { SyncEveryRecord, NoSync };
 
 class RecordFile {
@@ -24,9 +30,9 @@ class RecordFile {
   RecordFile(const RecordFile&) = delete;
   ~RecordFile();
 
-  /// Appends complete lines with one write and (SyncEveryRecord) one sync. Thread-safe: the
-  /// write is under a lock, the sync is not (concurrent syncs of one descriptor are safe, so
-  /// writers do not queue behind each other's disk waits). Throws OutputError.
+  /// Appends complete lines with one write, and (SyncEveryRecord) asks the sync thread for a
+  /// sync. Thread-safe: the write is under a lock. Throws OutputError, also for a failed
+  /// sync of an earlier record.
   void append(std::string_view lines);
   /// Cuts the file to `bytes` (a torn last line on resume). Throws OutputError.
   void truncate(std::uintmax_t bytes);
@@ -37,7 +43,8 @@ class RecordFile {
   std::filesystem::path file_;
   int fd_ = -1;
   int lock_fd_ = -1;  // the study's lock (FILE.lock), held while the store is open
-  StoreDurability durability_;
+  struct SyncThread;  // SyncEveryRecord: the sync thread and its state (outlives moves)
+  std::unique_ptr<SyncThread> sync_;
   const char* noun_;
   std::mutex mutex_;
 };

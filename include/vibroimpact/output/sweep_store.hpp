@@ -2,7 +2,8 @@
 #pragma once
 // The resumable result store of a parameter study (analysis/sweep.hpp): a text file that
 // grows by one line per finished point or bifurcation step, so a study stopped at any moment
-// (Ctrl-C, kill -9, power loss) loses at most the units that were being computed.
+// (Ctrl-C, kill -9) loses at most the units that were being computed; a power loss also those
+// of the disk sync under way.
 //
 // Format (UTF-8 text):
 //   # vibroimpact sweep store, format 1          header, written atomically (temp + rename)
@@ -15,8 +16,8 @@
 //   # end of header
 //   <json> #<16 hex>                              one record: JSON object, ' #', FNV-1a 64
 //                                                 of the JSON text, '\n'
-// Each record is written with one write() and made durable with fdatasync() before append()
-// returns. A record is valid only when its line is complete (ends in '\n') and its checksum
+// Each record is written with one write() before append() returns, and made durable with
+// fdatasync() by the store's sync thread right after (record_file.hpp, StoreDurability). A record is valid only when its line is complete (ends in '\n') and its checksum
 // matches; anything else (a torn last line after kill -9, garbage after a crash) is ignored,
 // and on resume an incomplete last line is cut off before new records are appended.
 // Records hold exact doubles (shortest round-trip text; NaN as null), so results read back

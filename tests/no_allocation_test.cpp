@@ -222,7 +222,6 @@ TEST(NoAllocation, SteppingWithExactFlightDoesNotAllocate) {
   const KelvinVoigtContact& law = std::get<KelvinVoigtContact>(c.contact);
   const MachineState start = initial_state(c);
   MachineSystem<KelvinVoigtContact> system(c, law, start, solver.divergence_bound_m);
-  system.reduce_excitation_phase_to_turns();
   ExactFlightStepper<MachineSystem<KelvinVoigtContact>> stepper(system, c);
   ASSERT_TRUE(stepper.flight_is_exact());
   const auto options = machine_options(c, solver);

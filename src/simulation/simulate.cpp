@@ -120,9 +120,8 @@ void run_machine(const Case& c, const Law& law, const MachineState& start, doubl
     DormandPrince853<kStateSize> stepper;
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   } else if (method == IntegrationMethod::ExactFlight) {
-    // The fall-back (no closed form) is dop853's run exactly, std::sin included.
+    // The fall-back (no closed form) is dop853's run exactly.
     ExactFlightStepper<MachineSystem<Law>> stepper(system, c);
-    if (stepper.flight_is_exact()) system.reduce_excitation_phase_to_turns();
     run = integrate_hybrid(system, stepper, start.t_s, x, t_end, io, recorder);
   } else if (method == IntegrationMethod::Rosenbrock) {
     Rodas4<kStateSize> stepper(jacobian_differences(c));

@@ -9,8 +9,22 @@
 // theta(t) = 2 pi integral_0^t f(s) ds, with f(t) the excitation frequency: constant, or a
 // linear ramp from ramp_start_hz at rate ramp_rate_hz_per_s until it reaches frequency_hz
 // (start-up when ramp_start_hz < frequency_hz, run-down when above).
+// The phase is kept in turns, theta / (2 pi) + phi / (2 pi), and every sine is taken of it
+// with the whole turns removed exactly (sin_of_turns, util/sin_of_turns.hpp), for every
+// solver method:
+//  - constant frequency: turns(t) = f t + phi / (2 pi); f t is one rounded product, so the
+//    phase's error is half an ulp of the turn count (7e-13 rad after 1920 turns: 120 s at
+//    16 Hz), as with 2 pi f t in radians, and the sine adds < 4.5e-16 (instead of glibc's
+//    sin of up to 12 000 rad);
+//  - a ramp: turns(t) = f0 t' + s r t'^2 / 2 (+ f (t - te) after its end te), t' = min(t, te),
+//    the exact integral of the piecewise-linear frequency (no quadrature), rounded in a few
+//    products of the same size: a few ulp of the turn count, as before in radians.
+// What is not exact at any method: t itself is a double, so the phase is that of the time
+// the integrator evaluates at; the integration error (rtol) is many orders above these.
 #include <cmath>
 #include <numbers>
+
+#include "vibroimpact/util/sin_of_turns.hpp"
 
 namespace vibroimpact {
 
@@ -38,38 +52,44 @@ struct Excitation {
     const double sign = frequency_hz >= ramp.start_hz ? 1.0 : -1.0;
     return ramp.start_hz + sign * ramp.rate_hz_per_s * t;
   }
-  /// theta(t) without phi, rad.
-  double phase_at(double t) const {
-    constexpr double two_pi = 2.0 * std::numbers::pi;
-    if (!ramp.enabled) return two_pi * frequency_hz * t;
+  /// theta(t) / (2 pi) without phi, turns (file comment).
+  double phase_turns_at(double t) const {
+    if (!ramp.enabled) return frequency_hz * t;
     const double te = ramp_end_s();
     const double sign = frequency_hz >= ramp.start_hz ? 1.0 : -1.0;
     const double tr = t < te ? t : te;
-    const double ramp_phase = two_pi * (ramp.start_hz * tr + 0.5 * sign * ramp.rate_hz_per_s * tr * tr);
-    return t < te ? ramp_phase : ramp_phase + two_pi * frequency_hz * (t - te);
+    const double ramp_turns = ramp.start_hz * tr + 0.5 * sign * ramp.rate_hz_per_s * tr * tr;
+    return t < te ? ramp_turns : ramp_turns + frequency_hz * (t - te);
   }
-  /// Force of the vibrator on the frame, positive down, N (zero for prescribed motion).
+  /// phi / (2 pi), turns.
+  double phase_offset_turns() const { return phase_rad * (0.5 * std::numbers::inv_pi); }
+  /// theta(t) + phi over 2 pi: the argument of every sine below, turns.
+  double total_phase_turns(double t) const { return phase_turns_at(t) + phase_offset_turns(); }
+  /// theta(t) without phi, rad.
+  double phase_at(double t) const { return 2.0 * std::numbers::pi * phase_turns_at(t); }
+  /// Force of the vibrator on the frame, positive down, N (zero for prescribed motion):
+  /// -A sin(theta + phi), or -m_e e omega(t)^2 sin(theta + phi) for an unbalanced mass.
   double frame_force(double t) const {
-    const double s = std::sin(phase_at(t) + phase_rad);
     switch (kind) {
-      case ExcitationKind::UnbalancedForce: return -force_amplitude_n * s;
+      case ExcitationKind::UnbalancedForce: return -force_amplitude_n * sin_of_turns(total_phase_turns(t));
       case ExcitationKind::UnbalancedMass: {
         const double w = 2.0 * std::numbers::pi * frequency_at(t);
-        return -unbalance_kg_m * w * w * s;
+        return -unbalance_kg_m * w * w * sin_of_turns(total_phase_turns(t));
       }
       case ExcitationKind::PrescribedMotion: return 0.0;
     }
     return 0.0;
   }
-  /// Prescribed frame motion (constant frequency only): position, velocity, acceleration.
-  double prescribed_position(double t) const { return motion_amplitude_m * std::sin(phase_at(t) + phase_rad); }
+  /// Prescribed frame motion (constant frequency only): position a sin(theta + phi),
+  /// velocity a omega cos(theta + phi), acceleration -a omega^2 sin(theta + phi).
+  double prescribed_position(double t) const { return motion_amplitude_m * sin_of_turns(total_phase_turns(t)); }
   double prescribed_velocity(double t) const {
     const double w = 2.0 * std::numbers::pi * frequency_hz;
-    return motion_amplitude_m * w * std::cos(phase_at(t) + phase_rad);
+    return motion_amplitude_m * w * cos_of_turns(total_phase_turns(t));
   }
   double prescribed_acceleration(double t) const {
     const double w = 2.0 * std::numbers::pi * frequency_hz;
-    return -motion_amplitude_m * w * w * std::sin(phase_at(t) + phase_rad);
+    return -motion_amplitude_m * w * w * sin_of_turns(total_phase_turns(t));
   }
   double period_s() const { return 1.0 / frequency_hz; }
 };

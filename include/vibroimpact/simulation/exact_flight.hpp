@@ -29,8 +29,8 @@
 
 #include "vibroimpact/integration/dormand_prince_853.hpp"
 #include "vibroimpact/model/case.hpp"
-#include "vibroimpact/simulation/harmonic_excitation.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
+#include "vibroimpact/util/sin_of_turns.hpp"
 
 namespace vibroimpact {
 
@@ -40,11 +40,12 @@ struct FrameFlightModel {
   double omega0_sq_per_s2 = 0.0; // K / m1, 1/s^2
   double beta_sq_per_s2 = 0.0;   // K / m1 - alpha^2, 1/s^2
   double beta_per_s = 0.0;       // sqrt(|beta^2|), 1/s
+  double beta_turns_per_s = 0.0; // beta / (2 pi), turns/s (the free oscillation's sines)
   double w_eq_m = 0.0;           // (m1 g + S) / K, m
   double p_m = 0.0, q_m = 0.0;   // Re Z, Im Z: w_p = p cos(theta) - q sin(theta), m
   double omega_rad_per_s = 0.0;  // excitation angular frequency, rad/s
   double frequency_hz = 0.0;     // omega / (2 pi), Hz
-  double phase_turns = 0.0;      // phi / (2 pi), turns
+  double phase_turns = 0.0;      // phi / (2 pi), turns (Excitation::phase_offset_turns)
   double gravity_mps2 = 0.0;     // g, m/s^2
 };
 
@@ -59,32 +60,6 @@ FrameFlightModel frame_flight_model(const Case& c, double w1_m, double v1_mps);
 std::uint32_t engaged_stages(const MultiStageSpring& support, double w1_m, double v1_mps);
 
 namespace detail {
-/// sin and cos of a step's angle (|x| <= 0.8 rad: Taylor series to x^17; up to 1.6 rad the
-/// same at x / 2 and the double-angle formulas; within a few rounding units; std beyond). Cheaper than libm, which
-/// also saves and restores the rounding mode.
-inline void step_sincos(double x, double& sn, double& cs) {
-  const double ax = std::abs(x);
-  if (!(ax <= 1.6)) {
-    sn = std::sin(x);
-    cs = std::cos(x);
-    return;
-  }
-  const bool halve = ax > 0.8;
-  const double y = halve ? 0.5 * x : x, y2 = y * y;
-  const double sy = y * (1.0 + y2 * (-1.0 / 6 + y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 +
-                    y2 * (-1.0 / 39916800 + y2 * (1.0 / 6227020800 + y2 * (-1.0 / 1307674368000 +
-                    y2 * (1.0 / 355687428096000)))))))));
-  const double cy = 1.0 + y2 * (-0.5 + y2 * (1.0 / 24 + y2 * (-1.0 / 720 + y2 * (1.0 / 40320 +
-                    y2 * (-1.0 / 3628800 + y2 * (1.0 / 479001600 + y2 * (-1.0 / 87178291200 +
-                    y2 * (1.0 / 20922789888000))))))));
-  if (!halve) {
-    sn = sy;
-    cs = cy;
-    return;
-  }
-  sn = 2.0 * sy * cy;
-  cs = (cy - sy) * (cy + sy);
-}
 /// exp(x) of a step's decay (|x| <= 0.1: Taylor series to x^10; std beyond).
 inline double step_exp(double x) {
   if (!(std::abs(x) <= 0.1)) return std::exp(x);
@@ -109,9 +84,9 @@ struct FlightSegment {
     model = m;
     t0 = t;
     x0 = x;
-    // theta = 2 pi (f t + phi / 2 pi), whole turns removed as in the contact steps' force.
-    const double turns = model.frequency_hz * t + model.phase_turns;
-    const double c = sin_of_turns(turns + 0.25), sn = sin_of_turns(turns);
+    // theta = 2 pi (f t + phi / 2 pi), whole turns removed, as Excitation::frame_force does.
+    double sn, c;
+    sincos_of_turns(model.frequency_hz * t + model.phase_turns, sn, c);
     p0_m = model.p_m * c - model.q_m * sn;
     q0_m = model.p_m * sn + model.q_m * c;
     u0_m = x[kW1] - model.w_eq_m - p0_m;
@@ -123,7 +98,7 @@ struct FlightSegment {
   void evaluate(double t, ContinuousState& x) const {
     const double s = t - t0;
     double sw, cw, c, sn;
-    detail::step_sincos(model.omega_rad_per_s * s, sw, cw);
+    sincos_of_turns(model.frequency_hz * s, sw, cw);  // omega s
     free_functions(s, c, sn);
     const double decay = detail::step_exp(-model.alpha_per_s * s);
     x = x0;
@@ -138,7 +113,7 @@ struct FlightSegment {
   void free_functions(double s, double& c, double& sn) const {
     const double b = model.beta_per_s;
     if (model.beta_sq_per_s2 > 0.0) {
-      detail::step_sincos(b * s, sn, c);
+      sincos_of_turns(model.beta_turns_per_s * s, sn, c);  // beta s
     } else if (model.beta_sq_per_s2 < 0.0) {
       c = std::cosh(b * s);
       sn = std::sinh(b * s);

@@ -20,13 +20,11 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <numbers>
 #include <variant>
 #include <vector>
 
 #include "vibroimpact/integration/event_location.hpp"
 #include "vibroimpact/model/case.hpp"
-#include "vibroimpact/simulation/harmonic_excitation.hpp"
 #include "vibroimpact/simulation/machine_state.hpp"
 
 namespace vibroimpact {
@@ -83,16 +81,6 @@ class MachineSystem {
   }
 
   ContactMode mode() const { return mode_; }
-  /// Evaluate a constant-frequency vibrator force with its whole turns removed first
-  /// (sin_of_turns) instead of std::sin of up to 10^4 rad: exact_flight's choice; the other
-  /// methods keep std::sin and their results.
-  void reduce_excitation_phase_to_turns() {
-    const Excitation& e = case_.excitation;
-    turns_force_ = !e.ramp.enabled && e.kind != ExcitationKind::PrescribedMotion;
-    const double w = 2.0 * std::numbers::pi * e.frequency_hz;
-    force_amplitude_n_ = e.kind == ExcitationKind::UnbalancedForce ? e.force_amplitude_n : e.unbalance_kg_m * w * w;
-    phase_turns_ = e.phase_rad / (2.0 * std::numbers::pi);
-  }
   bool mass_at_floor() const { return mass_at_floor_; }
   const Case& machine_case() const { return case_; }
 
@@ -308,11 +296,9 @@ class MachineSystem {
     const double m2 = load_mass(t, x), m1 = case_.frame_mass_kg;
     return case_.gravity_mps2 + (frame_force(t) - support_force(x)) / (m1 + m2);
   }
-  /// Force of the vibrator on the frame, positive down, N (Excitation::frame_force).
-  double frame_force(double t) const {
-    if (!turns_force_) return case_.excitation.frame_force(t);
-    return -force_amplitude_n_ * sin_of_turns(case_.excitation.frequency_hz * t + phase_turns_);
-  }
+  /// Force of the vibrator on the frame, positive down, N (its phase in turns, whole turns
+  /// removed: model/excitation.hpp).
+  double frame_force(double t) const { return case_.excitation.frame_force(t); }
 
   /// Start of a soft force pulse: the next force extremum sought is its peak.
   void begin_pressing(MachineEventInfo& event) {
@@ -430,9 +416,6 @@ class MachineSystem {
   ContactMode mode_;
   bool mass_at_floor_ = false;
   bool kinematic_ = false;
-  bool turns_force_ = false;        // reduce_excitation_phase_to_turns() was asked for and applies
-  double force_amplitude_n_ = 0.0;  // its amplitude A, N
-  double phase_turns_ = 0.0;        // phi / (2 pi), turns
   bool mass_state_ = false;
   bool constant_mass_ = false;
   double final_mass_ = 0.0;

@@ -176,8 +176,13 @@ TEST(ExactFlight, RigidContactImpactsAgreeWithDopri5) {
   for (std::size_t i = 0; i < 20; ++i) EXPECT_NEAR(exact.impacts[i].onset_s, reference.impacts[i].onset_s, 1e-7) << i;
 }
 
-// Reference: libm's exp over the range the flight steps use (their sines and cosines are
-// sincos_of_turns: tests/sin_of_turns_test.cpp, MatchesTheLibraryOverAFlightStepsAngles).
-TEST(ExactFlight, StepExponentialsMatchLibm) {
+// Reference: libm's sin, cos and exp over the ranges the flight steps use.
+TEST(ExactFlight, StepSinesAndExponentialsMatchLibm) {
+  for (double x = -1.6; x <= 1.6; x += 1e-3) {
+    double s, c;
+    detail::step_sincos(x, s, c);
+    EXPECT_NEAR(s, std::sin(x), 4e-16) << x;
+    EXPECT_NEAR(c, std::cos(x), 4e-16) << x;
+  }
   for (double x = -0.1; x <= 0.1; x += 1e-4) EXPECT_NEAR(detail::step_exp(x), std::exp(x), 4e-16 * std::exp(x)) << x;
 }

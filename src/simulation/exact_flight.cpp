@@ -70,7 +70,6 @@ FrameFlightModel frame_flight_model(const Case& c, double w1_m, double v1_mps) {
   f.omega0_sq_per_s2 = k / m1;
   f.beta_sq_per_s2 = f.omega0_sq_per_s2 - f.alpha_per_s * f.alpha_per_s;
   f.beta_per_s = std::sqrt(std::abs(f.beta_sq_per_s2));
-  f.beta_turns_per_s = f.beta_per_s * (0.5 * std::numbers::inv_pi);
   f.w_eq_m = (m1 * c.gravity_mps2 + preload) / k;
   // Z = i A / (D + i H omega), D = K - m1 omega^2: Re Z = A H omega / |.|^2, Im Z = A D / |.|^2.
   const double a = vibrator_amplitude_n(c.excitation);

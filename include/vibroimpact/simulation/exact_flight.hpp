@@ -40,7 +40,6 @@ struct FrameFlightModel {
   double omega0_sq_per_s2 = 0.0; // K / m1, 1/s^2
   double beta_sq_per_s2 = 0.0;   // K / m1 - alpha^2, 1/s^2
   double beta_per_s = 0.0;       // sqrt(|beta^2|), 1/s
-  double beta_turns_per_s = 0.0; // beta / (2 pi), turns/s (the free oscillation's sines)
   double w_eq_m = 0.0;           // (m1 g + S) / K, m
   double p_m = 0.0, q_m = 0.0;   // Re Z, Im Z: w_p = p cos(theta) - q sin(theta), m
   double omega_rad_per_s = 0.0;  // excitation angular frequency, rad/s
@@ -60,6 +59,34 @@ FrameFlightModel frame_flight_model(const Case& c, double w1_m, double v1_mps);
 std::uint32_t engaged_stages(const MultiStageSpring& support, double w1_m, double v1_mps);
 
 namespace detail {
+/// sin and cos of a step's angle (|x| <= 0.8 rad: Taylor series to x^17; up to 1.6 rad the
+/// same at x / 2 and the double-angle formulas; within a few rounding units; std beyond).
+/// Cheaper than libm, which also saves and restores the rounding mode, and than
+/// sincos_of_small_turns (util/sin_of_turns.hpp, the Cephes kernels behind a quadrant test):
+/// with it the 120 s energy-law case took 148.7 M instructions against 143.3 M (callgrind).
+inline void step_sincos(double x, double& sn, double& cs) {
+  const double ax = std::abs(x);
+  if (!(ax <= 1.6)) {
+    sn = std::sin(x);
+    cs = std::cos(x);
+    return;
+  }
+  const bool halve = ax > 0.8;
+  const double y = halve ? 0.5 * x : x, y2 = y * y;
+  const double sy = y * (1.0 + y2 * (-1.0 / 6 + y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 +
+                    y2 * (-1.0 / 39916800 + y2 * (1.0 / 6227020800 + y2 * (-1.0 / 1307674368000 +
+                    y2 * (1.0 / 355687428096000)))))))));
+  const double cy = 1.0 + y2 * (-0.5 + y2 * (1.0 / 24 + y2 * (-1.0 / 720 + y2 * (1.0 / 40320 +
+                    y2 * (-1.0 / 3628800 + y2 * (1.0 / 479001600 + y2 * (-1.0 / 87178291200 +
+                    y2 * (1.0 / 20922789888000))))))));
+  if (!halve) {
+    sn = sy;
+    cs = cy;
+    return;
+  }
+  sn = 2.0 * sy * cy;
+  cs = (cy - sy) * (cy + sy);
+}
 /// exp(x) of a step's decay (|x| <= 0.1: Taylor series to x^10; std beyond).
 inline double step_exp(double x) {
   if (!(std::abs(x) <= 0.1)) return std::exp(x);
@@ -98,7 +125,7 @@ struct FlightSegment {
   void evaluate(double t, ContinuousState& x) const {
     const double s = t - t0;
     double sw, cw, c, sn;
-    sincos_of_turns(model.frequency_hz * s, sw, cw);  // omega s
+    detail::step_sincos(model.omega_rad_per_s * s, sw, cw);
     free_functions(s, c, sn);
     const double decay = detail::step_exp(-model.alpha_per_s * s);
     x = x0;
@@ -113,7 +140,7 @@ struct FlightSegment {
   void free_functions(double s, double& c, double& sn) const {
     const double b = model.beta_per_s;
     if (model.beta_sq_per_s2 > 0.0) {
-      sincos_of_turns(model.beta_turns_per_s * s, sn, c);  // beta s
+      detail::step_sincos(b * s, sn, c);
     } else if (model.beta_sq_per_s2 < 0.0) {
       c = std::cosh(b * s);
       sn = std::sinh(b * s);

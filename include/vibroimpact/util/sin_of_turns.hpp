@@ -10,6 +10,7 @@
 // sin.c: relative error below 2.2e-16 there). Rounding to an integer adds and subtracts
 // 1.5 * 2^52 (round-half-even in the default rounding mode, |u| < 2^51), so there is no
 // library call; larger |u| (never a machine's phase) goes through std::nearbyint.
+// sincos_of_small_turns is the same for the angles of a step (|u| < 3/8), cheaper.
 // Why: the excitation's phase in turns, f t, carries the same rounding as 2 pi f t (one
 // product), but glibc's sin of up to 12 000 rad (a 120 s run) spends more on the argument
 // reduction and on saving the rounding mode than on the polynomial. Within 4.5e-16 of the C
@@ -22,16 +23,14 @@
 namespace vibroimpact {
 
 namespace detail {
-/// x rounded to the nearest integer (ties to even), for |x| < 2^51.
-inline double round_to_integer(double x) {
-  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
-  if (!(std::abs(x) < 2251799813685248.0)) return std::nearbyint(x);  // 2^51; NaN passes through
-  return (x + kShift) - kShift;
-}
+constexpr double kRoundingShift = 6755399441055744.0;  // 1.5 * 2^52: (x + it) - it rounds x
 /// Reduces u to x in [-pi/4, pi/4] and its quadrant q in {-2, ..., 2} (file comment).
 inline double reduce_turns(double turns, double& quadrant) {
-  const double r = turns - round_to_integer(turns);  // [-1/2, 1/2]
-  quadrant = round_to_integer(4.0 * r);
+  // Whole turns: by the shift below 2^51 turns (NaN fails the test and passes through).
+  const double whole = std::abs(turns) < 2251799813685248.0 ? (turns + kRoundingShift) - kRoundingShift
+                                                            : std::nearbyint(turns);
+  const double r = turns - whole;                           // [-1/2, 1/2]
+  quadrant = (4.0 * r + kRoundingShift) - kRoundingShift;   // |4 r| <= 2
   return 2.0 * std::numbers::pi * (r - 0.25 * quadrant);
 }
 /// sin x for |x| <= pi/4, z = x^2 (Cephes sin.c, sincof).
@@ -77,10 +76,9 @@ inline double cos_of_turns(double turns) {
   return q == 0.0 ? c : -c;
 }
 
-/// sin(2 pi u) and cos(2 pi u) together, u in turns.
-inline void sincos_of_turns(double turns, double& sin_out, double& cos_out) {
-  double q;
-  const double x = detail::reduce_turns(turns, q);
+namespace detail {
+/// sin and cos of 2 pi u from the reduced x = 2 pi (u - q/4) and the quadrant q.
+inline void sincos_of_quadrant(double x, double q, double& sin_out, double& cos_out) {
   const double z = x * x;
   const double s = detail::sin_kernel(x, z), c = detail::cos_kernel(z);
   if (q == 0.0) {
@@ -95,6 +93,28 @@ inline void sincos_of_turns(double turns, double& sin_out, double& cos_out) {
   } else {
     sin_out = -s;
     cos_out = -c;
+  }
+}
+}  // namespace detail
+
+/// sin(2 pi u) and cos(2 pi u) together, u in turns.
+inline void sincos_of_turns(double turns, double& sin_out, double& cos_out) {
+  double q;
+  const double x = detail::reduce_turns(turns, q);
+  detail::sincos_of_quadrant(x, q, sin_out, cos_out);
+}
+
+/// sincos_of_turns for the small phases of an integration step (|u| < 3/8: no whole turn
+/// to remove, the quadrant by comparison, the same x and the same result); else the former.
+inline void sincos_of_small_turns(double turns, double& sin_out, double& cos_out) {
+  const double a = std::abs(turns);
+  if (a <= 0.125) {
+    detail::sincos_of_quadrant(2.0 * std::numbers::pi * turns, 0.0, sin_out, cos_out);
+  } else if (a < 0.375) {
+    const double q = turns > 0.0 ? 1.0 : -1.0;
+    detail::sincos_of_quadrant(2.0 * std::numbers::pi * (turns - 0.25 * q), q, sin_out, cos_out);
+  } else {
+    sincos_of_turns(turns, sin_out, cos_out);
   }
 }
 

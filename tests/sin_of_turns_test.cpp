@@ -31,11 +31,11 @@ TEST(SinOfTurns, MatchesTheLibrarySinAndCosOfTheReducedAngle) {
 }
 
 // Reference: libm's sin and cos over the angles of the exact flight's steps (|x| <= 1.6 rad,
-// simulation/exact_flight.hpp), given to sincos_of_small_turns as x / (2 pi).
+// simulation/exact_flight.hpp), given to sincos_of_turns as x / (2 pi).
 TEST(SinOfTurns, MatchesTheLibraryOverAFlightStepsAngles) {
   for (double u = -0.26; u <= 0.26; u += 1.5e-4) {
     double s, c;
-    sincos_of_small_turns(u, s, c);
+    sincos_of_turns(u, s, c);
     const double x = 2.0 * std::numbers::pi * u;
     EXPECT_NEAR(s, std::sin(x), 4e-16) << u;
     EXPECT_NEAR(c, std::cos(x), 4e-16) << u;
@@ -68,25 +68,6 @@ TEST(SinOfTurns, SincosIsThePairOfSinAndCos) {
     EXPECT_EQ(s, sin_of_turns(u)) << u;
     EXPECT_EQ(c, cos_of_turns(u)) << u;
     EXPECT_NEAR(s * s + c * c, 1.0, 4.5e-16) << u;
-  }
-}
-
-// Reference: sincos_of_turns. The step version takes its short cuts below 3/8 of a turn and
-// must give the same bits there and beyond.
-TEST(SinOfTurns, SmallTurnsVersionGivesTheSameBits) {
-  for (double u = -0.6; u <= 0.6; u += 1.0 / 4096 + 3e-9) {
-    double s, c, s_small, c_small;
-    sincos_of_turns(u, s, c);
-    sincos_of_small_turns(u, s_small, c_small);
-    EXPECT_EQ(s_small, s) << u;
-    EXPECT_EQ(c_small, c) << u;
-  }
-  for (double u : {0.125, -0.125, 0.375, -0.375, 0.25, -0.25}) {
-    double s, c, s_small, c_small;
-    sincos_of_turns(u, s, c);
-    sincos_of_small_turns(u, s_small, c_small);
-    EXPECT_EQ(s_small, s) << u;
-    EXPECT_EQ(c_small, c) << u;
   }
 }
 

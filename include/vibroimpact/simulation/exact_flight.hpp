@@ -61,9 +61,9 @@ std::uint32_t engaged_stages(const MultiStageSpring& support, double w1_m, doubl
 namespace detail {
 /// sin and cos of a step's angle (|x| <= 0.8 rad: Taylor series to x^17; up to 1.6 rad the
 /// same at x / 2 and the double-angle formulas; within a few rounding units; std beyond).
-/// Cheaper than libm, which also saves and restores the rounding mode, and than
-/// sincos_of_small_turns (util/sin_of_turns.hpp, the Cephes kernels behind a quadrant test):
-/// with it the 120 s energy-law case took 148.7 M instructions against 143.3 M (callgrind).
+/// Cheaper than libm, which also saves and restores the rounding mode, and than the Cephes
+/// kernels of util/sin_of_turns.hpp behind a quadrant test (measured with them: 148.7 M
+/// instructions against 143.3 M for the 120 s energy-law case, callgrind).
 inline void step_sincos(double x, double& sn, double& cs) {
   const double ax = std::abs(x);
   if (!(ax <= 1.6)) {

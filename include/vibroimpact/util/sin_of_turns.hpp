@@ -10,7 +10,6 @@
 // sin.c: relative error below 2.2e-16 there). Rounding to an integer adds and subtracts
 // 1.5 * 2^52 (round-half-even in the default rounding mode, |u| < 2^51), so there is no
 // library call; larger |u| (never a machine's phase) goes through std::nearbyint.
-// sincos_of_small_turns is the same for the angles of a step (|u| < 3/8), cheaper.
 // Why: the excitation's phase in turns, f t, carries the same rounding as 2 pi f t (one
 // product), but glibc's sin of up to 12 000 rad (a 120 s run) spends more on the argument
 // reduction and on saving the rounding mode than on the polynomial. Within 4.5e-16 of the C
@@ -102,20 +101,6 @@ inline void sincos_of_turns(double turns, double& sin_out, double& cos_out) {
   double q;
   const double x = detail::reduce_turns(turns, q);
   detail::sincos_of_quadrant(x, q, sin_out, cos_out);
-}
-
-/// sincos_of_turns for the small phases of an integration step (|u| < 3/8: no whole turn
-/// to remove, the quadrant by comparison, the same x and the same result); else the former.
-inline void sincos_of_small_turns(double turns, double& sin_out, double& cos_out) {
-  const double a = std::abs(turns);
-  if (a <= 0.125) {
-    detail::sincos_of_quadrant(2.0 * std::numbers::pi * turns, 0.0, sin_out, cos_out);
-  } else if (a < 0.375) {
-    const double q = turns > 0.0 ? 1.0 : -1.0;
-    detail::sincos_of_quadrant(2.0 * std::numbers::pi * (turns - 0.25 * q), q, sin_out, cos_out);
-  } else {
-    sincos_of_turns(turns, sin_out, cos_out);
-  }
 }
 
 }  // namespace vibroimpact

@@ -12,10 +12,12 @@
 // The phase is kept in turns, theta / (2 pi) + phi / (2 pi), and every sine is taken of it
 // with the whole turns removed exactly (sin_of_turns, util/sin_of_turns.hpp), for every
 // solver method:
-//  - constant frequency: turns(t) = f t + phi / (2 pi); f t is one rounded product, so the
-//    phase's error is half an ulp of the turn count (7e-13 rad after 1920 turns: 120 s at
-//    16 Hz), as with 2 pi f t in radians, and the sine adds < 4.5e-16 (instead of glibc's
-//    sin of up to 12 000 rad);
+//  - constant frequency: turns(t) = f t + phi / (2 pi), two roundings (the product, the sum)
+//    of half an ulp of the turn count each: at most 1.4e-12 rad after 1920 turns (120 s at
+//    16 Hz), as with 2 pi f t + phi in radians; the sine adds < 4.5e-16 (instead of glibc's
+//    sin of up to 12 000 rad). Measured: the force of a 120 s run within 1.4e-12 of A and
+//    6-9 % fewer instructions for dopri5 and dop853 (tests/sin_of_turns_test.cpp, README
+//    "Speed of the whole command");
 //  - a ramp: turns(t) = f0 t' + s r t'^2 / 2 (+ f (t - te) after its end te), t' = min(t, te),
 //    the exact integral of the piecewise-linear frequency (no quadrature), rounded in a few
 //    products of the same size: a few ulp of the turn count, as before in radians.

@@ -64,7 +64,7 @@ FrameFlightModel frame_flight_model(const Case& c, double w1_m, double v1_mps) {
   FrameFlightModel f;
   f.omega_rad_per_s = 2.0 * std::numbers::pi * c.excitation.frequency_hz;
   f.frequency_hz = c.excitation.frequency_hz;
-  f.phase_turns = c.excitation.phase_rad / (2.0 * std::numbers::pi);
+  f.phase_turns = c.excitation.phase_offset_turns();
   f.gravity_mps2 = c.gravity_mps2;
   f.alpha_per_s = h / (2.0 * m1);
   f.omega0_sq_per_s2 = k / m1;

@@ -57,12 +57,15 @@ bool irregular(const RegimeReport& r) {
 
 // Offset 25 mm, C2 = 86 944 kN/m (point 131 of the map): every start is irregular; the
 // runs without capture, sampled for 200 periods after the transient, are the reference.
-// Start 5 ends on the chaotic set of start 0 (K > 0.99, the 200-period windows overlap),
-// starts 3 and 4 on a coexisting torus (K < 0.2, Fmax 6 % lower). Start 5 is captured,
-// early; starts 1 and 2 (chaotic too) are not: their second window leaves the cloud. Start 3 is the limit of the method (docs/regimes-and-sweeps.md, section 9):
-// it stays on the chaotic set for more than the 120 periods the capture watches (its second
-// half chaotic by the 0-1 test too) before it falls onto the torus, and is taken for the
-// chaotic set; start 4, on the torus sooner, is not captured, so the torus is still found.
+// Starts 1, 2 and 5 end on the chaotic set of start 0 (K > 0.99, the 200-period windows
+// overlap), starts 3 and 4 on a coexisting torus (K < 0.2, Fmax 6 % lower). Starts 1 and 5
+// are captured, early, and each captured start's full run is on the set; start 2 is not
+// captured (its second window leaves the cloud), which costs time, not an attractor. The
+// torus starts are not captured, so the torus is still found. (With the excitation's sine
+// taken by std::sin before, start 3 stayed on the chaotic set for more than the 120 periods
+// the capture watches and was taken for it: the limit of the method, docs/regimes-and-
+// sweeps.md section 9. Which start is captured depends on rounding; what is checked here
+// does not.)
 TEST(IrregularCapture, StartOnAKnownChaoticSetIsCapturedAndItsFullRunAgrees) {
   const CaseFile c = point_of_map("25mm", "86944kN/m");
   const RegimeOptions plain = map_regime(c);
@@ -79,8 +82,8 @@ TEST(IrregularCapture, StartOnAKnownChaoticSetIsCapturedAndItsFullRunAgrees) {
   for (std::size_t i = 1; i < starts.size(); ++i) {
     const RegimeReport full = analyse_regime(c.machine, starts[i], long_window);
     const bool on_the_set = full.regime == RegimeClass::Chaotic && clouds_overlap(first_long.stroboscope, full.stroboscope, omega);
-    if (i == 5) {
-      EXPECT_TRUE(on_the_set) << full.method;
+    if (i == 1 || i == 5) {
+      EXPECT_TRUE(on_the_set) << "start " << i << ": " << full.method;
     }
     if (i == 3 || i == 4) {
       EXPECT_EQ(full.regime, RegimeClass::QuasiPeriodic) << "start " << i << ": " << full.method;
@@ -90,12 +93,13 @@ TEST(IrregularCapture, StartOnAKnownChaoticSetIsCapturedAndItsFullRunAgrees) {
     EXPECT_LT(analyse_regime(c.machine, starts[i], plain, {first}).captured_by, 0);
     if (r.captured_by < 0) continue;
     captured.push_back(static_cast<int>(i));
+    EXPECT_TRUE(on_the_set) << "start " << i << " captured, but its full run is " << to_string(full.regime);
     EXPECT_EQ(r.captured_by, 0);
     EXPECT_EQ(r.method, "capture by a known attractor");
     EXPECT_EQ(r.regime, RegimeClass::Chaotic);
     EXPECT_LE(r.transient_periods, 125) << r.detail;  // half the budget, in whole windows
   }
-  EXPECT_EQ(captured, (std::vector<int>{3, 5}));
+  EXPECT_EQ(captured, (std::vector<int>{1, 5}));
 }
 
 // Offset 31.67 mm, C2 = 148 192 kN/m (point 231 of the map): a chaotic attractor coexists

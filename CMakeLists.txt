@@ -107,6 +107,11 @@ target_link_options(vibroimpact PRIVATE LINKER:--as-needed -static-libstdc++ -st
 add_dependencies(vibroimpact vibroimpact-identify)
 vibroimpact_enable_warnings(vibroimpact)
 
+# The sanitizer and fuzz presets compile in unity groups (cmake/unity_groups.cmake).
+include(cmake/unity_groups.cmake)
+vibroimpact_unity_groups(vibroimpact_lib)
+vibroimpact_unity_groups(vibroimpact_cli_objects)
+
 # Install and export, so other CMake projects can find_package(vibroimpact) and link
 # vibroimpact::vibroimpact.
 include(GNUInstallDirs)

@@ -11,6 +11,7 @@
 
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/plot/basin_figures.hpp"
+#include "json_number.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -18,7 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
-ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 std::string num(double v) { return fmt::format("{}", v); }  // shortest round trip; nan
 
 /// "delta_m", "delta_v_mps", "phase_rad": the coordinate with its SI unit.
@@ -35,8 +35,8 @@ void write_text(const fs::path& file, const std::string& text, WrittenOutput& w)
 ojson axis_json(const BasinAxis& a) {
   return ojson{{"coordinate", to_string(a.coordinate)},
                {"unit", basin_coordinate_unit(a.coordinate)},
-               {"from", number(a.from_si)},
-               {"to", number(a.to_si)},
+               {"from", json_number(a.from_si)},
+               {"to", json_number(a.to_si)},
                {"cells", a.count}};
 }
 
@@ -85,12 +85,12 @@ std::string basins_json(const CaseFile& file, const BasinDefinition& def, const 
     const bool given = std::any_of(def.fixed.begin(), def.fixed.end(), [&](const auto& f) { return f.coordinate == co; });
     off.push_back(ojson{{"coordinate", to_string(co)},
                         {"unit", basin_coordinate_unit(co)},
-                        {"value", number(def.off_plane_value(file.machine, co))},  // null: follows the prescribed motion
+                        {"value", json_number(def.off_plane_value(file.machine, co))},  // null: follows the prescribed motion
                         {"source", given ? "given (--at)" : "static equilibrium"}});
   }
   j["off_plane"] = off;
   j["cells"] = def.cell_count();
-  j["boundary_fraction"] = number(map.boundary_fraction);
+  j["boundary_fraction"] = json_number(map.boundary_fraction);
   ojson options = ojson::object();
   for (const auto& f : basin_option_fields()) options[f.name] = field_text(f, def.options);
   j["options"] = options;
@@ -102,11 +102,11 @@ std::string basins_json(const CaseFile& file, const BasinDefinition& def, const 
                                {"regime", to_string(r.regime)},
                                {"k", r.multiplicity},
                                {"cells", a.cells},
-                               {"share", number(a.share)},
-                               {"share_standard_error", number(a.share_standard_error)},
-                               {"max_impact_force_n", number(r.max_impact_force_n)},
-                               {"max_support_force_n", number(r.max_support_force_n)},
-                               {"frame_amplitude_m", number(r.frame_amplitude_m)}});
+                               {"share", json_number(a.share)},
+                               {"share_standard_error", json_number(a.share_standard_error)},
+                               {"max_impact_force_n", json_number(r.max_impact_force_n)},
+                               {"max_support_force_n", json_number(r.max_support_force_n)},
+                               {"frame_amplitude_m", json_number(r.frame_amplitude_m)}});
   }
   j["attractors"] = attractors;
   j["case_toml"] = case_to_toml(file);

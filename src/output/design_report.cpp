@@ -15,6 +15,7 @@
 #include "vibroimpact/formats/case_keys.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/output/study_output.hpp"
+#include "json_number.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -22,10 +23,9 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 Json numbers(const std::vector<double>& v) {
   Json a = Json::array();
-  for (const double x : v) a.push_back(number(x));
+  for (const double x : v) a.push_back(json_number(x));
   return a;
 }
 std::string kn(double f) { return fmt::format("{:.1f} kN", f / 1e3); }
@@ -62,7 +62,7 @@ Json histogram_json(const LoadHistogram& h) {
 }
 
 Json peak_json(const TransientPeak& p) {
-  return Json{{"value", number(p.value)}, {"time_s", number(p.time_s)}, {"frequency_hz", number(p.frequency_hz)}};
+  return Json{{"value", json_number(p.value)}, {"time_s", json_number(p.time_s)}, {"frequency_hz", json_number(p.frequency_hz)}};
 }
 
 Json passage_json(const TransientPassage& p) {
@@ -79,21 +79,21 @@ Json passage_json(const TransientPassage& p) {
               {"peak_support_force_n", peak_json(p.peak_support_force)},
               {"resonance_displacement_m", peak_json(p.resonance_displacement)},
               {"resonance_support_force_n", peak_json(p.resonance_support_force)},
-              {"max_impact_force_n", number(p.max_impact_force_n)},
-              {"working_frame_amplitude_m", number(p.working_frame_amplitude_m)}};
+              {"max_impact_force_n", json_number(p.max_impact_force_n)},
+              {"working_frame_amplitude_m", json_number(p.working_frame_amplitude_m)}};
 }
 
 Json component_json(const ComponentLoads& c) {
   Json j{{"component", c.component},
-         {"max_force_n", number(c.max_force_n)},
-         {"min_force_n", number(c.min_force_n)},
+         {"max_force_n", json_number(c.max_force_n)},
+         {"min_force_n", json_number(c.min_force_n)},
          {"rainflow_cycles", total_cycles(c.cycles)},
          {"range_histogram_n", histogram_json(c.range_histogram)}};
   if (c.damage_per_cycle) {
-    j["damage_per_cycle"] = number(c.damage_per_cycle->damage);
+    j["damage_per_cycle"] = json_number(c.damage_per_cycle->damage);
     j["damaging_cycles"] = c.damage_per_cycle->damaging_cycles;
-    j["damage_per_hour"] = number(*c.damage_per_hour);
-    j["life_hours"] = number(1.0 / *c.damage_per_hour);
+    j["damage_per_hour"] = json_number(*c.damage_per_hour);
+    j["life_hours"] = json_number(1.0 / *c.damage_per_hour);
   } else {
     j["damage_per_cycle"] = nullptr;
     j["damage_per_hour"] = nullptr;
@@ -105,8 +105,8 @@ Json finding_json(const Finding& f) {
   return Json{{"kind", to_string(f.kind)},
               {"where", f.where},
               {"what", f.what},
-              {"value", number(f.value)},
-              {"limit", number(f.limit)},
+              {"value", json_number(f.value)},
+              {"limit", json_number(f.limit)},
               {"envelope_point", f.envelope_point ? Json(*f.envelope_point) : Json(nullptr)}};
 }
 
@@ -130,11 +130,11 @@ const EnvelopePointCheck* least_covered_point(const EnvelopeCheck& e) {
 /// SearchCoverage (analysis/regime.hpp), the same keys as regime.json's "coverage".
 Json coverage_json(const SearchCoverage& c) {
   return Json{{"random_starts", c.random_starts},
-              {"stated_share", number(c.stated_share)},
-              {"miss_probability", number(c.miss_probability)},
-              {"share_found_at_95", number(c.share_found_at_95)},
+              {"stated_share", json_number(c.stated_share)},
+              {"miss_probability", json_number(c.miss_probability)},
+              {"share_found_at_95", json_number(c.share_found_at_95)},
               {"singletons", c.singletons},
-              {"unseen_share_estimate", number(c.unseen_share_estimate)},
+              {"unseen_share_estimate", json_number(c.unseen_share_estimate)},
               {"found_by_continuation_only", c.found_by_continuation_only}};
 }
 
@@ -164,11 +164,11 @@ Json envelope_json(const EnvelopeCheck& e) {
                                 {"starts_reached", a.starts_reached},
                                 {"basin_share", a.basin_share},
                                 {"settled", a.report.settled},
-                                {"max_impact_force_n", number(a.report.max_impact_force_n)},
-                                {"max_support_force_n", number(a.report.max_support_force_n)},
-                                {"frame_amplitude_m", number(a.report.frame_amplitude_m)},
-                                {"impacts_per_cycle", number(a.report.impacts_per_cycle)},
-                                {"sigma", number(a.sigma)},
+                                {"max_impact_force_n", json_number(a.report.max_impact_force_n)},
+                                {"max_support_force_n", json_number(a.report.max_support_force_n)},
+                                {"frame_amplitude_m", json_number(a.report.frame_amplitude_m)},
+                                {"impacts_per_cycle", json_number(a.report.impacts_per_cycle)},
+                                {"sigma", json_number(a.sigma)},
                                 {"detail", a.report.detail}});
     points.push_back(Json{{"index", p.point.index},
                           {"mass_kg", p.point.mass_kg},
@@ -178,11 +178,11 @@ Json envelope_json(const EnvelopeCheck& e) {
                           {"passes", p.passes()},
                           {"multiplicity_code", multiplicity_code(p)},
                           {"worst_multiplicity", p.worst_multiplicity},
-                          {"max_impact_force_n", number(p.max_impact_force_n)},
-                          {"max_support_force_n", number(p.max_support_force_n)},
-                          {"max_frame_amplitude_m", number(p.max_frame_amplitude_m)},
-                          {"max_sigma", number(p.max_sigma)},
-                          {"sigma_reference_n", number(p.sigma_reference_n)},
+                          {"max_impact_force_n", json_number(p.max_impact_force_n)},
+                          {"max_support_force_n", json_number(p.max_support_force_n)},
+                          {"max_frame_amplitude_m", json_number(p.max_frame_amplitude_m)},
+                          {"max_sigma", json_number(p.max_sigma)},
+                          {"sigma_reference_n", json_number(p.sigma_reference_n)},
                           {"sigma_reference", p.sigma_reference},
                           {"attractors_checked", p.search.attractors.size()},
                           {"coverage", coverage_json(p.search.coverage)},
@@ -195,9 +195,9 @@ Json envelope_json(const EnvelopeCheck& e) {
               {"passes", e.passes},
               {"failing_points", e.failing_points},
               {"regime_runs", e.regime_runs},
-              {"max_impact_force_n", number(e.max_impact_force_n)},
-              {"max_support_force_n", number(e.max_support_force_n)},
-              {"max_sigma", number(e.max_sigma)},
+              {"max_impact_force_n", json_number(e.max_impact_force_n)},
+              {"max_support_force_n", json_number(e.max_support_force_n)},
+              {"max_sigma", json_number(e.max_sigma)},
               {"points", points}};
 }
 
@@ -241,7 +241,7 @@ Json check_json(const DesignCheck& check) {
                       {"initial_mass_kg", l.initial_mass_kg},
                       {"final_mass_kg", l.final_mass_kg},
                       {"impacts", l.impacts},
-                      {"max_impact_force_n", number(l.max_impact_force_n)},
+                      {"max_impact_force_n", json_number(l.max_impact_force_n)},
                       {"impact_peak_histogram_n", histogram_json(l.impact_peak_histogram)},
                       {"springs", component_json(l.springs)},
                       {"grid", component_json(l.grid)}};
@@ -262,15 +262,15 @@ Json recommendation_json(const DesignCheck& check, const DesignRecommendation& r
     candidates.push_back(
         Json{{"values", numbers(c.values)},
              {"passes", c.passes},
-             {"margin", c.passes ? number(c.margin) : Json(nullptr)},
+             {"margin", c.passes ? json_number(c.margin) : Json(nullptr)},
              {"distance_to_current", c.distance_to_current},
              {"failing_points", c.failing_points},
-             {"max_impact_force_n", number(c.max_impact_force_n)},
-             {"max_support_force_n", number(c.max_support_force_n)},
-             {"max_sigma", number(c.max_sigma)},
+             {"max_impact_force_n", json_number(c.max_impact_force_n)},
+             {"max_support_force_n", json_number(c.max_support_force_n)},
+             {"max_sigma", json_number(c.max_sigma)},
              {"worst_multiplicity_code", c.worst_code},
              {"startup_peak_support_force_n",
-              c.startup_peak_support_force_n ? number(*c.startup_peak_support_force_n) : Json(nullptr)},
+              c.startup_peak_support_force_n ? json_number(*c.startup_peak_support_force_n) : Json(nullptr)},
              {"first_failure", c.first_failure}});
   Json j{{"variables", vars},
          {"current_values", numbers(r.current_values)},
@@ -282,16 +282,16 @@ Json recommendation_json(const DesignCheck& check, const DesignRecommendation& r
     j["recommended"] = Json{{"index", *r.recommended},
                             {"values", numbers(c.values)},
                             {"text", values_text(r.variables, c.values)},
-                            {"margin", number(c.margin)},
+                            {"margin", json_number(c.margin)},
                             {"distance_to_current", c.distance_to_current}};
   } else {
     j["recommended"] = nullptr;
   }
   j["verification"] = r.verification ? check_json(*r.verification) : Json(nullptr);
   if (const auto drop = fmax_drop(check, &r))
-    j["fmax_drop"] = Json{{"current_max_impact_force_n", number(drop->current)},
-                          {"recommended_max_impact_force_n", number(drop->recommended)},
-                          {"relative", number(drop->relative())}};
+    j["fmax_drop"] = Json{{"current_max_impact_force_n", json_number(drop->current)},
+                          {"recommended_max_impact_force_n", json_number(drop->recommended)},
+                          {"relative", json_number(drop->relative())}};
   else j["fmax_drop"] = nullptr;
   Json rejected = Json::array();
   for (const auto& x : r.rejected_by_verification)

@@ -10,13 +10,13 @@
 #include "vibroimpact/formats/atomic_file.hpp"
 #include "vibroimpact/formats/case_file.hpp"
 #include "vibroimpact/output/html_report.hpp"
+#include "json_number.hpp"
 
 namespace vibroimpact {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 const char* to_string(FiniteDifference d) { return d == FiniteDifference::Central ? "central" : "forward"; }
 const char* to_string(SamplingMethod m) { return m == SamplingMethod::Restart ? "restart" : "dense_output"; }
@@ -24,7 +24,7 @@ const char* to_string(VelocityEstimate v) { return v == VelocityEstimate::Savitz
 
 Json values_by_key(const IdentificationResult& r, const std::vector<double>& values) {
   Json j = Json::object();
-  for (std::size_t k = 0; k < r.parameters.size() && k < values.size(); ++k) j[r.parameters[k].key] = number(values[k]);
+  for (std::size_t k = 0; k < r.parameters.size() && k < values.size(); ++k) j[r.parameters[k].key] = json_number(values[k]);
   return j;
 }
 
@@ -32,7 +32,7 @@ Json matrix(const Eigen::MatrixXd& m) {
   Json rows = Json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     Json row = Json::array();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(number(m(i, k)));
+    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(json_number(m(i, k)));
     rows.push_back(std::move(row));
   }
   return rows;
@@ -69,20 +69,20 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
   j["case"] = problem.base_case.name;
   j["measured"] = {{"source", problem.measured.source},
                    {"samples", problem.measured.size()},
-                   {"t_first_s", number(problem.measured.t_s.empty() ? NAN : problem.measured.t_s.front())},
-                   {"t_last_s", number(problem.measured.t_s.empty() ? NAN : problem.measured.t_s.back())}};
+                   {"t_first_s", json_number(problem.measured.t_s.empty() ? NAN : problem.measured.t_s.front())},
+                   {"t_last_s", json_number(problem.measured.t_s.empty() ? NAN : problem.measured.t_s.back())}};
   Json params = Json::array();
   for (const auto& p : r.parameters) {
     const double reference = std::max(std::abs(p.value), p.scale);
     params.push_back({{"key", p.key},
                       {"unit", p.unit},
-                      {"value", number(p.value)},
-                      {"standard_error", number(p.standard_error)},
-                      {"relative_standard_error", number(p.standard_error / reference)},
-                      {"start", number(p.start)},
-                      {"lower", number(p.lower)},
-                      {"upper", number(p.upper)},
-                      {"scale", number(p.scale)},
+                      {"value", json_number(p.value)},
+                      {"standard_error", json_number(p.standard_error)},
+                      {"relative_standard_error", json_number(p.standard_error / reference)},
+                      {"start", json_number(p.start)},
+                      {"lower", json_number(p.lower)},
+                      {"upper", json_number(p.upper)},
+                      {"scale", json_number(p.scale)},
                       {"at_bound", p.at_bound},
                       {"identifiable", r.identifiable(p.key)}});
   }
@@ -92,7 +92,7 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
   j["correlation"] = {{"keys", keys}, {"matrix", matrix(r.correlation)}};
   j["covariance"] = {{"keys", keys}, {"matrix", matrix(r.covariance)}, {"note", "SI units of the keys"}};
   Json sv = Json::array();
-  for (double v : r.relative_singular_values) sv.push_back(number(v));
+  for (double v : r.relative_singular_values) sv.push_back(json_number(v));
   j["relative_singular_values"] = std::move(sv);
   Json channels = Json::array();
   for (const auto& c : r.channels)
@@ -100,15 +100,15 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
                         {"unit", std::string(channel_si_unit(c.channel))},
                         {"samples", c.samples},
                         {"velocity_estimated", c.estimated},
-                        {"noise_std", number(c.noise_std)},
+                        {"noise_std", json_number(c.noise_std)},
                         {"noise_std_estimated", c.noise_estimated},
-                        {"rms_residual", number(c.rms_residual)},
-                        {"rms_measured", number(c.rms_measured)}});
+                        {"rms_residual", json_number(c.rms_residual)},
+                        {"rms_measured", json_number(c.rms_measured)}});
   j["channels"] = std::move(channels);
-  j["cost"] = number(r.cost);
+  j["cost"] = json_number(r.cost);
   j["residual_count"] = r.residual_count;
   j["degrees_of_freedom"] = r.residual_count > r.parameters.size() ? r.residual_count - r.parameters.size() : 0;
-  j["residual_variance"] = number(r.residual_variance);
+  j["residual_variance"] = json_number(r.residual_variance);
   j["impacts_in_window"] = r.impacts_in_window;
   Json warnings = Json::array();
   for (const auto& w : r.warnings)
@@ -118,7 +118,7 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
   for (const auto& s : r.starts)
     starts.push_back({{"start", values_by_key(r, s.start)},
                       {"end", values_by_key(r, s.end)},
-                      {"cost", number(s.cost)},
+                      {"cost", json_number(s.cost)},
                       {"iterations", s.iterations},
                       {"converged", s.converged},
                       {"usable", s.usable},
@@ -136,7 +136,7 @@ std::string identification_json(const IdentificationProblem& problem, const Iden
                  {"simulations", r.simulations},
                  {"failed_simulations", r.failed_simulations},
                  {"iterations", r.iterations},
-                 {"wall_time_s", number(r.wall_time_s)},
+                 {"wall_time_s", json_number(r.wall_time_s)},
                  {"best_start", r.best_start + 1},
                  {"starts", std::move(starts)}};
   return j.dump(2) + "\n";

@@ -15,6 +15,7 @@
 #include "vibroimpact/analysis/study_plausibility.hpp"
 #include "vibroimpact/output/html_report.hpp"
 #include "vibroimpact/plot/study_figures.hpp"
+#include "json_number.hpp"
 
 namespace vibroimpact {
 namespace {
@@ -22,7 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
-ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
 /// A free-text CSV field that every plain reader splits right (numpy.genfromtxt does not
 /// understand quoting): commas become ';', quotes '\'', line breaks spaces; never quoted.
@@ -103,66 +103,66 @@ std::string regime_json(const CaseFile& file, const AttractorSearch& search, con
   j["options"] = {{"max_multiplicity", r.max_multiplicity},
                   {"min_transient_periods", r.min_transient_periods},
                   {"max_transient_periods", r.max_transient_periods},
-                  {"tolerance", number(r.tolerance)},
-                  {"loose_tolerance", number(r.loose_tolerance)},
+                  {"tolerance", json_number(r.tolerance)},
+                  {"loose_tolerance", json_number(r.loose_tolerance)},
                   {"analysis_periods", r.analysis_periods},
                   {"chaos_test_periods", r.chaos_test_periods},
                   {"mass_handling", r.mass_handling == MassHandling::FrozenMass ? "frozen" : "drift_compensated"},
-                  {"frozen_mass_kg", r.frozen_mass_kg ? number(*r.frozen_mass_kg) : ojson(nullptr)},
+                  {"frozen_mass_kg", r.frozen_mass_kg ? json_number(*r.frozen_mass_kg) : ojson(nullptr)},
                   {"starts",
                    {{"zero", options.starts.zero},
                     {"static_equilibrium", options.starts.static_equilibrium},
                     {"random", options.starts.random_starts},
                     {"seed", options.starts.seed},
-                    {"displacement_box_m", number(options.starts.displacement_box_m)},
-                    {"velocity_box_mps", number(options.starts.velocity_box_mps)}}}};
+                    {"displacement_box_m", json_number(options.starts.displacement_box_m)},
+                    {"velocity_box_mps", json_number(options.starts.velocity_box_mps)}}}};
   // As summary.json's status: "finished", or "stopped_early" with the reason (Ctrl-C, out of
   // memory); the attractors are then those of the `starts` that finished of `planned_starts`.
   j["status"] = search.stopped.empty() ? "finished" : "stopped_early";
   j["status_message"] = search.stopped.empty() ? "every start ran" : search.stopped;
   j["starts"] = search.starts;
   j["planned_starts"] = search.planned_starts;
-  j["harmonic_force_n"] = search.harmonic_force_n ? number(*search.harmonic_force_n) : ojson(nullptr);
+  j["harmonic_force_n"] = search.harmonic_force_n ? json_number(*search.harmonic_force_n) : ojson(nullptr);
   j["note"] = search.note;
   // The phase of every stroboscopic point below (omega t = 2 pi n + phase): where a start
   // from them (continue --from-regime) must be put in time.
-  j["stroboscope_phase_rad"] = number(options.regime.stroboscope_phase_rad);
+  j["stroboscope_phase_rad"] = json_number(options.regime.stroboscope_phase_rad);
   const SearchCoverage& cov = search.coverage;
   j["coverage"] = {{"random_starts", cov.random_starts},
-                   {"continuation_step", number(options.starts.continuation_step)},
-                   {"stated_share", number(cov.stated_share)},
-                   {"miss_probability", number(cov.miss_probability)},
-                   {"share_found_at_95", number(cov.share_found_at_95)},
+                   {"continuation_step", json_number(options.starts.continuation_step)},
+                   {"stated_share", json_number(cov.stated_share)},
+                   {"miss_probability", json_number(cov.miss_probability)},
+                   {"share_found_at_95", json_number(cov.share_found_at_95)},
                    {"singletons", cov.singletons},
-                   {"unseen_share_estimate", number(cov.unseen_share_estimate)},
+                   {"unseen_share_estimate", json_number(cov.unseen_share_estimate)},
                    {"found_by_continuation_only", cov.found_by_continuation_only}};
   ojson list = ojson::array();
   for (std::size_t i = 0; i < search.attractors.size(); ++i) {
     const Attractor& a = search.attractors[i];
     const RegimeReport& rep = a.report;
     ojson strobe = ojson::array();
-    for (const auto& p : rep.stroboscope) strobe.push_back({number(p.w1), number(p.v1), number(p.w2), number(p.v2)});
+    for (const auto& p : rep.stroboscope) strobe.push_back({json_number(p.w1), json_number(p.v1), json_number(p.w2), json_number(p.v2)});
     list.push_back({{"index", i + 1},
                     {"regime", to_string(rep.regime)},
                     {"multiplicity", rep.multiplicity},
-                    {"basin_share", number(a.basin_share)},
+                    {"basin_share", json_number(a.basin_share)},
                     {"starts_reached", a.starts_reached},
                     {"start_indices", a.start_indices},
-                    {"impacts_per_cycle", number(rep.impacts_per_cycle)},
-                    {"max_impact_force_n", number(rep.max_impact_force_n)},
-                    {"max_support_force_n", number(rep.max_support_force_n)},
-                    {"frame_amplitude_m", number(rep.frame_amplitude_m)},
-                    {"load_amplitude_m", number(rep.load_amplitude_m)},
-                    {"mean_impact_velocity_mps", number(rep.mean_impact_velocity_mps)},
-                    {"sigma", number(a.sigma)},
+                    {"impacts_per_cycle", json_number(rep.impacts_per_cycle)},
+                    {"max_impact_force_n", json_number(rep.max_impact_force_n)},
+                    {"max_support_force_n", json_number(rep.max_support_force_n)},
+                    {"frame_amplitude_m", json_number(rep.frame_amplitude_m)},
+                    {"load_amplitude_m", json_number(rep.load_amplitude_m)},
+                    {"mean_impact_velocity_mps", json_number(rep.mean_impact_velocity_mps)},
+                    {"sigma", json_number(a.sigma)},
                     {"sigma_reference", a.sigma_reference},
                     {"method", rep.method},
                     {"detail", rep.detail},
                     {"settled", rep.settled},
                     {"transient_periods", rep.transient_periods},
-                    {"period_residual", number(rep.period_residual)},
-                    {"zero_one_k", number(rep.zero_one_k)},
-                    {"largest_lyapunov_per_s", number(rep.largest_lyapunov_per_s)},
+                    {"period_residual", json_number(rep.period_residual)},
+                    {"zero_one_k", json_number(rep.zero_one_k)},
+                    {"largest_lyapunov_per_s", json_number(rep.largest_lyapunov_per_s)},
                     {"window_periods", rep.window_periods},
                     {"impacts_in_window", rep.impacts_in_window},
                     {"stroboscope_w1_v1_w2_v2", strobe}});

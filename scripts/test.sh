@@ -3,8 +3,9 @@
 # Sets up a fresh Debian machine, builds vibroimpact and runs every test: what CI (.ci/run)
 # does. Two builds:
 #  1. release (-O3) with warnings as errors: every test, the examples, the consumer project;
-#  2. sanitize (ASan + UBSan, -O1, halt on the first finding), warnings as errors: the test
-#     suite again, without the shipped example runs (label "example", see README "Habits").
+#  2. sanitize (ASan + UBSan, -O1, halt on the first finding, unity groups), warnings as
+#     errors: the test suite again, without the shipped example runs (label "example", see
+#     README "Habits"); it compiles while the release tests and the mutants run.
 # Each phase prints its time; README "Habits" has the budget of a cold run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -51,23 +52,34 @@ fi
 cmake --preset release -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
 cmake --build --preset release -j"$jobs"
 phase "release build"
+
+# The sanitizer tree compiles from here on in the background at a lower priority (nice 10):
+# the release tests and the mutants come first, and the compiler takes the core time they leave
+# idle (the wait for the test packages, tests waiting on their child processes, the tail of
+# ctest's queue). Its output goes to build/sanitize-build.log, printed if it fails.
+cmake --preset sanitize -DVIBROIMPACT_WERROR=ON "${launcher[@]}" >build/sanitize-configure.log
+nice -n 10 cmake --build --preset sanitize -j"$jobs" >build/sanitize-build.log 2>&1 &
+sanitize_build=$!
+trap 'kill "$sanitize_build" 2>/dev/null || true' EXIT
+
 wait "$run_deps" || { cat build/install-deps-run.log; echo "test.sh: install-deps.sh run failed"; exit 1; }
 tail -1 build/install-deps-run.log
 phase "waiting for the test dependencies"
 run_ctest release
 phase "release tests"
 
-cmake --preset sanitize -DVIBROIMPACT_WERROR=ON "${launcher[@]}"
-cmake --build --preset sanitize -j"$jobs"
-phase "sanitizer build"
-run_ctest sanitize
-phase "sanitizer tests"
-
 # 3. The case-file mutation test (no crash, no hang, no internal error) on the release binary,
 #    one mutant per core at a time. The bound is 40 s: the slowest mutants (0038, 0689) need
 #    6 and 11 s of CPU and passed 20 s on a busy machine; a hang is caught either way.
 ./scripts/mutate-cases.sh build/release/vibroimpact "${MUTANTS:-1000}" 40
 phase "mutants"
+
+wait "$sanitize_build" || { tail -100 build/sanitize-build.log; echo "test.sh: sanitizer build failed"; exit 1; }
+trap - EXIT
+tail -1 build/sanitize-build.log
+phase "rest of the sanitizer build"
+run_ctest sanitize
+phase "sanitizer tests"
 
 # 4. A short libFuzzer run of each input reader (clang, ASan + UBSan; builds only the fuzz
 #    targets and the layers they read with): a crash, hang or out-of-memory input fails CI and

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
-# Unity groups of the sanitizer and fuzz trees (presets sanitize and fuzz set
-# CMAKE_UNITY_BUILD): the files of one group compile as one translation unit, so the templates
-# they share (Eigen's dense decompositions and products, fmt, nlohmann/json, the integrators)
-# are instantiated and compiled once per group instead of once per file. docs/ci-time.md has
-# the measured CPU times.
+# Unity groups of the sanitizer tree (the preset sanitize sets CMAKE_UNITY_BUILD; the fuzz tree
+# could use them too, not tried yet): the files of one group compile as one translation unit,
+# so the templates they share (Eigen's dense decompositions and products, fmt, nlohmann/json,
+# the integrators) are instantiated and compiled once per group instead of once per file.
+# docs/ci-time.md has the measured CPU times.
 #
 # A group holds files of one directory that define no two helpers of the same name in their
 # anonymous namespaces (they would collide in one translation unit). A file in no group, a new

@@ -23,7 +23,6 @@ list(FILTER VIBROIMPACT_FUZZ_SOURCES EXCLUDE REGEX
 list(APPEND VIBROIMPACT_FUZZ_SOURCES ${root}/output/sweep_store.cpp ${root}/output/record_file.cpp
   ${root}/identification/measurement_csv.cpp ${root}/identification/measured_data.cpp)
 add_library(vibroimpact_fuzz_readers STATIC ${VIBROIMPACT_FUZZ_SOURCES})
-vibroimpact_unity_groups(vibroimpact_fuzz_readers)
 target_include_directories(vibroimpact_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/include
   ${VIBROIMPACT_GENERATED_INCLUDE_DIR})
 target_compile_features(vibroimpact_fuzz_readers PUBLIC cxx_std_20)

@@ -22,12 +22,9 @@ function(vibroimpact_unity_groups target)
     ${root}/analysis/basin_option_fields.cpp ${root}/analysis/basin_run.cpp
     ${root}/analysis/basins.cpp ${root}/analysis/bifurcation_branch.cpp
     TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP analysis_0)
-  set_source_files_properties(
-    ${root}/analysis/branch_switching.cpp ${root}/analysis/brute_force_diagram.cpp
-    ${root}/analysis/chaos_test.cpp ${root}/analysis/continuation.cpp
-    ${root}/analysis/fixed_point_extrapolation.cpp ${root}/analysis/harmonic_orbit.cpp
-    ${root}/analysis/known_orbit_capture.cpp ${root}/analysis/known_tracks.cpp
-    TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP analysis_1)
+  # No group for branch_switching, brute_force_diagram, chaos_test, continuation,
+  # fixed_point_extrapolation, harmonic_orbit, known_orbit_capture, known_tracks: as one group
+  # they took 146.5 s of CPU, file by file 129.1 s (their templates are their own).
   set_source_files_properties(
     ${root}/analysis/lyapunov.cpp ${root}/analysis/monodromy.cpp ${root}/analysis/orbit_equations.cpp
     ${root}/analysis/period_detection.cpp ${root}/analysis/periodic_orbit.cpp

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Unity groups of the sanitizer tree (the preset sanitize sets CMAKE_UNITY_BUILD; the fuzz tree
-# could use them too, not tried yet): the files of one group compile as one translation unit,
+# Unity groups of the sanitizer tree (the preset sanitize sets VIBROIMPACT_UNITY_GROUPS; the
+# fuzz tree could use them too, not tried yet): the files of one group compile as one unit,
 # so the templates they share (Eigen's dense decompositions and products, fmt, nlohmann/json,
 # the integrators) are instantiated and compiled once per group instead of once per file.
 # docs/ci-time.md has the measured CPU times.
@@ -13,8 +13,13 @@
 # library's implementation, whose headers must not come before them); result_writers.cpp and
 # shortest_number.cpp (the CSV writer, changing in another branch). The release tree does not
 # use this: the shipped build compiles file by file.
+option(VIBROIMPACT_UNITY_GROUPS
+  "Compile the library and the CLI in the unity groups below (preset sanitize)" OFF)
 function(vibroimpact_unity_groups target)
-  set_target_properties(${target} PROPERTIES UNITY_BUILD_MODE GROUP)
+  if(NOT VIBROIMPACT_UNITY_GROUPS)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set(root ${PROJECT_SOURCE_DIR}/src)
   set_source_files_properties(
     ${root}/analysis/amplitude_spectrum.cpp ${root}/analysis/attractor_search_bytes.cpp

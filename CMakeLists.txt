@@ -128,6 +128,11 @@ endif()
 add_dependencies(vibroimpact vibroimpact_lib vibroimpact-full)
 vibroimpact_enable_warnings(vibroimpact)
 
+# The sanitizer and fuzz presets compile in unity groups (cmake/unity_groups.cmake).
+include(cmake/unity_groups.cmake)
+vibroimpact_unity_groups(vibroimpact_lib)
+vibroimpact_unity_groups(vibroimpact_cli_objects)
+
 # Install and export, so other CMake projects can find_package(vibroimpact) and link
 # vibroimpact::vibroimpact.
 include(GNUInstallDirs)

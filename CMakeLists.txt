@@ -118,11 +118,16 @@ endif()
 option(VIBROIMPACT_STATIC_FRONT "Link the vibroimpact executable as a static program (static-pie)"
   ${VIBROIMPACT_STATIC_FRONT_DEFAULT})
 add_executable(vibroimpact $<TARGET_OBJECTS:vibroimpact_cli_objects> $<TARGET_OBJECTS:vibroimpact_front_objects>)
-target_link_libraries(vibroimpact PRIVATE $<TARGET_FILE:vibroimpact_lib> Threads::Threads)
 if(VIBROIMPACT_STATIC_FRONT)
+  if(VIBROIMPACT_UNITY_GROUPS)
+    # A unity object joins identification files that use Ceres with files the front needs.
+    message(FATAL_ERROR "VIBROIMPACT_STATIC_FRONT needs VIBROIMPACT_UNITY_GROUPS=OFF")
+  endif()
+  target_link_libraries(vibroimpact PRIVATE $<TARGET_FILE:vibroimpact_lib> Threads::Threads)
   target_link_options(vibroimpact PRIVATE -static-pie)
 else()
-  target_link_libraries(vibroimpact PRIVATE ${CMAKE_DL_LIBS})
+  # Dynamically linked (sanitizers): the library with its usage requirements, --as-needed.
+  target_link_libraries(vibroimpact PRIVATE vibroimpact_lib ${CMAKE_DL_LIBS})
   target_link_options(vibroimpact PRIVATE LINKER:--as-needed -static-libstdc++ -static-libgcc)
 endif()
 add_dependencies(vibroimpact vibroimpact_lib vibroimpact-full)
